@@ -126,6 +126,11 @@ class ShipBatch:
         rp[K.R_P_MCR] = p_mcr
         rp[K.R_Q_MACHINE] = machine.rated_torque
         rp[K.R_TERM_SOC] = 1.0 if cfg.terminate_on_soc else 0.0
+        # equivalence factor of battery energy: calm-water specific fuel of the engines per
+        # joule of brake energy, over the generator efficiency (energy the PTO must put back)
+        p_calm = (out0[L.O_SIDE + L.S_ENGINE_POWER]
+                  + out0[L.O_SIDE + L.N_SIDE + L.S_ENGINE_POWER])
+        rp[K.R_FUEL_EQ] = fuel_ref / (dt * p_calm) / machine.efficiency_generator
         self.rp = rp
         nc = b.n_components
         z = np.zeros

@@ -61,16 +61,17 @@ class ShipPropulsionEnv(gym.Env):
     3    charge_air_port         Pa        settled    0.2 x settled             abs.
     4    tc_speed_port           rad/s     settled    0.1 x settled
     5    machine_torque_port     N m       0          rated torque              PTI > 0
-    6-11 (the same, starboard)   ``*_stbd``
-    12   soc                     -         settled    0.35
-    13   ship_speed              m/s       settled    0.1 x settled
-    14   heave                   m         settled    2 m                       CG
-    15   roll                    rad       0          0.2 rad
-    16   pitch                   rad       0          0.05 rad                  bow down
-    17   heave_velocity          m/s       0          2 m/s                     earth
-    18   roll_rate               rad/s     0          0.1 rad/s
-    19   pitch_rate              rad/s     0          0.05 rad/s
-    20+  wave_preview_<d>m       m         0          3 m                       optional
+    6    shaft_torque_port       N m       settled    0.1 x settled             torque meter
+    7-13 (the same, starboard)   ``*_stbd``
+    14   soc                     -         settled    0.35
+    15   ship_speed              m/s       settled    0.1 x settled
+    16   heave                   m         settled    2 m                       CG
+    17   roll                    rad       0          0.2 rad
+    18   pitch                   rad       0          0.05 rad                  bow down
+    19   heave_velocity          m/s       0          2 m/s                     earth
+    20   roll_rate               rad/s     0          0.1 rad/s
+    21   pitch_rate              rad/s     0          0.05 rad/s
+    22+  wave_preview_<d>m       m         0          3 m                       optional
     ===  ======================  ========  =========  ========================  =====
 
     min = -obs_clip, max = obs_clip for every entry (default 10).
@@ -83,7 +84,10 @@ class ShipPropulsionEnv(gym.Env):
     - ``load``: - w_load x mean over plant steps and both engines of
       ((P_b - P_mean) / (load_scale x MCR))^2, where P_mean is a moving mean (time constant
       ``load_time_constant``, 30 s) of each engine's brake power: the load fluctuation;
-    - ``fuel``: - w_fuel x (fuel burnt / calm-water fuel of the same time - 1);
+    - ``fuel``: - w_fuel x ((fuel burnt + fuel equivalent of the battery energy drawn) /
+      calm-water fuel of the same time - 1); the equivalent is the calm-water specific fuel
+      consumption of the engines over the generator efficiency (the fuel the engines would burn
+      to put the energy back through the PTO), so draining the battery does not pay;
     - ``soc``: - w_soc x ((SOC - target) / half the allowed SOC range)^2 at the interval end
       (target: the initial SOC 0.6);
     - ``limits``: - w_limits x (engine overload above MCR + machine torque curtailment / rated

@@ -46,7 +46,8 @@ R_SOC_MAX = 11      # [-]
 R_P_MCR = 12        # engine rated brake power [W]
 R_Q_MACHINE = 13    # machine rated torque [N m]
 R_TERM_SOC = 14     # 1: terminate when the SOC leaves [min, max]
-N_R = 15
+R_FUEL_EQ = 15      # fuel equivalent of battery energy [kg/J] (calm-water SFOC / eta_gen)
+N_R = 16
 
 # --- env-side state (aux) ---------------------------------------------------------------------
 X_P_MEAN = 0        # + side: moving mean of the brake power [W]
@@ -54,7 +55,7 @@ N_AUX = 2
 
 # --- interval results (acc) --------------------------------------------------------------------
 A_LOAD = 0          # reward part: - w mean over steps and sides of ((P - P_mean) / scale)^2
-A_FUEL = 1          # reward part: - w (fuel / fuel_ref - 1)
+A_FUEL = 1          # reward part: - w ((fuel + fuel equivalent of battery energy) / fuel_ref - 1)
 A_SOC = 2           # reward part: - w ((SOC - target) / half range)^2
 A_LIMITS = 3        # reward part: - w (overload + curtailment + SOC out of range) - penalty
 A_REWARD = 4        # ((A_LOAD + A_FUEL) + A_SOC) + A_LIMITS
@@ -87,6 +88,8 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
     p1 = 0.0
     n_ok = 0
     status = L.ST_OK
+    dt = model.ctl[L.K_DT]
+    fuel_eq = 0.0
     for _ in range(n_sub):
         plant_step(model, sea, scr, pw, state, memory, control, out)
         acc[A_STEPS] += 1.0
@@ -94,6 +97,8 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
         if status != L.ST_OK:
             break
         n_ok += 1
+        # battery energy drawn this step, as the fuel the engines would burn to restore it
+        fuel_eq += out[L.O_BATTERY + L.B_POWER] * dt * rp[R_FUEL_EQ]
         for side in range(2):
             o = L.O_SIDE + side * L.N_SIDE
             p = out[o + L.S_ENGINE_POWER]
@@ -130,7 +135,7 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
     acc[A_SOC_OUT] = soc_out
     acc[A_LOAD] = -rp[R_W_LOAD] * 0.5 * load * m
     if n_ok > 0:
-        acc[A_FUEL] = -rp[R_W_FUEL] * (fuel * m / rp[R_FUEL_REF] - 1.0)
+        acc[A_FUEL] = -rp[R_W_FUEL] * ((fuel + fuel_eq) * m / rp[R_FUEL_REF] - 1.0)
     acc[A_SOC] = soc_part
     limits = -rp[R_W_LIMITS] * (acc[A_OVERLOAD] + acc[A_CURTAIL] + soc_out)
     if terminated:

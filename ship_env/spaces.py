@@ -42,6 +42,8 @@ for _s, _n in ((0, "port"), (1, "stbd")):
                            "turbocharger speed"),
         f"machine_torque_{_n}": (_side(L.S_MACHINE_TORQUE, _s), "zero", "machine", 1.0, "N m",
                                  "PTO/PTI machine torque delivered (PTI > 0)"),
+        f"shaft_torque_{_n}": (_side(L.S_PROP_TORQUE, _s), "settled", "settled", 0.1, "N m",
+                               "propeller shaft torque (shaft torque meter)"),
     })
 OBSERVATIONS.update({
     "soc": (L.O_BATTERY + L.B_SOC, "settled", "abs", 0.35, "-", "battery state of charge"),

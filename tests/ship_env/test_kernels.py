@@ -26,12 +26,15 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
     """Reward parts of one interval by the documented formulas (plain Python)."""
     rp = batch.rp
     load, fuel, over, curt, n = 0.0, 0.0, 0.0, 0.0, 0
+    battery_energy = 0.0
+    dt = batch.plant.dt
     out = np.zeros(L.N_OUTPUTS)
     for _ in range(n_sub):
         plant_step(batch.plant.builder.model, sea, scr, pw, state, memory, control, out)
         if out[L.O_STATUS] != 0:
             break
         n += 1
+        battery_energy += out[L.O_BATTERY + L.B_POWER] * dt
         for side in range(2):
             o = L.O_SIDE + side * L.N_SIDE
             p = out[o + L.S_ENGINE_POWER]
@@ -44,7 +47,8 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
     soc_out = float(not rp[K.R_SOC_MIN] <= soc <= rp[K.R_SOC_MAX])
     return {
         "load": -rp[K.R_W_LOAD] * load / n,
-        "fuel": -rp[K.R_W_FUEL] * (fuel / n / rp[K.R_FUEL_REF] - 1.0),
+        "fuel": -rp[K.R_W_FUEL] * ((fuel + battery_energy * rp[K.R_FUEL_EQ]) / n
+                                   / rp[K.R_FUEL_REF] - 1.0),
         "soc": -rp[K.R_W_SOC] * ((soc - rp[K.R_SOC_TARGET]) / rp[K.R_SOC_HALF]) ** 2,
         "limits": -rp[K.R_W_LIMITS] * (over / n + curt / n + soc_out),
         "fuel_kg": fuel,
@@ -119,3 +123,16 @@ def test_observation_clip_and_nonfinite():
     K.batch_observe(b.plant.builder.model, b.ships, b.states, b.outs, np.ones(1, bool), b.src,
                     b.ref, b.scale, 2.0, b.preview, *b.pv, b.obs)
     assert b.obs[0, 0] == 2.0 and b.obs[0, 1] == 0.0
+
+
+def test_fuel_equivalence_factor_is_the_calm_water_specific_fuel():
+    """R_FUEL_EQ = calm-water fuel per joule of brake energy / generator efficiency."""
+    env = ship_env.ShipPropulsionEnv(**FAST)
+    b = env.unwrapped._batch
+    out = b.plant.out
+    fuel_rate = sum(out[L.O_SIDE + s * L.N_SIDE + L.S_FUEL_RATE] for s in range(2))  # kg/s
+    power = sum(out[L.O_SIDE + s * L.N_SIDE + L.S_ENGINE_POWER] for s in range(2))  # W
+    eta = b.scenario.propulsion.machine.efficiency_generator
+    sfoc = out[L.O_SIDE + L.S_SFOC] / 3.6e9  # g/kWh -> kg/J
+    assert b.rp[K.R_FUEL_EQ] == pytest.approx(fuel_rate / power / eta, rel=1e-9)
+    assert b.rp[K.R_FUEL_EQ] == pytest.approx(sfoc / eta, rel=1e-6)
