@@ -126,11 +126,17 @@ class ShipBatch:
         rp[K.R_P_MCR] = p_mcr
         rp[K.R_Q_MACHINE] = machine.rated_torque
         rp[K.R_TERM_SOC] = 1.0 if cfg.terminate_on_soc else 0.0
-        # equivalence factor of battery energy: calm-water specific fuel of the engines per
-        # joule of brake energy, over the generator efficiency (energy the PTO must put back)
+        # equivalence factors of battery energy: calm-water specific fuel of the engines per
+        # joule of brake energy, over the generator efficiency for energy drawn (what the PTO
+        # must put back), times the motor efficiency for energy stored (what the PTI saves)
         p_calm = (out0[L.O_SIDE + L.S_ENGINE_POWER]
                   + out0[L.O_SIDE + L.N_SIDE + L.S_ENGINE_POWER])
-        rp[K.R_FUEL_EQ] = fuel_ref / (dt * p_calm) / machine.efficiency_generator
+        sfoc = fuel_ref / (dt * p_calm)
+        rp[K.R_FUEL_EQ] = sfoc / machine.efficiency_generator
+        rp[K.R_FUEL_EQ_CHG] = sfoc * machine.efficiency_motor
+        rp[K.R_PROP_REF] = sum(out0[L.O_SIDE + s * L.N_SIDE + L.S_PROP_TORQUE] * 2.0 * math.pi
+                               * out0[L.O_SIDE + s * L.N_SIDE + L.S_PROP_REV]
+                               for s in range(2)) * dt
         self.rp = rp
         nc = b.n_components
         z = np.zeros
@@ -267,6 +273,10 @@ class ShipBatch:
             "brake_power_stbd": float(o[L.O_SIDE + L.N_SIDE + L.S_ENGINE_POWER]),
             "mean_brake_power_port": float(acc[K.A_POWER]),
             "mean_brake_power_stbd": float(acc[K.A_POWER + 1]),
+            "engine_speed_port": float(o[L.O_SIDE + L.S_ENGINE_SPEED]),
+            "engine_speed_stbd": float(o[L.O_SIDE + L.N_SIDE + L.S_ENGINE_SPEED]),
+            "ship_speed": float(o[L.O_U]),
+            "roll": float(o[L.O_ROLL]),
             "soc": float(o[L.O_BATTERY + L.B_SOC]),
             "h_over_r_port": float(o[L.O_SIDE + L.S_H_OVER_R]),
             "h_over_r_stbd": float(o[L.O_SIDE + L.N_SIDE + L.S_H_OVER_R]),

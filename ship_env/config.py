@@ -31,8 +31,8 @@ class RewardConfig:
     load: float = param(1.0, unit="-", ge=0.0, le=1e6,
                         doc="weight of the engine load fluctuation part")
     fuel: float = param(10.0, unit="-", ge=0.0, le=1e6,
-                        doc="weight of the fuel part (fuel burnt plus the fuel equivalent of the "
-                            "battery energy drawn, over the calm-water rate, - 1)")
+                        doc="weight of the fuel part (specific fuel per propeller energy, with "
+                            "the fuel equivalent of battery energy, over the calm-water one, - 1)")
     soc: float = param(1.0, unit="-", ge=0.0, le=1e6,
                        doc="weight of the squared SOC deviation from its target")
     limits: float = param(1.0, unit="-", ge=0.0, le=1e6,

@@ -84,10 +84,14 @@ class ShipPropulsionEnv(gym.Env):
     - ``load``: - w_load x mean over plant steps and both engines of
       ((P_b - P_mean) / (load_scale x MCR))^2, where P_mean is a moving mean (time constant
       ``load_time_constant``, 30 s) of each engine's brake power: the load fluctuation;
-    - ``fuel``: - w_fuel x ((fuel burnt + fuel equivalent of the battery energy drawn) /
-      calm-water fuel of the same time - 1); the equivalent is the calm-water specific fuel
-      consumption of the engines over the generator efficiency (the fuel the engines would burn
-      to put the energy back through the PTO), so draining the battery does not pay;
+    - ``fuel``: - w_fuel x (specific fuel / calm-water specific fuel - 1), the specific fuel
+      being (fuel burnt + fuel equivalent of the battery energy) per propeller energy
+      (Q_prop x 2 pi n, both shafts) over the interval. Battery energy drawn counts at the
+      calm-water SFOC over the generator efficiency (the fuel that puts it back through the
+      PTO), energy stored at the SFOC times the motor efficiency (the fuel it saves through the
+      PTI), so draining the battery does not pay and a charge-discharge cycle costs its
+      losses; per propeller energy, because energy taken off the propeller (a slower ship) is
+      no saving;
     - ``soc``: - w_soc x ((SOC - target) / half the allowed SOC range)^2 at the interval end
       (target: the initial SOC 0.6);
     - ``limits``: - w_limits x (engine overload above MCR + machine torque curtailment / rated

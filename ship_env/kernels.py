@@ -46,8 +46,10 @@ R_SOC_MAX = 11      # [-]
 R_P_MCR = 12        # engine rated brake power [W]
 R_Q_MACHINE = 13    # machine rated torque [N m]
 R_TERM_SOC = 14     # 1: terminate when the SOC leaves [min, max]
-R_FUEL_EQ = 15      # fuel equivalent of battery energy [kg/J] (calm-water SFOC / eta_gen)
-N_R = 16
+R_FUEL_EQ = 15      # fuel equivalent of battery energy drawn [kg/J] (calm SFOC / eta_gen)
+R_FUEL_EQ_CHG = 16  # fuel equivalent of battery energy stored [kg/J] (calm SFOC x eta_motor)
+R_PROP_REF = 17     # calm-water propeller energy of both shafts per plant step [J]
+N_R = 18
 
 # --- env-side state (aux) ---------------------------------------------------------------------
 X_P_MEAN = 0        # + side: moving mean of the brake power [W]
@@ -55,7 +57,7 @@ N_AUX = 2
 
 # --- interval results (acc) --------------------------------------------------------------------
 A_LOAD = 0          # reward part: - w mean over steps and sides of ((P - P_mean) / scale)^2
-A_FUEL = 1          # reward part: - w ((fuel + fuel equivalent of battery energy) / fuel_ref - 1)
+A_FUEL = 1          # reward part: - w (specific fuel per propeller energy / calm-water one - 1)
 A_SOC = 2           # reward part: - w ((SOC - target) / half range)^2
 A_LIMITS = 3        # reward part: - w (overload + curtailment + SOC out of range) - penalty
 A_REWARD = 4        # ((A_LOAD + A_FUEL) + A_SOC) + A_LIMITS
@@ -90,6 +92,7 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
     status = L.ST_OK
     dt = model.ctl[L.K_DT]
     fuel_eq = 0.0
+    e_prop = 0.0
     for _ in range(n_sub):
         plant_step(model, sea, scr, pw, state, memory, control, out)
         acc[A_STEPS] += 1.0
@@ -97,10 +100,14 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
         if status != L.ST_OK:
             break
         n_ok += 1
-        # battery energy drawn this step, as the fuel the engines would burn to restore it
-        fuel_eq += out[L.O_BATTERY + L.B_POWER] * dt * rp[R_FUEL_EQ]
+        # battery energy as fuel: drawn energy costs the fuel that puts it back through the
+        # PTO (SFOC / eta_gen); stored energy is worth the fuel it saves through the PTI
+        # (SFOC x eta_motor), so a charge-discharge cycle costs its losses
+        e_b = out[L.O_BATTERY + L.B_POWER] * dt
+        fuel_eq += e_b * (rp[R_FUEL_EQ] if e_b > 0.0 else rp[R_FUEL_EQ_CHG])
         for side in range(2):
             o = L.O_SIDE + side * L.N_SIDE
+            e_prop += out[o + L.S_PROP_TORQUE] * 2.0 * math.pi * out[o + L.S_PROP_REV] * dt
             p = out[o + L.S_ENGINE_POWER]
             d = (p - aux[X_P_MEAN + side]) / rp[R_LOAD_SCALE]
             load += d * d
@@ -135,7 +142,11 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
     acc[A_SOC_OUT] = soc_out
     acc[A_LOAD] = -rp[R_W_LOAD] * 0.5 * load * m
     if n_ok > 0:
-        acc[A_FUEL] = -rp[R_W_FUEL] * ((fuel + fuel_eq) * m / rp[R_FUEL_REF] - 1.0)
+        # specific fuel per propeller energy against the calm-water one: energy taken off the
+        # propeller (a slower ship) is not a saving
+        e_ref = rp[R_PROP_REF] * n_ok
+        ratio = (fuel + fuel_eq) / max(e_prop, 1e-3 * e_ref) / (rp[R_FUEL_REF] * n_ok / e_ref)
+        acc[A_FUEL] = -rp[R_W_FUEL] * (ratio - 1.0)
     acc[A_SOC] = soc_part
     limits = -rp[R_W_LIMITS] * (acc[A_OVERLOAD] + acc[A_CURTAIL] + soc_out)
     if terminated:

@@ -34,9 +34,13 @@ class SB3VecEnv(_vec_env_base()):
     ----------
     venv : ShipPropulsionVectorEnv
         Built with ``autoreset_mode="SameStep"``.
+    fixed_seed : int, optional
+        Reset seed used at every :meth:`reset` (ship i: ``fixed_seed + i``), so that each
+        evaluation of a training run sees the same seas; None (default): only a seed set by
+        :meth:`seed` is used, once.
     """
 
-    def __init__(self, venv):
+    def __init__(self, venv, fixed_seed: int | None = None):
         from gymnasium.vector import AutoresetMode
 
         if venv.metadata.get("autoreset_mode") != AutoresetMode.SAME_STEP:
@@ -46,10 +50,12 @@ class SB3VecEnv(_vec_env_base()):
                          venv.single_action_space)
         self._actions = None
         self._seed = None
+        self.fixed_seed = fixed_seed
 
     def reset(self):
         """Reset all envs; returns the observations (n_envs, n_obs)."""
-        obs, _ = self.venv.reset(seed=self._seed)
+        seed = self.fixed_seed if self.fixed_seed is not None else self._seed
+        obs, _ = self.venv.reset(seed=seed)
         self._seed = None
         return obs
 

@@ -26,7 +26,7 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
     """Reward parts of one interval by the documented formulas (plain Python)."""
     rp = batch.rp
     load, fuel, over, curt, n = 0.0, 0.0, 0.0, 0.0, 0
-    battery_energy = 0.0
+    fuel_eq, e_prop = 0.0, 0.0
     dt = batch.plant.dt
     out = np.zeros(L.N_OUTPUTS)
     for _ in range(n_sub):
@@ -34,9 +34,11 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
         if out[L.O_STATUS] != 0:
             break
         n += 1
-        battery_energy += out[L.O_BATTERY + L.B_POWER] * dt
+        e_b = out[L.O_BATTERY + L.B_POWER] * dt
+        fuel_eq += e_b * (rp[K.R_FUEL_EQ] if e_b > 0 else rp[K.R_FUEL_EQ_CHG])
         for side in range(2):
             o = L.O_SIDE + side * L.N_SIDE
+            e_prop += out[o + L.S_PROP_TORQUE] * 2 * math.pi * out[o + L.S_PROP_REV] * dt
             p = out[o + L.S_ENGINE_POWER]
             load += 0.5 * ((p - p_mean[side]) / rp[K.R_LOAD_SCALE]) ** 2
             p_mean[side] = p_mean[side] + rp[K.R_ALPHA] * (p - p_mean[side])
@@ -47,8 +49,8 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
     soc_out = float(not rp[K.R_SOC_MIN] <= soc <= rp[K.R_SOC_MAX])
     return {
         "load": -rp[K.R_W_LOAD] * load / n,
-        "fuel": -rp[K.R_W_FUEL] * ((fuel + battery_energy * rp[K.R_FUEL_EQ]) / n
-                                   / rp[K.R_FUEL_REF] - 1.0),
+        "fuel": -rp[K.R_W_FUEL] * (((fuel + fuel_eq) / e_prop)
+                                   / (rp[K.R_FUEL_REF] / rp[K.R_PROP_REF]) - 1.0),
         "soc": -rp[K.R_W_SOC] * ((soc - rp[K.R_SOC_TARGET]) / rp[K.R_SOC_HALF]) ** 2,
         "limits": -rp[K.R_W_LIMITS] * (over / n + curt / n + soc_out),
         "fuel_kg": fuel,
@@ -136,3 +138,8 @@ def test_fuel_equivalence_factor_is_the_calm_water_specific_fuel():
     sfoc = out[L.O_SIDE + L.S_SFOC] / 3.6e9  # g/kWh -> kg/J
     assert b.rp[K.R_FUEL_EQ] == pytest.approx(fuel_rate / power / eta, rel=1e-9)
     assert b.rp[K.R_FUEL_EQ] == pytest.approx(sfoc / eta, rel=1e-6)
+    eta_m = b.scenario.propulsion.machine.efficiency_motor
+    assert b.rp[K.R_FUEL_EQ_CHG] == pytest.approx(sfoc * eta_m, rel=1e-6)
+    p_prop = sum(out[L.O_SIDE + s * L.N_SIDE + L.S_PROP_TORQUE] * 2 * math.pi
+                 * out[L.O_SIDE + s * L.N_SIDE + L.S_PROP_REV] for s in range(2))
+    assert b.rp[K.R_PROP_REF] == pytest.approx(p_prop * b.plant.dt, rel=1e-12)

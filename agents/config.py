@@ -1,0 +1,117 @@
+"""Typed, validated training configurations (``configs/train/*.yaml``).
+
+A :class:`TrainConfig` names the algorithm and its hyper-parameters, the environment (an
+:class:`ship_env.EnvConfig` section: scenario, action mode, fidelity, reward, observations,
+sea-state range), the number of ships stepped together, the normalisation, the evaluation on
+separate seeds and the checkpoints. Every field is declared with
+:func:`physics.config.base.param`, so a bad value raises a :class:`physics.config.ConfigError`
+naming the file, the key, the value and the allowed range.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from physics.config.base import param
+from ship_env.config import EnvConfig
+
+__all__ = ["ALGORITHMS", "PPOConfig", "SACConfig", "EvalConfig", "TrainConfig"]
+
+ALGORITHMS = ("ppo", "sac")
+"""Stable-Baselines3 algorithms ``shipsim train`` runs."""
+
+
+@dataclass(frozen=True)
+class PPOConfig:
+    """Hyper-parameters of :class:`stable_baselines3.PPO` (SB3's names and meanings)."""
+
+    learning_rate: float = param(3e-4, unit="-", gt=0.0, le=1.0, doc="Adam step size")
+    n_steps: int = param(256, unit="-", ge=2, le=100_000,
+                         doc="rollout length per env before each update")
+    batch_size: int = param(256, unit="-", ge=2, le=1_000_000, doc="minibatch size")
+    n_epochs: int = param(10, unit="-", ge=1, le=100, doc="passes over each rollout")
+    gamma: float = param(0.9, unit="-", gt=0.0, le=1.0, doc="discount factor")
+    gae_lambda: float = param(0.9, unit="-", ge=0.0, le=1.0, doc="GAE lambda")
+    clip_range: float = param(0.2, unit="-", gt=0.0, le=1.0, doc="policy clip range")
+    ent_coef: float = param(0.0, unit="-", ge=0.0, le=1.0, doc="entropy bonus")
+    vf_coef: float = param(0.5, unit="-", ge=0.0, le=10.0, doc="value-loss weight")
+    max_grad_norm: float = param(0.5, unit="-", gt=0.0, le=100.0, doc="gradient clipping")
+    log_std_init: float = param(-1.0, unit="-", ge=-5.0, le=2.0,
+                                doc="initial log standard deviation of the Gaussian actions")
+    net_arch: tuple[int, ...] = param((64, 64), unit="-", ge=1, le=4096,
+                                      doc="hidden layer widths of policy and value networks")
+
+
+@dataclass(frozen=True)
+class SACConfig:
+    """Hyper-parameters of :class:`stable_baselines3.SAC` (SB3's names and meanings)."""
+
+    learning_rate: float = param(3e-4, unit="-", gt=0.0, le=1.0, doc="Adam step size")
+    buffer_size: int = param(200_000, unit="-", ge=100, le=10_000_000, doc="replay size")
+    learning_starts: int = param(2_000, unit="-", ge=0, le=1_000_000,
+                                 doc="env steps before the first update")
+    batch_size: int = param(256, unit="-", ge=2, le=100_000, doc="minibatch size")
+    tau: float = param(0.005, unit="-", gt=0.0, le=1.0, doc="target-network update rate")
+    gamma: float = param(0.9, unit="-", gt=0.0, le=1.0, doc="discount factor")
+    train_freq: int = param(1, unit="-", ge=1, le=10_000, doc="vector steps between updates")
+    gradient_steps: int = param(1, unit="-", ge=-1, le=10_000,
+                                doc="gradient steps per update (-1: as many as env steps)")
+    ent_coef: float | None = param(None, unit="-", gt=0.0, le=10.0,
+                                   doc="entropy coefficient (null: learnt, SB3's 'auto')")
+    log_std_init: float = param(-3.0, unit="-", ge=-10.0, le=2.0,
+                                doc="initial log standard deviation of the actions")
+    net_arch: tuple[int, ...] = param((64, 64), unit="-", ge=1, le=4096,
+                                      doc="hidden layer widths of actor and critics")
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    """Evaluation during training (SB3's ``EvalCallback``) on separate, fixed seeds."""
+
+    freq: int = param(20_000, unit="env steps", ge=1, le=100_000_000,
+                      doc="env steps (all ships) between evaluations")
+    n_episodes: int = param(4, unit="-", ge=1, le=256,
+                            doc="episodes per evaluation, one ship each, run together")
+    seed: int = param(900_000, unit="-", ge=0,
+                      doc="reset seed of the first evaluation ship (ship i: seed + i; the same "
+                          "seas at every evaluation)")
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """One training run (see the module docstring)."""
+
+    name: str = param(doc="label of the run (output folder name)")
+    algorithm: str = param("ppo", choices=ALGORITHMS, doc="SB3 algorithm")
+    env_id: str = param("ShipPropulsion-v0", doc="registered environment id")
+    env: EnvConfig = param(EnvConfig(), doc="environment settings (ship_env.EnvConfig)")
+    episode_steps: int = param(600, unit="-", ge=2, le=10_000_000,
+                               doc="control intervals per training episode (time limit)")
+    n_envs: int = param(8, unit="-", ge=1, le=1024,
+                        doc="ships of the native vector env stepped together")
+    parallel: bool = param(False, doc="step the ships in numba threads (prange)")
+    total_timesteps: int = param(200_000, unit="env steps", ge=1, le=1_000_000_000,
+                                 doc="env steps of the whole run (all ships)")
+    seed: int = param(0, unit="-", ge=0, doc="seed of the networks, the sampling and the "
+                                            "training seas (ship i resets with seed + i)")
+    torch_threads: int = param(1, unit="-", ge=1, le=256,
+                               doc="torch CPU threads (1 keeps a run reproducible)")
+    normalize_observations: bool = param(True, doc="VecNormalize the observations")
+    normalize_reward: bool = param(True, doc="VecNormalize the rewards (training only)")
+    clip_observations: float = param(10.0, unit="-", gt=0.0, le=1e3,
+                                     doc="clip of the normalised observations")
+    ppo: PPOConfig = param(PPOConfig(), doc="PPO hyper-parameters (used when algorithm: ppo)")
+    sac: SACConfig = param(SACConfig(), doc="SAC hyper-parameters (used when algorithm: sac)")
+    eval: EvalConfig = param(EvalConfig(), doc="evaluation during training")
+    checkpoint_freq: int = param(50_000, unit="env steps", ge=1, le=1_000_000_000,
+                                 doc="env steps (all ships) between checkpoints")
+
+    @property
+    def gamma(self) -> float:
+        """Discount factor of the chosen algorithm."""
+        return self.ppo.gamma if self.algorithm == "ppo" else self.sac.gamma
+
+    def _validate(self) -> None:
+        if self.algorithm == "ppo" and self.ppo.batch_size > self.ppo.n_steps * self.n_envs:
+            raise ValueError(f"ppo.batch_size = {self.ppo.batch_size} exceeds the rollout of "
+                             f"ppo.n_steps x n_envs = {self.ppo.n_steps * self.n_envs}")

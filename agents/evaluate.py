@@ -1,0 +1,399 @@
+"""Comparing policies on the same held-out seas (``shipsim evaluate``).
+
+:func:`evaluate_policies` runs every policy (the PI-governor baseline ``pi``, the rule-based
+``peak_shaving``, and trained policies by folder or shipped name) on the same scenarios and
+the same reset seeds, one native vector env of all seeds per policy and scenario, and measures
+per seed (after ``warmup`` seconds, which leave out the start of the wave train):
+
+==========================  =====  =======================================================
+metric                      unit   definition
+==========================  =====  =======================================================
+power_std_port / _stbd      MW     standard deviation of the engine brake power
+power_mean_port / _stbd     MW     mean brake power
+fuel                        kg     fuel burnt by both engines
+fuel_equivalent             kg     fuel + battery energy drawn x calm-water SFOC / eta_gen
+rpm_std_port / _stbd        rpm    standard deviation of the engine speed
+soc_min / soc_max           -      extremes of the battery state of charge
+soc_range                   -      soc_max - soc_min
+above_mcr                   %      share of the control instants with an engine above MCR
+violations                  -      control instants with an engine above its overload
+                                   limit (110 % MCR, ISO 3046-1), machine torque curtailed
+                                   (> 1 % of its rating), the SOC outside its limits, or a
+                                   terminating plant failure
+mean_speed                  kn     mean ship speed
+max_roll                    deg    largest roll angle (absolute)
+==========================  =====  =======================================================
+
+and over the seeds the mean and the 95 % confidence interval of the mean (Student t), and for
+every policy its paired change of the brake-power standard deviation against the first policy
+(``power_std_change``, %, the per-seed ratio - 1). The seeds are *held out*: training resets its
+ships with the training seed (and evaluation during training with ``eval.seed``); every reset
+seed draws a 63-bit sea seed from its own generator, so the evaluation seas are realisations
+never trained on.
+
+All policies see the same plant and the same machine sizing: the scenario's machines (rated
+at 15 % of the engine MCR in the reference plant), ``max_machine_torque`` 1 (action 1 =
+full rating), and the evaluation's fidelity and settling (default: the env defaults,
+``ship_env.TRAINING_FIDELITY``). A trained policy runs with the observations, action mode
+and control interval it was trained with (from its ``policy.yaml``).
+
+The engines of the reference plant run near MCR at the 24 kn setting and, in Hs 6.5 m head
+seas, above it part of the time for every policy (the added resistance); ``above_mcr`` reports
+that, while ``violations`` counts the overload limit.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["EVAL_SCENARIOS", "PolicySpec", "policy_spec", "run_episodes", "episode_metrics",
+           "summarise", "evaluate_policies", "write_tables", "comparison_figures",
+           "METRICS"]
+
+EVAL_SCENARIOS = {
+    "head_hs6.5": "scenarios/head_hs6.5.yaml",
+    "head_hs3.25": "scenarios/head_hs3.25.yaml",
+    "parametric_roll": "scenarios/parametric_roll.yaml",
+}
+"""Short names of the evaluation scenarios."""
+
+METRICS = {  # name: (unit, description)
+    "power_std_port": ("MW", "std of brake power, port"),
+    "power_std_stbd": ("MW", "std of brake power, starboard"),
+    "power_mean_port": ("MW", "mean brake power, port"),
+    "power_mean_stbd": ("MW", "mean brake power, starboard"),
+    "fuel": ("kg", "fuel burnt, both engines"),
+    "fuel_equivalent": ("kg", "fuel + fuel equivalent of battery energy drawn"),
+    "rpm_std_port": ("rpm", "std of engine speed, port"),
+    "rpm_std_stbd": ("rpm", "std of engine speed, starboard"),
+    "soc_min": ("-", "lowest SOC"),
+    "soc_max": ("-", "highest SOC"),
+    "soc_range": ("-", "SOC range"),
+    "above_mcr": ("%", "share of time with an engine above MCR"),
+    "violations": ("-", "control instants with a limit violated"),
+    "mean_speed": ("kn", "mean ship speed"),
+    "max_roll": ("deg", "largest roll angle"),
+    "power_std_change": ("%", "paired change of brake-power std vs the first policy"),
+}
+"""The table's metrics (see the module docstring)."""
+
+_KN = 3600.0 / 1852.0
+_RPM = 60.0 / (2.0 * math.pi)
+
+
+@dataclass
+class PolicySpec:
+    """A policy to evaluate: its label, how to build it for a vector env, its env settings."""
+
+    label: str
+    factory: Any                 # callable(venv) -> object with predict(obs, ...)
+    env: dict[str, Any]          # env keyword arguments of the policy (observations, ...)
+
+
+def policy_spec(token: str) -> PolicySpec:
+    """``pi``, ``peak_shaving``, or a trained policy (folder or shipped name)."""
+    from agents.baselines import PeakShavingPolicy, PIGovernorPolicy
+
+    if token == "pi":
+        return PolicySpec("PI governor", lambda v: PIGovernorPolicy(v.single_action_space),
+                          {"action_mode": "pto_pti"})
+    if token in ("peak_shaving", "peak-shaving"):
+        return PolicySpec("peak shaving", PeakShavingPolicy.from_env,
+                          {"action_mode": "pto_pti"})
+    from agents.policy import TrainedPolicy
+
+    pol = TrainedPolicy(token)
+    e = pol.env_config
+    env = {"action_mode": e.action_mode, "observations": e.observations,
+           "wave_preview": e.wave_preview, "control_interval": e.control_interval,
+           "reward": e.reward, "max_setpoint_offset":
+           e.max_setpoint_offset, "max_machine_torque": e.max_machine_torque,
+           "soc_limits": e.soc_limits, "obs_clip": e.obs_clip}
+    return PolicySpec(pol.name, lambda v: pol, env)
+
+
+def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration: float, *,
+                 parallel: bool = False, fidelity=None, settle: float | None = None,
+                 progress=None) -> dict[str, np.ndarray]:
+    """Time histories of ``spec`` on ``scenario``, one ship per seed, ``duration`` s each.
+
+    Returns arrays (n_steps, n_seeds[, 2]) at the control instants: ``time`` [s], ``power``
+    [W], ``speed`` (engine) [rad/s], ``soc``, ``ship_speed`` [m/s], ``roll`` [rad], ``fuel``
+    [kg per interval], ``fuel_eq`` [kg per interval], ``above_mcr`` and ``violation`` (bool),
+    ``alive`` (bool). ``fidelity`` and ``settle`` set the plant (None: the env defaults),
+    the same for every policy; the policy's own env settings do not change them.
+    """
+    from physics.plant import layout as L
+    from ship_env import kernels as K
+    from ship_env.vector import ShipPropulsionVectorEnv
+
+    env = dict(spec.env)
+    env["fidelity"] = fidelity        # None: the env default, for every policy
+    env["settle"] = settle
+    env["max_machine_torque"] = 1.0   # the same sizing for every policy: the full rating
+    dt = float(env.get("control_interval") or 0.5)
+    n_steps = int(round(duration / dt))
+    if n_steps < 2:
+        raise ValueError(f"duration = {duration} s is shorter than two control intervals")
+    seeds = [int(s) for s in seeds]
+    venv = ShipPropulsionVectorEnv(len(seeds), scenario=scenario, parallel=parallel,
+                                   max_episode_steps=n_steps + 1, **{k: v for k, v in
+                                                                     env.items()
+                                                                     if v is not None})
+    batch = venv._batch
+    k_eq = float(batch.rp[K.R_FUEL_EQ])   # kg of fuel per J of battery energy
+    col_stored = L.O_BATTERY + L.B_STORED
+    p_limit = 1.1 * float(batch.rp[K.R_P_MCR])   # overload limit, ISO 3046-1 [W]
+    p_mcr = float(batch.rp[K.R_P_MCR])
+    policy = spec.factory(venv)
+    obs, _ = venv.reset(seed=seeds)
+    n = len(seeds)
+    h = {k: np.zeros((n_steps, n, 2)) for k in ("power", "speed")}
+    h.update({k: np.zeros((n_steps, n)) for k in ("time", "soc", "ship_speed", "roll", "fuel",
+                                                   "fuel_eq")})
+    h["violation"] = np.zeros((n_steps, n), bool)
+    h["above_mcr"] = np.zeros((n_steps, n), bool)
+    h["alive"] = np.zeros((n_steps, n), bool)
+    ended = np.zeros(n, bool)
+    start = np.ones(n, bool)
+    batt_prev = None
+    for k in range(n_steps):
+        action, _ = policy.predict(obs, episode_start=start) if start.any() \
+            else policy.predict(obs)
+        start[:] = False
+        obs, _, term, _, info = venv.step(action)
+        alive = ~ended
+        h["alive"][k] = alive
+        h["time"][k] = info["time"]
+        h["power"][k] = np.stack([info["brake_power_port"], info["brake_power_stbd"]], axis=1)
+        h["speed"][k] = np.stack([info["engine_speed_port"], info["engine_speed_stbd"]],
+                                 axis=1)
+        h["soc"][k] = info["soc"]
+        h["ship_speed"][k] = info["ship_speed"]
+        h["roll"][k] = info["roll"]
+        h["fuel"][k] = np.where(alive, info["fuel_kg"], 0.0)
+        stored = batch.outs[:, col_stored].copy()
+        if batt_prev is not None:
+            h["fuel_eq"][k] = h["fuel"][k] + np.where(alive, (batt_prev - stored) * k_eq, 0.0)
+        else:
+            h["fuel_eq"][k] = h["fuel"][k]
+        batt_prev = stored
+        pk = h["power"][k]
+        h["above_mcr"][k] = alive & (pk.max(axis=1) > p_mcr)
+        h["violation"][k] = alive & ((pk.max(axis=1) > p_limit) | (info["curtailment"] > 0.01)
+                                     | info["soc_out_of_range"] | term)
+        ended |= term
+        if progress is not None:
+            progress(1)
+    venv.close()
+    return h
+
+
+def episode_metrics(h: dict[str, np.ndarray], warmup: float) -> dict[str, np.ndarray]:
+    """Per-seed metrics (see :data:`METRICS`) of the histories of :func:`run_episodes`."""
+    t = h["time"][:, 0]
+    k0 = int(np.searchsorted(t, warmup - 1e-9))
+    if not 0 <= k0 < t.shape[0] - 1:
+        raise ValueError(f"warmup = {warmup} s leaves fewer than two samples of the "
+                         f"{t[-1]:.0f} s episodes")
+    s = slice(k0, None)
+    p = h["power"][s] / 1e6
+    rpm = h["speed"][s] * _RPM
+    soc = h["soc"][s]
+    m = {
+        "power_std_port": p[:, :, 0].std(axis=0), "power_std_stbd": p[:, :, 1].std(axis=0),
+        "power_mean_port": p[:, :, 0].mean(axis=0), "power_mean_stbd": p[:, :, 1].mean(axis=0),
+        "fuel": h["fuel"][s].sum(axis=0), "fuel_equivalent": h["fuel_eq"][s].sum(axis=0),
+        "rpm_std_port": rpm[:, :, 0].std(axis=0), "rpm_std_stbd": rpm[:, :, 1].std(axis=0),
+        "soc_min": soc.min(axis=0), "soc_max": soc.max(axis=0),
+        "soc_range": soc.max(axis=0) - soc.min(axis=0),
+        "above_mcr": 100.0 * h["above_mcr"][s].mean(axis=0),
+        "violations": h["violation"].sum(axis=0).astype(float),
+        "mean_speed": h["ship_speed"][s].mean(axis=0) * _KN,
+        "max_roll": np.degrees(np.abs(h["roll"][s]).max(axis=0)),
+    }
+    return m
+
+
+def _t95(n: int) -> float:
+    from scipy.stats import t
+
+    return float(t.ppf(0.975, n - 1)) if n > 1 else math.nan
+
+
+def summarise(values: np.ndarray) -> tuple[float, float, float]:
+    """(mean, low, high): the mean over seeds and its 95 % confidence interval (Student t)."""
+    v = np.asarray(values, float)
+    n = v.shape[0]
+    mean = float(v.mean())
+    if n < 2:
+        return mean, math.nan, math.nan
+    half = _t95(n) * float(v.std(ddof=1)) / math.sqrt(n)
+    return mean, mean - half, mean + half
+
+
+def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: Sequence[int],
+                      *, duration: float = 600.0, warmup: float = 60.0,
+                      parallel: bool = False, fidelity=None, settle: float | None = None,
+                      progress: bool = True, keep_histories: bool = True) -> dict[str, Any]:
+    """Run every policy on every scenario and seed (see the module docstring).
+
+    ``scenarios`` are short names of :data:`EVAL_SCENARIOS` or scenario YAML paths.
+    Returns ``{"per_seed": {(scenario, label): {metric: array}}, "rows": [...],
+    "histories": {(scenario, label): dict}, "seeds": [...], "labels": [...]}``.
+    """
+    specs = [policy_spec(p) for p in policies]
+    labels = [s.label for s in specs]
+    if len(set(labels)) != len(labels):
+        raise ValueError(f"policies {list(policies)} have repeated labels {labels}")
+    seeds = [int(s) for s in seeds]
+    if not seeds:
+        raise ValueError("seeds: at least one seed is needed")
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        n_total = len(specs) * len(scenarios) * int(round(duration / 0.5))
+        bar = tqdm(total=n_total, desc="evaluate", unit="step", leave=False)
+    per_seed, hists, rows = {}, {}, []
+    for sc in scenarios:
+        path = EVAL_SCENARIOS.get(sc, sc)
+        for spec in specs:
+            if bar is not None:
+                bar.set_postfix_str(f"{sc}: {spec.label}")
+            h = run_episodes(spec, path, seeds, duration, parallel=parallel, fidelity=fidelity,
+                             settle=settle, progress=None if bar is None else bar.update)
+            per_seed[(sc, spec.label)] = episode_metrics(h, warmup)
+            if keep_histories:
+                hists[(sc, spec.label)] = h
+        base = per_seed[(sc, labels[0])]
+        base_std = 0.5 * (base["power_std_port"] + base["power_std_stbd"])
+        for spec in specs:
+            m = per_seed[(sc, spec.label)]
+            std = 0.5 * (m["power_std_port"] + m["power_std_stbd"])
+            m["power_std_change"] = 100.0 * (std / base_std - 1.0)
+            for name in METRICS:
+                mean, lo, hi = summarise(m[name])
+                rows.append({"scenario": sc, "policy": spec.label, "metric": name,
+                             "unit": METRICS[name][0], "mean": mean, "ci_low": lo,
+                             "ci_high": hi, "n_seeds": len(seeds)})
+    if bar is not None:
+        bar.close()
+    return {"per_seed": per_seed, "rows": rows, "histories": hists, "seeds": seeds,
+            "labels": labels, "scenarios": list(scenarios), "duration": duration,
+            "warmup": warmup}
+
+
+def _fmt(x: float) -> str:
+    if not math.isfinite(x):
+        return "-"
+    a = abs(x)
+    return f"{x:.3f}" if a < 10 else (f"{x:.1f}" if a < 1000 else f"{x:.0f}")
+
+
+def markdown_table(result: dict[str, Any], scenario: str) -> str:
+    """The Markdown table of one scenario: a row per metric, a column per policy."""
+    labels = result["labels"]
+    rows = [r for r in result["rows"] if r["scenario"] == scenario]
+    lines = [f"### {scenario}: {len(result['seeds'])} seeds, {result['duration']:.0f} s "
+             f"(statistics after {result['warmup']:.0f} s); mean [95 % interval]", "",
+             "| metric | unit | " + " | ".join(labels) + " |",
+             "|---|---|" + "---|" * len(labels)]
+    for name, (unit, _doc) in METRICS.items():
+        cells = []
+        for lab in labels:
+            r = next(r for r in rows if r["policy"] == lab and r["metric"] == name)
+            cells.append(f"{_fmt(r['mean'])} [{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]")
+        lines.append(f"| {name} | {unit} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def write_tables(result: dict[str, Any], out: str | Path, stem: str = "evaluation"
+                 ) -> list[Path]:
+    """Write ``<stem>.csv`` (summary), ``<stem>_per_seed.csv`` and ``<stem>.md``."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = [out / f"{stem}.csv", out / f"{stem}_per_seed.csv", out / f"{stem}.md"]
+    with open(paths[0], "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(result["rows"][0]))
+        w.writeheader()
+        w.writerows(result["rows"])
+    with open(paths[1], "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["scenario", "policy", "seed", *METRICS])
+        for (sc, lab), m in result["per_seed"].items():
+            for i, seed in enumerate(result["seeds"]):
+                w.writerow([sc, lab, seed, *(repr(float(m[k][i])) for k in METRICS)])
+    md = [markdown_table(result, sc) for sc in result["scenarios"]]
+    paths[2].write_text("\n\n".join(md) + "\n")
+    return paths
+
+
+def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "evaluation"
+                       ) -> list[Path]:
+    """Figures per scenario: time histories and distributions of every policy.
+
+    ``<stem>_<scenario>_time.png``: brake power of both engines and SOC of the first seed;
+    ``<stem>_<scenario>_distribution.png``: box plots over seeds of the brake-power standard
+    deviation, and histograms of the brake-power fluctuation.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    labels = result["labels"]
+    for sc in result["scenarios"]:
+        hs = [result["histories"].get((sc, lab)) for lab in labels]
+        if any(h is None for h in hs):
+            continue
+        fig, ax = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
+        for lab, h in zip(labels, hs, strict=True):
+            t = h["time"][:, 0]
+            ax[0].plot(t, h["power"][:, 0, 0] / 1e6, lw=0.8, label=lab)
+            ax[1].plot(t, h["power"][:, 0, 1] / 1e6, lw=0.8, label=lab)
+            ax[2].plot(t, h["soc"][:, 0], lw=0.8, label=lab)
+        ax[0].set_ylabel("port brake power [MW]")
+        ax[1].set_ylabel("stbd brake power [MW]")
+        ax[2].set_ylabel("SOC [-]")
+        ax[2].set_xlabel("time [s]")
+        ax[0].legend(loc="upper right", fontsize=8)
+        ax[0].set_title(f"{sc}: seed {result['seeds'][0]}")
+        for a in ax:
+            a.grid(alpha=0.3)
+        fig.tight_layout()
+        p = out / f"{stem}_{sc}_time.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+        fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+        data = [0.5 * (result["per_seed"][(sc, lab)]["power_std_port"]
+                       + result["per_seed"][(sc, lab)]["power_std_stbd"]) for lab in labels]
+        ax[0].boxplot(data, tick_labels=labels)
+        ax[0].set_ylabel("brake power std, mean of engines [MW]")
+        ax[0].set_title(f"{sc}: {len(result['seeds'])} seeds")
+        for lab, h in zip(labels, hs, strict=True):
+            k0 = int(np.searchsorted(h["time"][:, 0], result["warmup"] - 1e-9))
+            x = (h["power"][k0:] / 1e6).ravel()
+            ax[1].hist(x - x.mean(), bins=60, histtype="step", density=True, label=lab)
+        ax[1].set_xlabel("brake power - mean [MW] (all seeds, both engines)")
+        ax[1].set_ylabel("density")
+        ax[1].legend(fontsize=8)
+        for a in ax:
+            a.grid(alpha=0.3)
+        fig.tight_layout()
+        p = out / f"{stem}_{sc}_distribution.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+    return paths

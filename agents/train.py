@@ -1,0 +1,270 @@
+"""Training Stable-Baselines3 agents on the native vector environment (``shipsim train``).
+
+:func:`train` builds the :class:`ship_env.ShipPropulsionVectorEnv` of a
+:class:`agents.config.TrainConfig` (all ships in one numba call, wrapped for SB3 by
+:class:`ship_env.sb3.SB3VecEnv`, no sub-processes), normalises it with ``VecNormalize``, and
+trains PPO or SAC with
+
+- an ``EvalCallback`` on separate ships reset with fixed seeds (the same seas at every
+  evaluation; the best model is kept with its normalisation statistics),
+- checkpoints (model, normalisation statistics and replay buffer) every ``checkpoint_freq``
+  env steps, from which :func:`train` resumes,
+- TensorBoard logs and a progress bar.
+
+The run folder holds::
+
+    <out>/<name>/train.yaml           the configuration used (reloadable)
+    <out>/<name>/final/model.zip      the last policy, with vecnormalize.pkl and policy.yaml
+    <out>/<name>/best/model.zip       the best policy of the evaluations, the same files
+    <out>/<name>/checkpoints/         model_<steps>_steps.zip, model_vecnormalize_<steps>_steps.pkl
+    <out>/<name>/eval/evaluations.npz EvalCallback's record
+    <out>/<name>/tb/                  TensorBoard logs
+    <out>/<name>/summary.json         seeds, steps, wall time, versions, last evaluation
+
+Reproducibility: one torch thread, SB3's ``set_random_seed`` (Python, NumPy, torch) and the
+seeded ships give the same result for the same seed on one machine (a test checks it).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import platform
+import re
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from agents.config import TrainConfig
+from physics.config.base import to_mapping
+from physics.config.loader import load
+
+__all__ = ["train", "load_train_config", "env_kwargs", "make_training_env", "POLICY_FILE"]
+
+POLICY_FILE = "policy.yaml"
+"""Written next to every saved model: algorithm, env id and env settings it was trained on."""
+
+
+def load_train_config(path: str | Path, **overrides: Any) -> TrainConfig:
+    """Load a training YAML (path, or relative to the configs folder) and apply overrides.
+
+    ``overrides`` are top-level fields (e.g. ``total_timesteps=1000``, ``seed=3``); None
+    values are ignored. Raises :class:`physics.config.ConfigError` for bad values.
+    """
+    cfg = load(TrainConfig, path)
+    changes = {k: v for k, v in overrides.items() if v is not None}
+    if changes:
+        from physics.config.base import from_mapping
+
+        data = to_mapping(cfg)
+        data.update(changes)
+        cfg = from_mapping(TrainConfig, data, file=path)
+    return cfg
+
+
+def env_kwargs(env_cfg) -> dict[str, Any]:
+    """Keyword arguments of the env constructors for an :class:`ship_env.EnvConfig`."""
+    kw = {f.name: getattr(env_cfg, f.name) for f in dataclasses.fields(env_cfg)}
+    kw.pop("history")
+    return kw
+
+
+def make_training_env(cfg: TrainConfig, n_envs: int, *, fixed_seed: int | None = None):
+    """The SB3 ``VecEnv`` over a native vector env of ``n_envs`` ships of ``cfg``."""
+    from gymnasium.vector import AutoresetMode
+
+    import ship_env  # noqa: F401  (registers the ids)
+    from ship_env.sb3 import SB3VecEnv
+    from ship_env.vector import ShipPropulsionVectorEnv
+
+    venv = ShipPropulsionVectorEnv(
+        n_envs, max_episode_steps=cfg.episode_steps, autoreset_mode=AutoresetMode.SAME_STEP,
+        parallel=cfg.parallel, **env_kwargs(cfg.env))
+    return SB3VecEnv(venv, fixed_seed=fixed_seed)
+
+
+def _algorithm(cfg: TrainConfig):
+    from stable_baselines3 import PPO, SAC
+
+    return {"ppo": PPO, "sac": SAC}[cfg.algorithm]
+
+
+def _new_model(cfg: TrainConfig, venv, tb: Path | None):
+    algo = _algorithm(cfg)
+    common = {"seed": cfg.seed, "device": "cpu", "verbose": 0,
+              "tensorboard_log": None if tb is None else str(tb)}
+    if cfg.algorithm == "ppo":
+        h = cfg.ppo
+        return algo("MlpPolicy", venv, learning_rate=h.learning_rate, n_steps=h.n_steps,
+                    batch_size=h.batch_size, n_epochs=h.n_epochs, gamma=h.gamma,
+                    gae_lambda=h.gae_lambda, clip_range=h.clip_range, ent_coef=h.ent_coef,
+                    vf_coef=h.vf_coef, max_grad_norm=h.max_grad_norm,
+                    policy_kwargs={"log_std_init": h.log_std_init,
+                                   "net_arch": list(h.net_arch)}, **common)
+    h = cfg.sac
+    return algo("MlpPolicy", venv, learning_rate=h.learning_rate, buffer_size=h.buffer_size,
+                learning_starts=h.learning_starts, batch_size=h.batch_size, tau=h.tau,
+                gamma=h.gamma, train_freq=h.train_freq, gradient_steps=h.gradient_steps,
+                ent_coef="auto" if h.ent_coef is None else h.ent_coef,
+                policy_kwargs={"log_std_init": h.log_std_init, "net_arch": list(h.net_arch)},
+                **common)
+
+
+def _policy_meta(cfg: TrainConfig) -> dict[str, Any]:
+    return {"algorithm": cfg.algorithm, "env_id": cfg.env_id, "name": cfg.name,
+            "env": to_mapping(cfg.env), "seed": cfg.seed}
+
+
+def _save_policy(model, venv, folder: Path, cfg: TrainConfig) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    model.save(folder / "model.zip")
+    venv.save(str(folder / "vecnormalize.pkl"))
+    (folder / POLICY_FILE).write_text(yaml.safe_dump(_policy_meta(cfg), sort_keys=False))
+
+
+def _checkpoint_pair(path: Path) -> tuple[Path, int]:
+    """(VecNormalize file, steps) of a checkpoint ``model_<steps>_steps.zip``."""
+    m = re.fullmatch(r"(.*)_(\d+)_steps\.zip", path.name)
+    if m is None:
+        raise ValueError(f"resume = {str(path)!r}: expected a checkpoint "
+                         "'<prefix>_<steps>_steps.zip' written by shipsim train")
+    vn = path.with_name(f"{m.group(1)}_vecnormalize_{m.group(2)}_steps.pkl")
+    if not vn.exists():
+        raise FileNotFoundError(f"resume: the normalisation statistics {vn} of checkpoint "
+                                f"{path} are missing")
+    return vn, int(m.group(2))
+
+
+def latest_checkpoint(run_dir: str | Path) -> Path | None:
+    """The checkpoint with the most steps in ``<run_dir>/checkpoints`` (None if none)."""
+    found = []
+    for p in Path(run_dir, "checkpoints").glob("model_*_steps.zip"):
+        m = re.fullmatch(r"model_(\d+)_steps\.zip", p.name)
+        if m:
+            found.append((int(m.group(1)), p))
+    return max(found)[1] if found else None
+
+
+def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | None = None,
+          progress: bool = True, tensorboard: bool = True) -> Path:
+    """Train ``cfg`` (see the module docstring); returns the run folder.
+
+    Parameters
+    ----------
+    cfg : TrainConfig
+        The run.
+    out : path
+        Parent folder of the run folder ``<out>/<cfg.name>``.
+    resume : path, optional
+        A checkpoint ``model_<steps>_steps.zip`` of this run (or ``"latest"``): training goes
+        on from it up to ``cfg.total_timesteps``.
+    progress : bool
+        Show a progress bar (tqdm/rich).
+    tensorboard : bool
+        Write TensorBoard logs to ``<run>/tb``.
+    """
+    import torch
+    from stable_baselines3.common.callbacks import (
+        BaseCallback,
+        CallbackList,
+        CheckpointCallback,
+        EvalCallback,
+    )
+    from stable_baselines3.common.utils import set_random_seed
+    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+
+    run = Path(out) / cfg.name
+    run.mkdir(parents=True, exist_ok=True)
+    (run / "train.yaml").write_text(yaml.safe_dump(to_mapping(cfg), sort_keys=False))
+    torch.set_num_threads(cfg.torch_threads)
+    set_random_seed(cfg.seed)
+    venv = make_training_env(cfg, cfg.n_envs)
+    venv.seed(cfg.seed)
+    venv = VecMonitor(venv)     # episode returns and lengths for the logs
+    eval_env = VecMonitor(make_training_env(cfg, cfg.eval.n_episodes,
+                                            fixed_seed=cfg.eval.seed))
+    tb = run / "tb" if tensorboard else None
+    done_steps = 0
+    if resume is not None:
+        ckpt = latest_checkpoint(run) if str(resume) == "latest" else Path(resume)
+        if ckpt is None:
+            raise FileNotFoundError(f"resume = 'latest': no checkpoint in {run / 'checkpoints'}")
+        vn_path, done_steps = _checkpoint_pair(ckpt)
+        venv = VecNormalize.load(str(vn_path), venv)
+        model = _algorithm(cfg).load(ckpt, env=venv, device="cpu",
+                                     tensorboard_log=None if tb is None else str(tb))
+        buf = ckpt.with_name(vn_path.name.replace("_vecnormalize_", "_replay_buffer_"))
+        if cfg.algorithm == "sac" and buf.exists():
+            model.load_replay_buffer(buf)
+    else:
+        venv = VecNormalize(venv, norm_obs=cfg.normalize_observations,
+                            norm_reward=cfg.normalize_reward, clip_obs=cfg.clip_observations,
+                            gamma=cfg.gamma)
+        model = _new_model(cfg, venv, tb)
+    eval_env = VecNormalize(eval_env, training=False, norm_obs=cfg.normalize_observations,
+                            norm_reward=False, clip_obs=cfg.clip_observations, gamma=cfg.gamma)
+
+    class _SaveBest(BaseCallback):
+        """Keeps the normalisation statistics and policy.yaml with the best model."""
+
+        def _on_step(self) -> bool:
+            _save_policy(self.model, venv, run / "best", cfg)
+            return True
+
+    n = cfg.n_envs
+    evalcb = EvalCallback(eval_env, n_eval_episodes=cfg.eval.n_episodes,
+                          eval_freq=max(1, cfg.eval.freq // n),
+                          log_path=str(run / "eval"), best_model_save_path=None,
+                          deterministic=True, callback_on_new_best=_SaveBest(), verbose=0)
+    ckpt_cb = CheckpointCallback(save_freq=max(1, cfg.checkpoint_freq // n),
+                                 save_path=str(run / "checkpoints"), name_prefix="model",
+                                 save_vecnormalize=True,
+                                 save_replay_buffer=cfg.algorithm == "sac")
+    remaining = cfg.total_timesteps - done_steps
+    t0 = time.perf_counter()
+    if remaining > 0:
+        model.learn(remaining, callback=CallbackList([evalcb, ckpt_cb]),
+                    progress_bar=progress, reset_num_timesteps=resume is None,
+                    tb_log_name=cfg.algorithm)
+    wall = time.perf_counter() - t0
+    _save_policy(model, venv, run / "final", cfg)
+    if not (run / "best" / "model.zip").exists():
+        _save_policy(model, venv, run / "best", cfg)
+    summary = _summary(cfg, model, evalcb, wall, done_steps)
+    (run / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    venv.close()
+    eval_env.close()
+    return run
+
+
+def _summary(cfg, model, evalcb, wall: float, resumed_from: int) -> dict[str, Any]:
+    import gymnasium
+    import stable_baselines3
+    import torch
+
+    import physics
+
+    ev = None
+    path = Path(evalcb.log_path + ".npz") if evalcb.log_path else None
+    if path is not None and path.exists():
+        data = np.load(path)
+        ev = {"timesteps": data["timesteps"].tolist(),
+              "mean_reward": data["results"].mean(axis=1).tolist()}
+    return {
+        "name": cfg.name, "algorithm": cfg.algorithm, "seed": cfg.seed,
+        "total_timesteps": int(model.num_timesteps), "resumed_from": resumed_from,
+        "wall_time_s": round(wall, 1),
+        "steps_per_s": round((model.num_timesteps - resumed_from) / max(wall, 1e-9), 1),
+        "eval_seed": cfg.eval.seed, "eval_episodes": cfg.eval.n_episodes,
+        "best_mean_reward": None if evalcb.best_mean_reward == -np.inf
+        else float(evalcb.best_mean_reward),
+        "evaluations": ev,
+        "versions": {"physics": getattr(physics, "__version__", "?"),
+                     "stable_baselines3": stable_baselines3.__version__,
+                     "torch": torch.__version__, "gymnasium": gymnasium.__version__,
+                     "python": platform.python_version()},
+        "machine": platform.processor() or platform.machine(),
+    }

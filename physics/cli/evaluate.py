@@ -1,0 +1,60 @@
+"""``shipsim evaluate``: compare policies on the same held-out seeds and sea states.
+
+Runs :func:`agents.evaluate.evaluate_policies` for the policies given (``pi``: the PI-governor
+baseline; ``peak_shaving``: the rule-based baseline; a trained policy folder, or the name of a
+shipped policy, e.g. ``ppo_pto_pti_head_hs6.5``) on the scenarios given (``head_hs6.5``,
+``head_hs3.25``, ``parametric_roll`` or scenario YAML paths) and writes into ``--out``:
+``evaluation.csv`` (mean and 95 % interval over seeds of every metric), ``evaluation_per_seed.csv``,
+``evaluation.md`` (the same table in Markdown) and the comparison figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the ``evaluate`` sub-command."""
+    p = sub.add_parser("evaluate", help="compare policies on held-out seas (table, figures)",
+                       description=__doc__)
+    p.add_argument("--policies", nargs="+", default=None,
+                   help="pi, peak_shaving, policy folders or shipped names (default: pi, "
+                        "peak_shaving and every shipped policy)")
+    p.add_argument("--scenarios", nargs="+", default=["head_hs6.5"],
+                   help="head_hs6.5, head_hs3.25, parametric_roll or YAML paths (head_hs6.5)")
+    p.add_argument("--seeds", type=int, default=20, help="number of held-out seeds (20)")
+    p.add_argument("--first-seed", type=int, default=10_000,
+                   help="first reset seed; seed i is first-seed + i (10000)")
+    p.add_argument("--duration", type=float, default=600.0, help="episode length [s] (600)")
+    p.add_argument("--warmup", type=float, default=60.0,
+                   help="time left out of the statistics [s] (60)")
+    p.add_argument("--parallel", action="store_true",
+                   help="step the ships in numba threads (first use compiles for minutes)")
+    p.add_argument("--out", default="results/evaluation", help="output folder")
+    p.add_argument("--no-figures", action="store_true", help="tables only")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Command body."""
+    from agents.evaluate import comparison_figures, evaluate_policies, markdown_table, write_tables
+    from agents.policy import shipped_policies
+
+    if args.seeds < 1:
+        raise ValueError(f"--seeds {args.seeds}: allowed: >= 1")
+    if not 0.0 <= args.warmup < args.duration:
+        raise ValueError(f"--warmup {args.warmup} s: allowed 0 <= warmup < duration "
+                         f"({args.duration} s)")
+    policies = args.policies or ["pi", "peak_shaving", *shipped_policies()]
+    seeds = [args.first_seed + i for i in range(args.seeds)]
+    result = evaluate_policies(policies, args.scenarios, seeds, duration=args.duration,
+                               warmup=args.warmup, parallel=args.parallel,
+                               keep_histories=not args.no_figures)
+    paths = write_tables(result, args.out)
+    if not args.no_figures:
+        paths += comparison_figures(result, args.out)
+    for sc in result["scenarios"]:
+        print(markdown_table(result, sc))
+        print()
+    print(f"wrote {len(paths)} files to {args.out}")
+    return 0
