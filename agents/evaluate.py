@@ -78,6 +78,9 @@ METRICS = {  # name: (unit, description)
     "soc_range": ("-", "SOC range"),
     "above_mcr": ("%", "share of time with an engine above MCR"),
     "violations": ("-", "control instants with a limit violated"),
+    "over_limit": ("-", "of which an engine above 110 % MCR"),
+    "curtailed": ("-", "of which machine torque curtailed"),
+    "soc_out": ("-", "of which SOC outside its limits"),
     "mean_speed": ("kn", "mean ship speed"),
     "max_roll": ("deg", "largest roll angle"),
     "power_std_change": ("%", "paired change of brake-power std vs the first policy"),
@@ -160,6 +163,8 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
                                                    "fuel_eq")})
     h["violation"] = np.zeros((n_steps, n), bool)
     h["above_mcr"] = np.zeros((n_steps, n), bool)
+    for key in ("over_limit", "curtailed", "soc_out"):
+        h[key] = np.zeros((n_steps, n), bool)
     h["alive"] = np.zeros((n_steps, n), bool)
     ended = np.zeros(n, bool)
     start = np.ones(n, bool)
@@ -187,8 +192,11 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
         batt_prev = stored
         pk = h["power"][k]
         h["above_mcr"][k] = alive & (pk.max(axis=1) > p_mcr)
-        h["violation"][k] = alive & ((pk.max(axis=1) > p_limit) | (info["curtailment"] > 0.01)
-                                     | info["soc_out_of_range"] | term)
+        h["over_limit"][k] = alive & (pk.max(axis=1) > p_limit)
+        h["curtailed"][k] = alive & (info["curtailment"] > 0.01)
+        h["soc_out"][k] = alive & info["soc_out_of_range"]
+        h["violation"][k] = h["over_limit"][k] | h["curtailed"][k] | h["soc_out"][k] \
+            | (alive & term)
         ended |= term
         if progress is not None:
             progress(1)
@@ -216,6 +224,9 @@ def episode_metrics(h: dict[str, np.ndarray], warmup: float) -> dict[str, np.nda
         "soc_range": soc.max(axis=0) - soc.min(axis=0),
         "above_mcr": 100.0 * h["above_mcr"][s].mean(axis=0),
         "violations": h["violation"].sum(axis=0).astype(float),
+        "over_limit": h["over_limit"].sum(axis=0).astype(float),
+        "curtailed": h["curtailed"].sum(axis=0).astype(float),
+        "soc_out": h["soc_out"].sum(axis=0).astype(float),
         "mean_speed": h["ship_speed"][s].mean(axis=0) * _KN,
         "max_roll": np.degrees(np.abs(h["roll"][s]).max(axis=0)),
     }

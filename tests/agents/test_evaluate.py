@@ -1,0 +1,92 @@
+"""Policy comparison: metrics against a direct single-env run, intervals, tables, figures."""
+
+from __future__ import annotations
+
+import csv
+import math
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from agents.evaluate import (
+    METRICS,
+    comparison_figures,
+    evaluate_policies,
+    markdown_table,
+    summarise,
+    write_tables,
+)
+from physics.cli import main
+from ship_env import ShipPropulsionEnv
+
+FID = {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mean_value"}
+
+
+@pytest.fixture(scope="module")
+def result():
+    return evaluate_policies(["pi", "peak_shaving"], ["head_hs6.5"], [3, 4, 5], duration=30.0,
+                             warmup=5.0, fidelity=FID, settle=10.0, progress=False)
+
+
+def test_interval_is_the_student_t_interval():
+    x = np.array([1.0, 2.0, 4.0, 3.5, 2.5])
+    mean, lo, hi = summarise(x)
+    ref = stats.t.interval(0.95, len(x) - 1, loc=x.mean(), scale=stats.sem(x))
+    assert mean == pytest.approx(x.mean(), rel=1e-15)
+    assert (lo, hi) == pytest.approx(ref, rel=1e-12)
+    m1, lo1, hi1 = summarise(np.array([2.0]))
+    assert m1 == 2.0 and math.isnan(lo1) and math.isnan(hi1)
+
+
+def test_pi_metrics_equal_a_direct_single_env_run(result):
+    """The vector-env evaluation of the PI baseline against a plain loop over one env."""
+    m = result["per_seed"][("head_hs6.5", "PI governor")]
+    for i, seed in enumerate(result["seeds"]):
+        env = ShipPropulsionEnv(fidelity=FID, settle=10.0)
+        env.reset(seed=seed)
+        p, rpm, fuel, t = [], [], 0.0, []
+        for _ in range(60):
+            _, _, _, _, info = env.step(np.zeros(2))
+            t.append(info["time"])
+            p.append(info["brake_power_port"])
+            rpm.append(info["engine_speed_port"] * 60 / (2 * math.pi))
+            if info["time"] > 5.0 - 1e-9:
+                fuel += info["fuel_kg"]
+        k0 = int(np.searchsorted(t, 5.0 - 1e-9))
+        assert m["power_std_port"][i] == pytest.approx(np.std(p[k0:]) / 1e6, rel=1e-12)
+        assert m["rpm_std_port"][i] == pytest.approx(np.std(rpm[k0:]), rel=1e-12)
+        assert m["fuel"][i] == pytest.approx(fuel, rel=1e-12)
+        assert m["soc_range"][i] == 0.0        # no machine torque, the battery rests
+    assert np.all(m["power_std_change"] == 0.0)
+
+
+def test_tables_and_figures(result, tmp_path):
+    paths = write_tables(result, tmp_path)
+    with open(paths[0]) as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 2 * len(METRICS)
+    r = next(r for r in rows if r["policy"] == "peak shaving" and r["metric"] == "fuel")
+    mean, lo, hi = summarise(result["per_seed"][("head_hs6.5", "peak shaving")]["fuel"])
+    assert float(r["mean"]) == pytest.approx(mean, rel=1e-12)
+    assert float(r["ci_low"]) == pytest.approx(lo, rel=1e-12)
+    with open(paths[1]) as f:
+        assert len(list(csv.DictReader(f))) == 2 * 3
+    md = paths[2].read_text()
+    assert md == markdown_table(result, "head_hs6.5") + "\n"
+    for name in METRICS:
+        assert f"| {name} |" in md
+    figs = comparison_figures(result, tmp_path)
+    assert len(figs) == 2 and all(p.stat().st_size > 10_000 for p in figs)
+
+
+def test_peak_shaving_smooths_on_these_seeds(result):
+    change = result["per_seed"][("head_hs6.5", "peak shaving")]["power_std_change"]
+    assert np.all(change < 0.0)
+
+
+def test_cli_evaluate_rejects_bad_input(capsys):
+    assert main(["evaluate", "--seeds", "0"]) == 2
+    assert "--seeds" in capsys.readouterr().err
+    assert main(["evaluate", "--policies", "no_such_policy", "--seeds", "1"]) == 2
+    assert "no_such_policy" in capsys.readouterr().err

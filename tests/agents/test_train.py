@@ -1,0 +1,131 @@
+"""Training pipeline: config validation, CLI smoke run, resume, determinism, learnability."""
+
+from __future__ import annotations
+
+import json
+
+import gymnasium
+import numpy as np
+import pytest
+import torch
+
+from agents.baselines import PIGovernorPolicy
+from agents.config import TrainConfig
+from agents.policy import TrainedPolicy
+from agents.train import env_kwargs, load_train_config, train
+from physics.cli import main
+from physics.config import ConfigError
+from physics.config.base import from_mapping
+from ship_env.vector import ShipPropulsionVectorEnv
+
+
+def test_bad_training_config_names_the_key():
+    with pytest.raises(ConfigError, match="algorithm"):
+        from_mapping(TrainConfig, {"name": "x", "algorithm": "dqn"})
+    with pytest.raises(ConfigError, match="n_envs"):
+        from_mapping(TrainConfig, {"name": "x", "n_envs": 0})
+    with pytest.raises(ConfigError, match="batch_size"):
+        from_mapping(TrainConfig, {"name": "x", "n_envs": 1, "ppo": {"n_steps": 8,
+                                                                      "batch_size": 64}})
+    with pytest.raises(ConfigError, match="action_mode"):
+        from_mapping(TrainConfig, {"name": "x", "env": {"action_mode": "rudder"}})
+
+
+def test_shipped_training_configs_load():
+    from physics.config.loader import config_root
+
+    files = sorted((config_root() / "train").glob("*.yaml"))
+    assert files, "no training configs in configs/train"
+    for f in files:
+        cfg = load_train_config(f)
+        assert cfg.name == f.stem
+
+
+def test_cli_train_smoke_then_resume(tiny_config, tmp_path):
+    cfg = tiny_config()
+    out = tmp_path / "runs"
+    assert main(["train", str(cfg), "--total-timesteps", "128", "--out", str(out),
+                 "--no-progress"]) == 0
+    run = out / "tiny"
+    for f in ("train.yaml", "summary.json", "final/model.zip", "final/vecnormalize.pkl",
+              "final/policy.yaml", "best/model.zip", "eval/evaluations.npz",
+              "checkpoints/model_128_steps.zip",
+              "checkpoints/model_vecnormalize_128_steps.pkl"):
+        assert (run / f).exists(), f
+    assert any((run / "tb").rglob("events.out.tfevents*"))
+    s = json.loads((run / "summary.json").read_text())
+    assert s["total_timesteps"] == 128 and s["seed"] == 0
+    # the saved policy acts in the env it was trained on
+    pol = TrainedPolicy(run / "final")
+    venv = ShipPropulsionVectorEnv(2, **env_kwargs(pol.env_config))
+    obs, _ = venv.reset(seed=1)
+    a, _ = pol.predict(obs)
+    assert a.shape == (2, 2) and np.all(np.isfinite(a))
+    with pytest.raises(ValueError, match="expects"):
+        pol.predict(obs[:, :5])
+    # resume from the last checkpoint up to 256 steps
+    assert main(["train", str(cfg), "--total-timesteps", "256", "--out", str(out),
+                 "--no-progress", "--resume", "latest"]) == 0
+    s = json.loads((run / "summary.json").read_text())
+    assert s["total_timesteps"] == 256 and s["resumed_from"] == 128
+
+
+def test_cli_train_bad_resume(tiny_config, tmp_path, capsys):
+    cfg = tiny_config()
+    assert main(["train", str(cfg), "--out", str(tmp_path), "--resume", "latest",
+                 "--no-progress"]) == 2
+    assert "no checkpoint" in capsys.readouterr().err
+
+
+def _params(run):
+    model = TrainedPolicy(run / "final").model
+    return {k: v.clone() for k, v in model.policy.state_dict().items()}
+
+
+def test_same_seed_same_training(tiny_config, tmp_path):
+    cfg = load_train_config(tiny_config(), total_timesteps=256)
+    a = train(cfg, tmp_path / "a", progress=False, tensorboard=False)
+    b = train(cfg, tmp_path / "b", progress=False, tensorboard=False)
+    pa, pb = _params(a), _params(b)
+    assert pa.keys() == pb.keys()
+    for k in pa:
+        assert torch.equal(pa[k], pb[k]), k
+    ea, eb = np.load(a / "eval" / "evaluations.npz"), np.load(b / "eval" / "evaluations.npz")
+    np.testing.assert_array_equal(ea["results"], eb["results"])
+    c = train(load_train_config(tiny_config(), total_timesteps=256, seed=1), tmp_path / "c",
+              progress=False, tensorboard=False)
+    assert any(not torch.equal(pa[k], v) for k, v in _params(c).items())
+
+
+def _episode_return(policy, cfg, seeds):
+    venv = ShipPropulsionVectorEnv(len(seeds), max_episode_steps=cfg.episode_steps,
+                                   **env_kwargs(cfg.env))
+    obs, _ = venv.reset(seed=seeds)
+    total = np.zeros(len(seeds))
+    actions = []
+    for _ in range(cfg.episode_steps - 1):
+        a, _ = policy.predict(obs)
+        actions.append(a)
+        obs, r, _, _, _ = venv.step(a)
+        total += r
+    return total.mean(), float(np.mean(actions))
+
+
+def test_short_training_improves_the_evaluation_reward(tiny_config, tmp_path):
+    """Learnability: the SOC part pulls towards 0.7 from the initial 0.6, so charging (PTO,
+    negative torque) pays; PPO finds that in 4,096 steps (about 20 s). The zero action (the
+    PI baseline, also what the untrained network outputs) is the reference. Measured: -301 vs
+    -318 (constant full PTO, curtailed by the battery's charge limit: -294)."""
+    cfg = load_train_config(tiny_config(
+        total_timesteps=4096, n_envs=4,
+        env={"reward": {"load": 0.0, "fuel": 0.0, "soc": 100.0, "limits": 0.0,
+                        "soc_target": 0.7}},
+        ppo={"n_steps": 16, "batch_size": 64, "n_epochs": 10, "learning_rate": 3e-3,
+             "log_std_init": -0.5, "gamma": 0.99, "gae_lambda": 0.95},
+        eval={"freq": 100_000, "n_episodes": 2}, checkpoint_freq=100_000))
+    run = train(cfg, tmp_path, progress=False, tensorboard=False)
+    seeds = [5, 6, 7, 8]
+    base, _ = _episode_return(PIGovernorPolicy(gymnasium.spaces.Box(-1, 1, (2,))), cfg, seeds)
+    trained, mean_action = _episode_return(TrainedPolicy(run / "final"), cfg, seeds)
+    assert mean_action < -0.2          # it charges
+    assert trained > base + 5.0        # and that is worth it (margin: 1/3 of the gap found)
