@@ -161,3 +161,9 @@ def test_wheel_ships_the_configs_and_data(tmp_path):
     assert "physics/_configs/scenarios/head_hs6.5.yaml" in names
     assert any(n.startswith("physics/data/hydro/") and n.endswith(".nc") for n in names)
     assert any(n.startswith("physics/data/engine/") and n.endswith(".npz") for n in names)
+    assert "physics/_configs/train/ppo_pto_pti_head_hs6.5.yaml" in names
+    from agents.policy import shipped_policies
+
+    for name in shipped_policies():
+        for f in ("model.zip", "vecnormalize.pkl", "policy.yaml", "train.yaml"):
+            assert f"agents/policies/{name}/{f}" in names
