@@ -114,8 +114,20 @@ def _new_model(cfg: TrainConfig, venv, tb: Path | None):
 
 
 def _policy_meta(cfg: TrainConfig) -> dict[str, Any]:
+    """The content of policy.yaml: algorithm, env id and env settings.
+
+    The observation names are spelt out, so that a later change of the default observation set
+    does not change what the policy is given.
+    """
+    from ship_env.batch import ShipBatch, resolve_config
+
+    env = to_mapping(cfg.env)
+    if cfg.env.observations is None:
+        e, sc = resolve_config(**env_kwargs(cfg.env))
+        batch = ShipBatch(e, sc, 1)
+        env["observations"] = list(batch.obs_names[:len(batch.src)])
     return {"algorithm": cfg.algorithm, "env_id": cfg.env_id, "name": cfg.name,
-            "env": to_mapping(cfg.env), "seed": cfg.seed}
+            "env": env, "seed": cfg.seed}
 
 
 def _save_policy(model, venv, folder: Path, cfg: TrainConfig) -> None:

@@ -91,7 +91,7 @@ class ShipBatch:
         p_mcr = float(b.engine.cfg.geometry.rated_power)
         machine = scenario.propulsion.machine
         battery = scenario.propulsion.battery
-        self.obs_names, self.src, ref, scale = observation_arrays(
+        self.obs_names, self.src, ref, self.mref, scale = observation_arrays(
             cfg.observations, plant.out, p_mcr, machine.rated_torque)
         self.preview = np.array(cfg.wave_preview, float)
         m = self.preview.shape[0]
@@ -192,17 +192,19 @@ class ShipBatch:
         self.controls[i] = 0.0
         self.accs[i] = 0.0
         for side in range(2):
-            self.aux[i, K.X_P_MEAN + side] = self.plant.out[L.O_SIDE + side * L.N_SIDE
-                                                            + L.S_ENGINE_POWER]
+            o = L.O_SIDE + side * L.N_SIDE
+            self.aux[i, K.X_P_MEAN + side] = self.plant.out[o + L.S_ENGINE_POWER]
+            self.aux[i, K.X_W_MEAN + side] = self.plant.out[o + L.S_ENGINE_SPEED]
+            self.aux[i, K.X_Q_MEAN + side] = self.plant.out[o + L.S_PROP_TORQUE]
         self.clipped[i] = False
         mask = np.zeros(self.n, bool)
         mask[i] = True
         self._observe(mask)
 
     def _observe(self, mask: np.ndarray) -> None:
-        K.batch_observe(self.plant.builder.model, self.ships, self.states, self.outs, mask,
-                        self.src, self.ref, self.scale, self.cfg.obs_clip, self.preview,
-                        *self.pv, self.obs)
+        K.batch_observe(self.plant.builder.model, self.ships, self.states, self.outs, self.aux,
+                        mask, self.src, self.ref, self.mref, self.scale, self.cfg.obs_clip,
+                        self.preview, *self.pv, self.obs)
 
     def set_actions(self, actions: Any, mask: np.ndarray, *, single: bool = False) -> None:
         """Validate ``actions`` (n, n_act) in [-1, 1] and write the controls of ``mask``.
@@ -241,12 +243,12 @@ class ShipBatch:
             K.batch_interval_parallel(
                 self._models, self.ships, self.states, self.memories, self.controls, mask,
                 self.n_sub, self.rp, self.aux, self.outs, self.accs, self.src, self.ref,
-                self.scale, self.cfg.obs_clip, self.preview, *self.pv, self.obs)
+                self.mref, self.scale, self.cfg.obs_clip, self.preview, *self.pv, self.obs)
             return
         K.batch_interval(self.plant.builder.model, self.ships, self.states, self.memories,
                          self.controls, mask, self.n_sub, self.rp, self.aux, self.outs,
-                         self.accs, self.src, self.ref, self.scale, self.cfg.obs_clip,
-                         self.preview, *self.pv, self.obs)
+                         self.accs, self.src, self.ref, self.mref, self.scale,
+                         self.cfg.obs_clip, self.preview, *self.pv, self.obs)
 
     def reward(self, i: int) -> float:
         """Reward of ship ``i``'s last interval."""

@@ -62,17 +62,25 @@ class ShipPropulsionEnv(gym.Env):
     4    tc_speed_port           rad/s     settled    0.1 x settled
     5    machine_torque_port     N m       0          rated torque              PTI > 0
     6    shaft_torque_port       N m       settled    0.1 x settled             torque meter
-    7-13 (the same, starboard)   ``*_stbd``
-    14   soc                     -         settled    0.35
-    15   ship_speed              m/s       settled    0.1 x settled
-    16   heave                   m         settled    2 m                       CG
-    17   roll                    rad       0          0.2 rad
-    18   pitch                   rad       0          0.05 rad                  bow down
-    19   heave_velocity          m/s       0          2 m/s                     earth
-    20   roll_rate               rad/s     0          0.1 rad/s
-    21   pitch_rate              rad/s     0          0.05 rad/s
-    22+  wave_preview_<d>m       m         0          3 m                       optional
+    7    brake_power_fluct._port W         mean       0.05 x MCR                (1)
+    8    engine_speed_fluct._port rad/s    mean       0.01 x settled            (1)
+    9    shaft_torque_fluct._port N m      mean       0.05 x settled            (1)
+    10-19 (the same, starboard)  ``*_stbd``
+    20   soc                     -         settled    0.35
+    21   ship_speed              m/s       settled    0.1 x settled
+    22   heave                   m         settled    2 m                       CG
+    23   roll                    rad       0          0.2 rad
+    24   pitch                   rad       0          0.05 rad                  bow down
+    25   heave_velocity          m/s       0          2 m/s                     earth
+    26   roll_rate               rad/s     0          0.1 rad/s
+    27   pitch_rate              rad/s     0          0.05 rad/s
+    28+  wave_preview_<d>m       m         0          3 m                       optional
     ===  ======================  ========  =========  ========================  =====
+
+    (1) ``brake_power_fluctuation_<side>``, ``engine_speed_fluctuation_<side>``,
+    ``shaft_torque_fluctuation_<side>``: the measurement minus its moving mean (reference
+    "mean"; time constant ``reward.load_time_constant``, 30 s, the one the load part measures
+    the power fluctuation from), as a ship's automation computes it.
 
     min = -obs_clip, max = obs_clip for every entry (default 10).
 

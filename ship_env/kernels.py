@@ -9,7 +9,8 @@ give the same trajectories bit for bit.
 Layouts (per ship):
 
 - ``rp`` (N_R,) reward parameters ``R_*`` (shared by all ships);
-- ``aux`` (N_AUX,) env-side state ``X_*``: moving mean of each engine's brake power [W];
+- ``aux`` (N_AUX,) env-side state ``X_*``: moving means (time constant of the reward's load
+  part) of each engine's brake power [W], engine speed [rad/s] and propeller torque [N m];
 - ``acc`` (N_ACC,) interval results ``A_*``: the reward parts, the reward, fuel, means, flags.
 
 The ships are held in a :class:`numba.typed.List` of ``(SeaArrays, Scratch, PlantWork)``
@@ -53,7 +54,9 @@ N_R = 18
 
 # --- env-side state (aux) ---------------------------------------------------------------------
 X_P_MEAN = 0        # + side: moving mean of the brake power [W]
-N_AUX = 2
+X_W_MEAN = 2        # + side: moving mean of the engine speed [rad/s]
+X_Q_MEAN = 4        # + side: moving mean of the propeller torque [N m]
+N_AUX = 6
 
 # --- interval results (acc) --------------------------------------------------------------------
 A_LOAD = 0          # reward part: - w mean over steps and sides of ((P - P_mean) / scale)^2
@@ -112,6 +115,10 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
             d = (p - aux[X_P_MEAN + side]) / rp[R_LOAD_SCALE]
             load += d * d
             aux[X_P_MEAN + side] += rp[R_ALPHA] * (p - aux[X_P_MEAN + side])
+            aux[X_W_MEAN + side] += rp[R_ALPHA] * (out[o + L.S_ENGINE_SPEED]
+                                                   - aux[X_W_MEAN + side])
+            aux[X_Q_MEAN + side] += rp[R_ALPHA] * (out[o + L.S_PROP_TORQUE]
+                                                   - aux[X_Q_MEAN + side])
             fuel += out[o + L.S_FUEL_USED]
             x = p / rp[R_P_MCR] - 1.0
             if x > 0.0:
@@ -157,18 +164,21 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
 
 
 @njit
-def observe(model, sea, state, out, src, ref, scale, clip, preview, c_re, c_im, px, py, eta,
-            work, obs):
+def observe(model, sea, state, out, aux, src, ref, mref, scale, clip, preview, c_re, c_im, px,
+            py, eta, work, obs):
     """Scaled, clipped observations of one ship into ``obs`` (n_obs + n_preview,).
 
-    ``src``, ``ref``, ``scale`` (n_obs,) select and scale plant outputs; ``preview`` (m,) holds
+    ``src``, ``ref``, ``scale`` (n_obs,) select and scale plant outputs: (out[src] - ref) /
+    scale, or (out[src] - aux[mref]) / scale where ``mref`` >= 0 (a fluctuation about its
+    moving mean in ``aux``); ``preview`` (m,) holds
     distances ahead of the bow [m] where the incident-wave elevation at the current time is
     observed (divided by ``scale`` entries n_obs..). ``c_re``, ``c_im`` (n_components,),
     ``px``, ``py``, ``eta`` (m,) and ``work`` (10, m) are scratch. Non-finite values read 0.
     """
     n = src.shape[0]
     for j in range(n):
-        obs[j] = (out[src[j]] - ref[j]) / scale[j]
+        r = ref[j] if mref[j] < 0 else aux[mref[j]]
+        obs[j] = (out[src[j]] - r) / scale[j]
     m = preview.shape[0]
     if m > 0:
         idx = model.idx
@@ -198,7 +208,8 @@ def observe(model, sea, state, out, src, ref, scale, clip, preview, c_re, c_im, 
 
 @njit
 def batch_interval(model, ships, states, memories, controls, active, n_sub, rp, aux, outs,
-                   accs, src, ref, scale, clip, preview, c_re, c_im, px, py, eta, work, obs):
+                   accs, src, ref, mref, scale, clip, preview, c_re, c_im, px, py, eta, work,
+                   obs):
     """:func:`ship_interval` then :func:`observe` for every ship ``i`` with ``active[i]``.
 
     ``ships`` is a typed list of (SeaArrays, Scratch, PlantWork); the other per-ship arrays
@@ -209,25 +220,25 @@ def batch_interval(model, ships, states, memories, controls, active, n_sub, rp, 
             sea, scr, pw = ships[i]
             ship_interval(model, sea, scr, pw, states[i], memories[i], controls[i], n_sub, rp,
                           aux[i], outs[i], accs[i])
-            observe(model, sea, states[i], outs[i], src, ref, scale, clip, preview, c_re[i],
-                    c_im[i], px[i], py[i], eta[i], work[i], obs[i])
+            observe(model, sea, states[i], outs[i], aux[i], src, ref, mref, scale, clip, preview,
+                    c_re[i], c_im[i], px[i], py[i], eta[i], work[i], obs[i])
 
 
 @njit
-def batch_observe(model, ships, states, outs, active, src, ref, scale, clip, preview, c_re,
-                  c_im, px, py, eta, work, obs):
+def batch_observe(model, ships, states, outs, aux, active, src, ref, mref, scale, clip, preview,
+                  c_re, c_im, px, py, eta, work, obs):
     """:func:`observe` for every ship ``i`` with ``active[i]`` (used at reset)."""
     for i in range(states.shape[0]):
         if active[i]:
             sea = ships[i][0]
-            observe(model, sea, states[i], outs[i], src, ref, scale, clip, preview, c_re[i],
-                    c_im[i], px[i], py[i], eta[i], work[i], obs[i])
+            observe(model, sea, states[i], outs[i], aux[i], src, ref, mref, scale, clip, preview,
+                    c_re[i], c_im[i], px[i], py[i], eta[i], work[i], obs[i])
 
 
 @njit_parallel
 def batch_interval_parallel(models, ships, states, memories, controls, active, n_sub, rp, aux,
-                            outs, accs, src, ref, scale, clip, preview, c_re, c_im, px, py,
-                            eta, work, obs):
+                            outs, accs, src, ref, mref, scale, clip, preview, c_re, c_im, px,
+                            py, eta, work, obs):
     """:func:`batch_interval` with the ships in numba's parallel threads (``prange``).
 
     ``models`` is a typed list holding the (shared) PlantModel once per ship: numba's parfor
@@ -241,5 +252,5 @@ def batch_interval_parallel(models, ships, states, memories, controls, active, n
             sea, scr, pw = ships[i]
             ship_interval(model, sea, scr, pw, states[i], memories[i], controls[i], n_sub, rp,
                           aux[i], outs[i], accs[i])
-            observe(model, sea, states[i], outs[i], src, ref, scale, clip, preview, c_re[i],
-                    c_im[i], px[i], py[i], eta[i], work[i], obs[i])
+            observe(model, sea, states[i], outs[i], aux[i], src, ref, mref, scale, clip, preview,
+                    c_re[i], c_im[i], px[i], py[i], eta[i], work[i], obs[i])

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from physics.plant import layout as L
+from ship_env import kernels as K
 
 __all__ = ["OBSERVATIONS", "WAVE_SCALE", "observation_arrays", "action_scale", "action_names"]
 
@@ -24,7 +25,8 @@ def _side(col: int, side: int) -> int:
 
 
 # name: (output column, reference kind, scale kind, scale factor, unit, description)
-# reference kinds: "settled" (calm-water settled output) or "zero";
+# reference kinds: "settled" (calm-water settled output), "zero", or ("mean", aux column): the
+# moving mean (time constant of the reward's load part, 30 s) the env keeps of that output;
 # scale kinds: "settled" (factor x |settled value|), "mcr" (factor x engine rated power),
 # "machine" (factor x machine rated torque), "abs" (the factor itself, in the unit).
 OBSERVATIONS: dict[str, tuple[int, str, str, float, str, str]] = {}
@@ -44,6 +46,15 @@ for _s, _n in ((0, "port"), (1, "stbd")):
                                  "PTO/PTI machine torque delivered (PTI > 0)"),
         f"shaft_torque_{_n}": (_side(L.S_PROP_TORQUE, _s), "settled", "settled", 0.1, "N m",
                                "propeller shaft torque (shaft torque meter)"),
+        f"brake_power_fluctuation_{_n}": (
+            _side(L.S_ENGINE_POWER, _s), ("mean", K.X_P_MEAN + _s), "mcr", 0.05, "W",
+            "brake power minus its moving mean (the load part's fluctuation)"),
+        f"engine_speed_fluctuation_{_n}": (
+            _side(L.S_ENGINE_SPEED, _s), ("mean", K.X_W_MEAN + _s), "settled", 0.01, "rad/s",
+            "engine speed minus its moving mean"),
+        f"shaft_torque_fluctuation_{_n}": (
+            _side(L.S_PROP_TORQUE, _s), ("mean", K.X_Q_MEAN + _s), "settled", 0.05, "N m",
+            "propeller shaft torque minus its moving mean"),
     })
 OBSERVATIONS.update({
     "soc": (L.O_BATTERY + L.B_SOC, "settled", "abs", 0.35, "-", "battery state of charge"),
@@ -59,7 +70,10 @@ OBSERVATIONS.update({
 
 def observation_arrays(names, settled_out: np.ndarray, rated_power: float,
                        machine_torque: float):
-    """(src, ref, scale) arrays of the observations ``names`` (None: all, table order).
+    """(names, src, ref, mref, scale) of the observations ``names`` (None: all, table order).
+
+    ``mref`` (int) is -1 for a fixed reference ``ref``, else the aux column of the moving mean
+    the observation is taken from (``ref`` then holds the settled value, unused).
 
     Parameters
     ----------
@@ -76,14 +90,15 @@ def observation_arrays(names, settled_out: np.ndarray, rated_power: float,
     if len(names) == 0:
         raise ValueError("observations = () selects nothing; allowed: a non-empty subset of "
                          + ", ".join(OBSERVATIONS))
-    src, ref, scale = [], [], []
+    src, ref, mref, scale = [], [], [], []
     for name in names:
         if name not in OBSERVATIONS:
             raise ValueError(f"observations: unknown name {name!r}; allowed: "
                              + ", ".join(OBSERVATIONS))
         col, ref_kind, scale_kind, factor, _unit, _doc = OBSERVATIONS[name]
         src.append(col)
-        ref.append(settled_out[col] if ref_kind == "settled" else 0.0)
+        ref.append(0.0 if ref_kind == "zero" else settled_out[col])
+        mref.append(ref_kind[1] if isinstance(ref_kind, tuple) else -1)
         if scale_kind == "settled":
             s = factor * abs(settled_out[col])
         elif scale_kind == "mcr":
@@ -95,7 +110,8 @@ def observation_arrays(names, settled_out: np.ndarray, rated_power: float,
         if not s > 0:
             raise ValueError(f"observation {name!r}: scale {s!r} is not positive")
         scale.append(s)
-    return names, np.array(src, np.int64), np.array(ref, float), np.array(scale, float)
+    return (names, np.array(src, np.int64), np.array(ref, float), np.array(mref, np.int64),
+            np.array(scale, float))
 
 
 def action_names(mode: str) -> tuple[str, ...]:

@@ -8,6 +8,11 @@
    summary and figures of each in ``<out>/runs/``.
 3. Compares still water, Hs 3.25 m and Hs 6.5 m (the seed's Figs. 2-5 as overlays, and the
    statistics with the Hs 6.5 / Hs 3.25 ratios): ``<out>/compare_*``.
+4. Compares the policies in the Hs 6.5 m head seas at the environments' training fidelity:
+   the PI-governor baseline, the rule-based peak shaving and the shipped trained policies
+   (``agents/policies``), on ``--agent-seeds`` held-out seeds of 300 s each (the full
+   evaluation of the README uses 20 seeds of 600 s): ``<out>/evaluation/`` (table as CSV and
+   Markdown, figures). Needs the ``rl`` extra; ``--no-agents`` skips it.
 
 Fidelity and durations. The default (``--fidelity demo``) runs every scenario with the hull
 mesh at half resolution (``mesh_scale: 0.5``), the sea states' own 100 wave components and the
@@ -59,6 +64,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--duration", type=float, default=None,
                    help="simulated time of every scenario [s] (see the description)")
     p.add_argument("--no-figures", action="store_true", help="write NetCDF and tables only")
+    p.add_argument("--agent-seeds", type=int, default=4,
+                   help="held-out seeds of the policy comparison (4)")
+    p.add_argument("--no-agents", action="store_true", help="skip the policy comparison")
     p.set_defaults(func=run)
 
 
@@ -90,9 +98,29 @@ def run(args: argparse.Namespace) -> int:
     run_compare([files[n] for n in COMPARED], out=out, stem="compare",
                 figures=not args.no_figures)
     timings.append(("comparison", time.perf_counter() - t0))
+    if not args.no_agents:
+        t0 = time.perf_counter()
+        _compare_policies(out / "evaluation", args.agent_seeds, figures=not args.no_figures)
+        timings.append((f"policies ({args.agent_seeds} seeds)", time.perf_counter() - t0))
     total = time.perf_counter() - t_start
     print("demo timing (wall):")
     for what, sec in timings:
         print(f"  {what:<32} {sec:7.1f} s")
     print(f"  {'total':<32} {total:7.1f} s; results in {out}/")
     return 0
+
+
+def _compare_policies(out: Path, n_seeds: int, *, figures: bool) -> None:
+    """Step 4 of the demo: PI, peak shaving and the shipped policies in Hs 6.5 m head seas."""
+    from agents.evaluate import comparison_figures, evaluate_policies, markdown_table, write_tables
+    from agents.policy import shipped_policies
+
+    if n_seeds < 1:
+        raise ValueError(f"--agent-seeds {n_seeds}: allowed: >= 1")
+    policies = ["pi", "peak_shaving", *shipped_policies()]
+    result = evaluate_policies(policies, ["head_hs6.5"], [10_000 + i for i in range(n_seeds)],
+                               duration=300.0, warmup=60.0, keep_histories=figures)
+    write_tables(result, out)
+    if figures:
+        comparison_figures(result, out)
+    print(markdown_table(result, "head_hs6.5"))

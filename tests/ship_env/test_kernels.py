@@ -42,6 +42,8 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
             p = out[o + L.S_ENGINE_POWER]
             load += 0.5 * ((p - p_mean[side]) / rp[K.R_LOAD_SCALE]) ** 2
             p_mean[side] = p_mean[side] + rp[K.R_ALPHA] * (p - p_mean[side])
+            for k, col in ((2, L.S_ENGINE_SPEED), (4, L.S_PROP_TORQUE)):
+                p_mean[k + side] += rp[K.R_ALPHA] * (out[o + col] - p_mean[k + side])
             fuel += out[o + L.S_FUEL_USED]
             over += max(0.0, p / rp[K.R_P_MCR] - 1.0)
             curt += abs(out[o + L.S_MACHINE_CURTAIL]) / rp[K.R_Q_MACHINE]
@@ -67,7 +69,7 @@ def test_interval_against_reference(action):
     _, scr, pw = b.plant.builder.ship_arrays(b.plant.builder.sea(0))
     ref_sea = sea
     state, memory = b.states[0].copy(), b.memories[0].copy()
-    p_mean = b.aux[0, :2].copy()
+    p_mean = b.aux[0].copy()   # moving means: brake power, engine speed, propeller torque
     control = np.zeros(L.N_CONTROLS)
     control[L.C_MACHINE:L.C_MACHINE + 2] = np.array(action) * b.act_scale[:2]
     for _ in range(3):
@@ -79,6 +81,7 @@ def test_interval_against_reference(action):
             assert info[f"reward_{part}"] == pytest.approx(ref[part], rel=1e-12, abs=1e-13)
         assert info["fuel_kg"] == pytest.approx(ref["fuel_kg"], rel=1e-13)
         np.testing.assert_array_equal(b.states[0], state)   # the same plant steps
+        np.testing.assert_allclose(b.aux[0], p_mean, rtol=1e-13)
 
 
 def test_observe_against_table_and_direct_wave_sum():
@@ -92,7 +95,10 @@ def test_observe_against_table_and_direct_wave_sum():
     n = len(b.src)
     for j, name in enumerate(b.obs_names[:n]):
         col, ref_kind, _, _, _, _ = ship_env.spaces.OBSERVATIONS[name]
-        ref = b.plant.out[col] if ref_kind == "settled" else 0.0
+        if isinstance(ref_kind, tuple):        # a fluctuation about the env's moving mean
+            ref = b.aux[0, ref_kind[1]]
+        else:
+            ref = b.plant.out[col] if ref_kind == "settled" else 0.0
         assert obs[j] == pytest.approx(np.clip((out[col] - ref) / b.scale[j], -10, 10),
                                        rel=1e-14, abs=1e-15), name
     # the bow preview: eta = sum_j a_j cos(k_j (x cos mu + y sin mu) - omega_j t + phi_j)
@@ -122,8 +128,8 @@ def test_observation_clip_and_nonfinite():
     b = env.unwrapped._batch
     b.outs[0, b.src[0]] = 1e9
     b.outs[0, b.src[1]] = np.nan
-    K.batch_observe(b.plant.builder.model, b.ships, b.states, b.outs, np.ones(1, bool), b.src,
-                    b.ref, b.scale, 2.0, b.preview, *b.pv, b.obs)
+    K.batch_observe(b.plant.builder.model, b.ships, b.states, b.outs, b.aux, np.ones(1, bool),
+                    b.src, b.ref, b.mref, b.scale, 2.0, b.preview, *b.pv, b.obs)
     assert b.obs[0, 0] == 2.0 and b.obs[0, 1] == 0.0
 
 
