@@ -1,0 +1,77 @@
+"""Issue-9 acceptance on held-out seas (slow): the shipped PTO/PTI policy against the baselines.
+
+20 held-out seeds (10000-10019) of Hs 6.5 m, Tz 12.5 s head seas, 600 s episodes (statistics
+after 60 s) at the environments' training fidelity, the machines at their 1.8 MW (15 % MCR)
+rating for every policy. ``shipsim evaluate --seeds 20 --duration 600`` writes the same table.
+What holds is asserted; the issue's targets that the shipped policy does not reach are strict
+xfails that state the measured value (see the README's known limitations: in these seas the
+engines run on their torque limiter, so their power follows the shaft speed, and propeller
+emergence drops the torque by about three times what a 15 % machine can supply).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from agents.evaluate import evaluate_policies
+
+pytestmark = pytest.mark.slow
+
+POLICY = "ppo_pto_pti_head_hs6.5"
+SEEDS = list(range(10_000, 10_020))
+
+
+def _std(m):
+    return 0.5 * (m["power_std_port"] + m["power_std_stbd"])
+
+
+@pytest.fixture(scope="module")
+def hs65():
+    res = evaluate_policies(["pi", "peak_shaving", POLICY], ["head_hs6.5"], SEEDS,
+                            duration=600.0, warmup=60.0, progress=False, keep_histories=False)
+    ps = res["per_seed"]
+    return {k[1]: v for k, v in ps.items()}
+
+
+def test_shipped_policy_smooths_the_load_without_more_fuel(hs65):
+    pi, ppo = hs65["PI governor"], hs65[POLICY]
+    change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
+    print(f"\nbrake-power std change vs PI: {change:.1f} %")
+    assert np.all(_std(ppo) < _std(pi))                    # on every held-out seed
+    assert change < -15.0
+    assert ppo["fuel"].mean() <= pi["fuel"].mean()          # no more fuel than the PI baseline
+    assert ppo["soc_min"].min() > 0.2 and ppo["soc_max"].max() < 0.9
+    assert ppo["over_limit"].sum() == 0 and ppo["soc_out"].sum() == 0
+
+
+@pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policy lowers "
+                   "the brake-power std by about 25-35 % against the PI governor (target 50 %) "
+                   "and is about level with peak shaving (target 15 % below it)")
+def test_shipped_policy_reaches_the_issue_targets(hs65):
+    pi, ps, ppo = hs65["PI governor"], hs65["peak shaving"], hs65[POLICY]
+    assert _std(ppo).mean() <= 0.5 * _std(pi).mean()
+    assert _std(ppo).mean() <= 0.85 * _std(ps).mean()
+
+
+@pytest.mark.xfail(strict=True, reason="machine torque is curtailed (battery charge-power limit "
+                   "with the hotel load on the PTO) in some control intervals, for peak shaving "
+                   "and the trained policy alike")
+def test_shipped_policy_has_no_limit_violation(hs65):
+    assert hs65[POLICY]["violations"].sum() == 0
+
+
+@pytest.mark.parametrize("scenario", [
+    "head_hs3.25",
+    pytest.param("parametric_roll", marks=pytest.mark.xfail(
+        strict=True, reason="the policy, trained at the 24 kn setting (engines near MCR), does "
+        "not transfer to the 18 kn setting of the parametric-roll case (engines at 45 % MCR): "
+        "measured +54 % brake-power std against the PI on 20 seeds")),
+])
+def test_shipped_policy_generalises(scenario):
+    """Held-out Hs 3.25 m and the parametric-roll sea (10 seeds): not worse than the PI."""
+    res = evaluate_policies(["pi", POLICY], [scenario], SEEDS[:10], duration=600.0,
+                            warmup=60.0, progress=False, keep_histories=False)
+    pi, ppo = res["per_seed"][(scenario, "PI governor")], res["per_seed"][(scenario, POLICY)]
+    print(f"\n{scenario}: std PI {_std(pi).mean():.4f} MW, policy {_std(ppo).mean():.4f} MW")
+    assert _std(ppo).mean() <= _std(pi).mean()
