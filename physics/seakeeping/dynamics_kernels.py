@@ -190,11 +190,17 @@ def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds):
     tmp = scr.tmp6
     diffraction_force(sea.dif_amp, sea.dif_phase, sea.omega, sea.kx, sea.ky, t, s[L.S_X],
                       s[L.S_Y], tmp)
+    # like the radiation memory below, the diffraction force acts in the equilibrium frame:
+    # its force part to body axes (R^T), as the Froude-Krylov force is (without it the
+    # vertical diffraction force, in phase with the pitch, leaves a spurious mean surge force)
+    rot = scr.rot
+    f0, f1, f2 = tmp[0], tmp[1], tmp[2]
+    for i in range(3):
+        tmp[i] = rot[0, i] * f0 + rot[1, i] * f1 + rot[2, i] * f2
     _add(tau, forces, L.O_DIFF, tmp)
     nu = scr.nu
     for i in range(6):
         nu[i] = s[L.S_U + i]
-    rot = scr.rot
     dnu = scr.dnu
     perturbation_velocity(s, p[L.P_U_REF], rot, dnu)
     mu = scr.mu

@@ -125,10 +125,11 @@ def _sea(hs, tz, seed, n=100):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
-    "known deviation: the speed drops by 6.4 kn, not 1-3.5 kn. The mean earth-x force of the "
-    "non-linear Froude-Krylov integration is -820 kN (65 % of the calm-water resistance at "
-    "24 kn); radiation and diffraction add ~0 and -42 kN. That added resistance is of the "
-    "order of published values for Hs 6.5 m, but larger than the seed's. Under study."))
+    "known deviation: the speed drops by 4.9 kn, not 1-3.5 kn (6.4 kn before the diffraction "
+    "force was projected into body axes). The mean earth-x force of the non-linear "
+    "Froude-Krylov integration on the moving hull is about -0.8 MN (-20 kN on the hull held at "
+    "its calm equilibrium); the added-mass force, still applied in body axes, is the likely "
+    "remaining second-order surge term. Under study."))
 def test_speed_drop_in_heavy_head_seas_and_no_blow_up():
     """Hs 6.5 m, Tz 12.5 s at the thrust that gives 24 kn in calm water: the mean speed drops
     by 1 to 3.5 kn (the seed: about 2 kn); 3,600 s without NaN or capsize."""
