@@ -46,8 +46,8 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65):
 
 
 @pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policy lowers "
-                   "the brake-power std by about 25-35 % against the PI governor (target 50 %) "
-                   "and is about level with peak shaving (target 15 % below it)")
+                   "the brake-power std by 32 % against the PI governor (target 50 %) and by "
+                   "about 6 % against peak shaving (target 15 %)")
 def test_shipped_policy_reaches_the_issue_targets(hs65):
     pi, ps, ppo = hs65["PI governor"], hs65["peak shaving"], hs65[POLICY]
     assert _std(ppo).mean() <= 0.5 * _std(pi).mean()
@@ -66,7 +66,7 @@ def test_shipped_policy_has_no_limit_violation(hs65):
     pytest.param("parametric_roll", marks=pytest.mark.xfail(
         strict=True, reason="the policy, trained at the 24 kn setting (engines near MCR), does "
         "not transfer to the 18 kn setting of the parametric-roll case (engines at 45 % MCR): "
-        "measured +54 % brake-power std against the PI on 20 seeds")),
+        "measured +65 % brake-power std against the PI on these 10 seeds")),
 ])
 def test_shipped_policy_generalises(scenario):
     """Held-out Hs 3.25 m and the parametric-roll sea (10 seeds): not worse than the PI."""
