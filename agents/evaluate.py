@@ -130,7 +130,8 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     Returns arrays (n_steps, n_seeds[, 2]) at the control instants: ``time`` [s], ``power``
     [W], ``speed`` (engine) [rad/s], ``soc``, ``ship_speed`` [m/s], ``roll`` [rad], ``fuel``
     [kg per interval], ``fuel_eq`` [kg per interval], ``above_mcr`` and ``violation`` (bool),
-    ``alive`` (bool). ``fidelity`` and ``settle`` set the plant (None: the env defaults),
+    ``alive`` (bool), and ``terminated`` (n_seeds,) bool: the episode ended early (plant
+    failure). ``fidelity`` and ``settle`` set the plant (None: the env defaults),
     the same for every policy; the policy's own env settings do not change them.
     """
     from physics.plant import layout as L
@@ -201,6 +202,7 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
         if progress is not None:
             progress(1)
     venv.close()
+    h["terminated"] = ended
     return h
 
 

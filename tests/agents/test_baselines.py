@@ -118,17 +118,20 @@ def test_peak_shaving_lowers_brake_power_std_hs65_ten_seeds():
     107), 300 s episodes at the default training fidelity (statistics after 60 s): the peak
     shaving policy lowers the standard deviation of both engines' brake power against the PI
     governor alone on every seed, with the SOC inside [0.2, 0.9]."""
-    from agents.baselines.evaluation import evaluate
+    from agents.evaluate import episode_metrics, policy_spec, run_episodes
 
     seeds = list(range(200, 210))
-    n = 600
-    pi = evaluate(lambda v: PIGovernorPolicy(v.single_action_space), seeds, n)
-    ps = evaluate(lambda v: PeakShavingPolicy.from_env(v), seeds, n)
-    print("\nPI   brake power std [MW]:", np.round(pi["power_std"].mean(axis=1) / 1e6, 4))
-    print("peak brake power std [MW]:", np.round(ps["power_std"].mean(axis=1) / 1e6, 4))
-    print("mean PI, peak [MW]:", pi["power_std"].mean() / 1e6, ps["power_std"].mean() / 1e6)
+    hist, met = {}, {}
+    for name in ("pi", "peak_shaving"):
+        hist[name] = run_episodes(policy_spec(name), "scenarios/head_hs6.5.yaml", seeds, 300.0)
+        met[name] = episode_metrics(hist[name], 60.0)
+    pi, ps = met["pi"], met["peak_shaving"]
+    for side in ("port", "stbd"):
+        print(f"\n{side}: PI brake power std [MW]:", np.round(pi[f"power_std_{side}"], 4))
+        print(f"{side}: peak shaving             :", np.round(ps[f"power_std_{side}"], 4))
     print("SOC range:", ps["soc_min"].min(), ps["soc_max"].max())
-    print("fuel PI, peak [kg]:", pi["fuel_kg"].sum(), ps["fuel_kg"].sum())
-    assert not pi["terminated"].any() and not ps["terminated"].any()
-    assert np.all(ps["power_std"] < pi["power_std"])
+    print("fuel PI, peak [kg]:", pi["fuel"].sum(), ps["fuel"].sum())
+    assert not hist["pi"]["terminated"].any() and not hist["peak_shaving"]["terminated"].any()
+    for side in ("port", "stbd"):
+        assert np.all(ps[f"power_std_{side}"] < pi[f"power_std_{side}"])
     assert ps["soc_min"].min() > 0.2 and ps["soc_max"].max() < 0.9
