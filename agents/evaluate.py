@@ -122,6 +122,13 @@ def policy_spec(token: str) -> PolicySpec:
     return PolicySpec(pol.name, lambda v: pol, env)
 
 
+def _interval(spec: PolicySpec) -> float:
+    """Control interval of a policy's env [s] (the env default when it sets none)."""
+    from ship_env.config import EnvConfig
+
+    return float(spec.env.get("control_interval") or EnvConfig().control_interval)
+
+
 def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration: float, *,
                  parallel: bool = False, fidelity=None, settle: float | None = None,
                  progress=None) -> dict[str, np.ndarray]:
@@ -142,8 +149,7 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     env["fidelity"] = fidelity        # None: the env default, for every policy
     env["settle"] = settle
     env["max_machine_torque"] = 1.0   # the same sizing for every policy: the full rating
-    dt = float(env.get("control_interval") or 0.5)
-    n_steps = int(round(duration / dt))
+    n_steps = int(round(duration / _interval(spec)))
     if n_steps < 2:
         raise ValueError(f"duration = {duration} s is shorter than two control intervals")
     seeds = [int(s) for s in seeds]
@@ -273,7 +279,7 @@ def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: 
     if progress:
         from tqdm.auto import tqdm
 
-        n_total = len(specs) * len(scenarios) * int(round(duration / 0.5))
+        n_total = len(scenarios) * sum(int(round(duration / _interval(s))) for s in specs)
         bar = tqdm(total=n_total, desc="evaluate", unit="step", leave=False)
     per_seed, hists, rows = {}, {}, []
     for sc in scenarios:
