@@ -34,7 +34,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=200, help="env steps timed for the single env")
     ap.add_argument("--fidelity", default=None,
-                    help="mesh_scale,n_components,engine_model (default: training fidelity)")
+                    help="mesh_scale,n_components,engine_model[,motion_dt,propulsion_substeps] "
+                         "(default: training fidelity)")
     ap.add_argument("--sizes", default="2,8,32", help="N values")
     ap.add_argument("--parallel", action="store_true",
                     help="also time the native vector env with parallel=True (prange threads)")
@@ -42,11 +43,15 @@ def main() -> None:
     fid = ship_env.TRAINING_FIDELITY
     kw = {}
     if args.fidelity:
-        ms, nc, em = args.fidelity.split(",")
-        kw["fidelity"] = {"mesh_scale": float(ms), "n_components": int(nc), "engine_model": em}
+        f = args.fidelity.split(",")
+        kw["fidelity"] = {"mesh_scale": float(f[0]), "n_components": int(f[1]),
+                          "engine_model": f[2]}
+        if len(f) == 5:
+            kw["fidelity"].update(motion_dt=float(f[3]), propulsion_substeps=int(f[4]))
         label = args.fidelity
     else:
-        label = f"{fid.mesh_scale},{fid.n_components},{fid.engine_model}"
+        label = (f"{fid.mesh_scale},{fid.n_components},{fid.engine_model},{fid.motion_dt},"
+                 f"{fid.propulsion_substeps}")
     print(f"fidelity {label}; control interval 0.5 s; cores visible {os.cpu_count()}")
     env = gym.make("ShipPropulsion-v0", **kw)
     env.reset(seed=0)

@@ -17,11 +17,16 @@ __all__ = ["ACTION_MODES", "TRAINING_FIDELITY", "RewardConfig", "EnvConfig"]
 ACTION_MODES = ("pto_pti", "setpoint", "both")
 """``pto_pti``: torque of each shaft machine; ``setpoint``: governor setpoint offsets; both."""
 
-TRAINING_FIDELITY = FidelityConfig(mesh_scale=0.5, n_components=40, engine_model="mean_value")
+TRAINING_FIDELITY = FidelityConfig(mesh_scale=0.5, n_components=40, engine_model="mean_value",
+                                   motion_dt=0.5, propulsion_substeps=5)
 """Default fidelity of the environments: half-resolution hull mesh (pressure integration of
-the Froude-Krylov and hydrostatic loads), 40 wave components on the wavenumber grid and the
-mean-value engine. About 0.4 ms of CPU per 0.1 s plant step on the development machine (against
-~2 ms at full fidelity: default mesh, 100 components); see ``benchmarks/env.py``."""
+the Froude-Krylov and hydrostatic loads), 40 wave components on the wavenumber grid, the
+mean-value engine, and the multi-rate step: the ship's motions in RK4 steps of 0.5 s, the
+propulsion chain in 5 sub-steps of 0.1 s within each (:mod:`physics.plant.kernels`). About
+0.8 ms of CPU per 0.5 s env step on the development machine, against 2.7 ms with the motions
+at 0.1 s; see ``benchmarks/env.py``. Measured against motion and propulsion steps of 0.05 s
+(PI governor and peak shaving, 4 head-sea seeds of 600 s, Hs 6.5 m): brake-power standard
+deviation +4.4 % (+2.2 % to +6.4 % over the seeds), ship speed +0.04 kn, fuel +0.05 %."""
 
 
 @dataclass(frozen=True)

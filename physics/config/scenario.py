@@ -41,7 +41,12 @@ class SetpointRampConfig:
 
 @dataclass(frozen=True)
 class FidelityConfig:
-    """Model fidelity: hull mesh resolution, wave components, engine variant."""
+    """Model fidelity: hull mesh resolution, wave components, engine variant, time steps.
+
+    The coupled plant advances the ship's motions by ``motion_dt`` (RK4 or Heun, radiation
+    memory sampled at that step) and the propulsion chain in ``propulsion_substeps`` equal
+    sub-steps within it (multi-rate; see :mod:`physics.plant.kernels`).
+    """
 
     mesh_scale: float = param(1.0, unit="-", gt=0.1, le=4.0,
                               doc="hull panel resolution relative to the ship config's mesh")
@@ -49,6 +54,12 @@ class FidelityConfig:
                                      doc="wave components (null: the sea state's own number)")
     engine_model: str | None = param(None, choices=("cycle", "mean_value"),
                                      doc="engine variant (null: the engine config's own)")
+    motion_dt: float | None = param(None, unit="s", gt=0.0, le=0.5,
+                                    doc="time step of the 6-DoF motions, the coupled plant's "
+                                        "outer step (null: the seakeeping config's dt)")
+    propulsion_substeps: int = param(1, unit="-", ge=1, le=50,
+                                     doc="sub-steps of the propulsion chain (propellers, "
+                                         "governors, engines, shafts, battery) per motion step")
 
 
 @dataclass(frozen=True)

@@ -1,21 +1,31 @@
 """The one coupled step of the propulsion plant in waves (numba), for one ship or a batch.
 
-Order within one outer step dt (operator splitting; every sub-model sees the others' values
-from the start of the step):
+Order within one outer step dt, the motion step (operator splitting; every sub-model sees the
+others' values from the start of its own step):
 
 1. the propeller hubs' positions from the ship's pose, and the incident-wave elevation above
    them (and at the bow and the CG, for the outputs);
 2. each propeller's thrust and torque at the ship's surge speed, its shaft speed and its
    submergence h = eta - z_hub (ventilation and emergence losses included);
-3. the 6-DoF ship motions over dt with the propellers' hull thrust (1 - t) T held
-   (:func:`physics.seakeeping.dynamics_kernels.step`: RK4 or Heun);
-4. each governor (setpoint = base x ramp + control offset; smoke limiter on the charge-air
-   pressure of the previous step) and each engine over dt at its shaft's speed
+3. the 6-DoF ship motions over dt with the propellers' hull thrust (1 - t) T held: steps 1-2
+   at the step's midpoint, the pose predicted linearly from the start's pose and earth-frame
+   rates, the shaft and surge speeds of the start (second-order accurate for the thrust's mean
+   over the step) (:func:`physics.seakeeping.dynamics_kernels.step`: RK4 or Heun);
+4. the propulsion chain in ``m`` equal sub-steps h = dt / m (``K_SUBSTEPS``, the fidelity's
+   ``propulsion_substeps``): at the start of each sub-step j > 0 the pose is the cubic Hermite
+   interpolant of the pose and its earth-frame rates at both ends of the motion step (the surge
+   speed linear), and the waves and propeller loads of steps 1-2 are evaluated there; then
+   each governor (setpoint = base x ramp + control offset; smoke limiter on the charge-air
+   pressure of the previous sub-step) and each engine over h at its shaft's speed
    (:func:`physics.engine.step_kernels.engine_advance`: crank-angle sub-steps or mean-value);
-5. the shaft lines and the battery over dt by Heun's method, with the engine torque held, the
-   PTO/PTI torques from the battery-limited machines, and the propeller torque re-evaluated at
-   the predicted shaft speed;
+5. within each sub-step, the shaft lines and the battery over h by Heun's method, with the
+   engine torque held, the PTO/PTI torques from the battery-limited machines, and the
+   propeller torque re-evaluated at the predicted shaft speed;
 6. status: capsize, non-finite state, engine stall or overspeed trip, engine model failure.
+
+With m = 1 (the default) everything advances by dt together. The multi-rate form m > 1 lets
+the ship's motions (periods of 5 s and more, the costly pressure integration) take a longer
+step than the shaft and engine dynamics (time constants of a fraction of a second).
 
 Port and starboard chains are independent (their own hub positions, waves, shafts, engines and
 governors); they share the ship and the battery.
@@ -34,6 +44,7 @@ from physics.hybrid.battery_kernels import N_STATES as N_BATTERY_STATES
 from physics.plant import layout as L
 from physics.propeller import propeller_kernels as PK
 from physics.seakeeping import layout as SL
+from physics.seakeeping import rigid_body_kernels as RB
 from physics.seakeeping.dynamics_kernels import step as seakeeping_step
 from physics.shaft import shaft_kernels as SK
 from physics.waves.grid_kernels import component_phasors, grid_elevation
@@ -85,6 +96,80 @@ def _shaft_rates(model, omega, batt, u, pw, control, q_engine, q_prop, d_omega, 
 
 
 @njit
+def _pose_rates(sk, out):
+    """Earth-frame pose rates d(x, y, z, phi, theta, psi)/dt of a seakeeping state into ``out``."""
+    cf, sf = math.cos(sk[SL.S_ROLL]), math.sin(sk[SL.S_ROLL])
+    ct, st = math.cos(sk[SL.S_PITCH]), math.sin(sk[SL.S_PITCH])
+    cp, sp = math.cos(sk[SL.S_YAW]), math.sin(sk[SL.S_YAW])
+    u, v, w = sk[SL.S_U], sk[SL.S_V], sk[SL.S_W]
+    # R = Rz(psi) Ry(theta) Rx(phi) times the body velocity
+    out[0] = cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w
+    out[1] = sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w
+    out[2] = -st * u + ct * sf * v + ct * cf * w
+    RB.euler_rates(sk[SL.S_ROLL], sk[SL.S_PITCH], sk[SL.S_P], sk[SL.S_Q], sk[SL.S_R], out[3:6])
+
+
+@njit
+def _propeller_loads(model, pw, u):
+    """Each propeller's loads at the shaft speeds in ``pw.omega`` (waves from _wave_points)."""
+    for side in range(2):
+        n = pw.omega[side] / (2.0 * math.pi)
+        PK.propeller_forces(model.prop[side], u, n, pw.eta[side], pw.hub[side, 2],
+                            pw.prop_out[side])
+        pw.thrust[side] = pw.prop_out[side, PK.O_HULL_THRUST]
+        for k in range(PK.N_OUTPUTS):
+            pw.prop_out0[side, k] = pw.prop_out[side, k]
+
+
+@njit
+def _propulsion_substep(model, pw, state, control, t, h, u):
+    """Governors, engines, shafts and battery over one sub-step ``h`` [s] from time ``t``.
+
+    The propellers see the surge speed ``u`` and the waves and hub positions in ``pw`` (of the
+    sub-step's start); the fuel burnt is added to ``pw.fuel_acc``.
+    """
+    idx = model.idx
+    ctl = model.ctl
+    omega = pw.omega
+    n_e = idx[L.I_N_ENGINE]
+    gear = model.shaft[SK.P_GEAR_RATIO]
+    ramp = 1.0
+    if t >= ctl[L.K_RAMP_START]:
+        ramp = ctl[L.K_RAMP_RATIO]
+    for side in range(2):
+        omega_e = gear * omega[side]
+        setpoint = ctl[L.K_SETPOINT] * ramp + control[L.C_SETPOINT + side]
+        g0 = idx[L.I_GOVERNOR + side]
+        GK.governor_step(model.governor, state[g0:g0 + GK.G_N_STATES], setpoint, omega_e,
+                         state[idx[L.I_P_CHARGE + side]], h, pw.gov_out[side])
+        fuel = pw.gov_out[side, GK.G_OUT_RACK] * model.engine[EL.P_MF_FULL]
+        e0 = idx[L.I_ENGINE + side]
+        engine_advance(model.engine, state[e0:e0 + n_e], h, omega_e, fuel, pw.eng_out[side])
+        pw.q_engine[side] = pw.eng_out[side, EL.O_TORQUE]
+        state[idx[L.I_P_CHARGE + side]] = pw.eng_out[side, EL.O_P_IM]
+        pw.fuel_acc[side] += pw.eng_out[side, EL.O_FUEL_RATE] * h
+    # shafts and battery by Heun
+    b0 = idx[L.I_BATTERY]
+    batt = state[b0:b0 + N_BATTERY_STATES]
+    _shaft_rates(model, omega, batt, u, pw, control, pw.q_engine, pw.q_prop, pw.d_omega,
+                 pw.d_batt)
+    for side in range(2):
+        pw.omega_pred[side] = omega[side] + h * pw.d_omega[side]
+        pw.m_torque0[side] = pw.machine_q[side]
+    for k in range(N_BATTERY_STATES):
+        pw.batt_pred[k] = batt[k] + h * pw.d_batt[k]
+    for k in range(HK.N_OUTPUTS):
+        pw.hyb_out0[k] = pw.hyb_out[k]
+    _shaft_rates(model, pw.omega_pred, pw.batt_pred, u, pw, control, pw.q_engine, pw.q_prop2,
+                 pw.d_omega2, pw.d_batt2)
+    for side in range(2):
+        state[idx[L.I_SHAFT + side]] = omega[side] + 0.5 * h * (pw.d_omega[side]
+                                                                + pw.d_omega2[side])
+    for k in range(N_BATTERY_STATES):
+        batt[k] += 0.5 * h * (pw.d_batt[k] + pw.d_batt2[k])
+
+
+@njit
 def plant_step(model, sea, scr, pw, state, memory, control, out):
     """Advance one ship's plant state over one outer step (see the module docstring).
 
@@ -105,65 +190,59 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
     control : ndarray (N_CONTROLS,)
         PTO/PTI torque commands [N m] and setpoint offsets [rad/s].
     out : ndarray (N_OUTPUTS,)
-        Outputs of the step.
+        Outputs of the step (the ship and the propulsion chain at its end; the fuel burnt
+        summed over its sub-steps).
     """
     idx = model.idx
     ctl = model.ctl
     dt = ctl[L.K_DT]
+    m = int(ctl[L.K_SUBSTEPS])
+    h = dt / m
     t = state[idx[L.I_TIME]]
     sk = state[idx[L.I_SK]:idx[L.I_SK] + idx[L.I_N_SK]]
     pose = sk[0:6]
-    u = sk[SL.S_U]
-    # 1-2: waves at the hubs, propeller loads at the shaft speeds of the start of the step
-    _wave_points(model, sea, pw, pose, t)
-    omega = pw.omega
+    u0 = sk[SL.S_U]
     for side in range(2):
-        omega[side] = state[idx[L.I_SHAFT + side]]
-        n = omega[side] / (2.0 * math.pi)
-        PK.propeller_forces(model.prop[side], u, n, pw.eta[side], pw.hub[side, 2],
-                            pw.prop_out[side])
-        pw.thrust[side] = pw.prop_out[side, PK.O_HULL_THRUST]
-    for side in range(2):
-        for k in range(PK.N_OUTPUTS):
-            pw.prop_out0[side, k] = pw.prop_out[side, k]
-    # 3: ship motions
+        pw.omega[side] = state[idx[L.I_SHAFT + side]]
+    for k in range(6):
+        pw.pose0[k] = pose[k]
+    _pose_rates(sk, pw.rate0)
+    # 1-3: the hull thrust held over the motion step is the propellers' thrust at its midpoint,
+    # with the pose predicted from the start's pose and rates (second-order accurate in dt for
+    # the thrust's mean over the step) and the shaft speeds and surge speed of the start
+    for k in range(6):
+        pw.pose_sub[k] = pose[k] + 0.5 * dt * pw.rate0[k]
+    _wave_points(model, sea, pw, pw.pose_sub, t + 0.5 * dt)
+    _propeller_loads(model, pw, u0)
     seakeeping_step(model.sk, sea, scr, memory, t, sk, pw.thrust, pw.sk_out)
-    # 4: governors and engines
-    n_e = idx[L.I_N_ENGINE]
-    gear = model.shaft[SK.P_GEAR_RATIO]
-    ramp = 1.0
-    if t >= ctl[L.K_RAMP_START]:
-        ramp = ctl[L.K_RAMP_RATIO]
-    for side in range(2):
-        omega_e = gear * omega[side]
-        setpoint = ctl[L.K_SETPOINT] * ramp + control[L.C_SETPOINT + side]
-        g0 = idx[L.I_GOVERNOR + side]
-        GK.governor_step(model.governor, state[g0:g0 + GK.G_N_STATES], setpoint, omega_e,
-                         state[idx[L.I_P_CHARGE + side]], dt, pw.gov_out[side])
-        fuel = pw.gov_out[side, GK.G_OUT_RACK] * model.engine[EL.P_MF_FULL]
-        e0 = idx[L.I_ENGINE + side]
-        engine_advance(model.engine, state[e0:e0 + n_e], dt, omega_e, fuel, pw.eng_out[side])
-        pw.q_engine[side] = pw.eng_out[side, EL.O_TORQUE]
-        state[idx[L.I_P_CHARGE + side]] = pw.eng_out[side, EL.O_P_IM]
-    # 5: shafts and battery by Heun
-    b0 = idx[L.I_BATTERY]
-    batt = state[b0:b0 + N_BATTERY_STATES]
-    _shaft_rates(model, omega, batt, u, pw, control, pw.q_engine, pw.q_prop, pw.d_omega,
-                 pw.d_batt)
-    for side in range(2):
-        pw.omega_pred[side] = omega[side] + dt * pw.d_omega[side]
-        pw.m_torque0[side] = pw.machine_q[side]
-    for k in range(N_BATTERY_STATES):
-        pw.batt_pred[k] = batt[k] + dt * pw.d_batt[k]
-    for k in range(HK.N_OUTPUTS):
-        pw.hyb_out0[k] = pw.hyb_out[k]
-    _shaft_rates(model, pw.omega_pred, pw.batt_pred, u, pw, control, pw.q_engine, pw.q_prop2,
-                 pw.d_omega2, pw.d_batt2)
-    for side in range(2):
-        state[idx[L.I_SHAFT + side]] = omega[side] + 0.5 * dt * (pw.d_omega[side]
-                                                                 + pw.d_omega2[side])
-    for k in range(N_BATTERY_STATES):
-        batt[k] += 0.5 * dt * (pw.d_batt[k] + pw.d_batt2[k])
+    u1 = sk[SL.S_U]
+    if m > 1:
+        _pose_rates(sk, pw.rate1)
+    # 4-5: the propulsion chain in m sub-steps; the pose within the motion step by cubic
+    # Hermite interpolation of the pose and its rates at both ends, the surge speed linearly
+    pw.fuel_acc[0] = 0.0
+    pw.fuel_acc[1] = 0.0
+    for j in range(m):
+        tj = t + j * h
+        uj = u0
+        if j == 0:
+            _wave_points(model, sea, pw, pw.pose0, t)
+            _propeller_loads(model, pw, u0)
+        else:
+            s = j / m
+            h00 = (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s)
+            h10 = s * (1.0 - s) * (1.0 - s) * dt
+            h01 = s * s * (3.0 - 2.0 * s)
+            h11 = -s * s * (1.0 - s) * dt
+            for k in range(6):
+                pw.pose_sub[k] = (h00 * pw.pose0[k] + h10 * pw.rate0[k] + h01 * pose[k]
+                                  + h11 * pw.rate1[k])
+            uj = u0 + s * (u1 - u0)
+            _wave_points(model, sea, pw, pw.pose_sub, tj)
+            for side in range(2):
+                pw.omega[side] = state[idx[L.I_SHAFT + side]]
+            _propeller_loads(model, pw, uj)
+        _propulsion_substep(model, pw, state, control, tj, h, uj)
     state[idx[L.I_TIME]] = t + dt
     _write_outputs(model, sk, pw, state, control, dt, out)
 
@@ -230,7 +309,7 @@ def _write_outputs(model, sk, pw, state, control, dt, out):
         out[o + L.S_MACHINE_CURTAIL] = pw.hyb_out0[HK.O_CURTAILMENT + side]
         out[o + L.S_MACHINE_FLAGS] = pw.hyb_out0[HK.O_FLAGS + side]
         out[o + L.S_MACHINE_POWER] = pw.hyb_out0[HK.O_ELECTRIC_POWER + side]
-        out[o + L.S_FUEL_USED] = eo[EL.O_FUEL_RATE] * dt
+        out[o + L.S_FUEL_USED] = pw.fuel_acc[side]
         if status == L.ST_OK:
             if eo[EL.O_STATUS] != 0.0:
                 status = L.ST_ENGINE

@@ -38,9 +38,10 @@ K_RAMP_START = 1       # setpoint ramp start [s] (inf: no ramp)
 K_RAMP_RATIO = 2       # final / initial setpoint [-]
 K_STALL_SPEED = 3      # engine speed below which the engine stalls [rad/s]
 K_TRIP_SPEED = 4       # overspeed trip [rad/s]
-K_DT = 5               # outer step [s]
+K_DT = 5               # outer step: the motion step [s]
 K_WAVE_ON = 6          # 1: the sea acts on the propellers (always 1 in use; 0 for tests)
-N_CTL = 7
+K_SUBSTEPS = 7         # propulsion sub-steps per outer step [-] (an integer >= 1)
+N_CTL = 8
 
 # --- outputs (per step) --------------------------------------------------------------------------
 # ship

@@ -43,7 +43,8 @@ PlantWork = namedtuple("PlantWork", [
     "hub", "px", "py", "eta", "c_re", "c_im", "work", "prop_out", "prop_out0", "thrust", "omega",
     "sk_out", "gov_out", "eng_out", "q_engine", "q_prop", "q_prop2", "d_omega", "d_omega2",
     "omega_pred", "machine_speed", "machine_cmd", "machine_q", "m_torque0", "hyb_out",
-    "hyb_out0", "d_batt", "d_batt2", "batt_pred", "shaft_state", "shaft_d", "shaft_out"])
+    "hyb_out0", "d_batt", "d_batt2", "batt_pred", "shaft_state", "shaft_d", "shaft_out",
+    "pose0", "rate0", "rate1", "pose_sub", "fuel_acc"])
 
 
 def build_work(n_components: int) -> PlantWork:
@@ -57,7 +58,8 @@ def build_work(n_components: int) -> PlantWork:
         d_omega2=z(2), omega_pred=z(2), machine_speed=z(2), machine_cmd=z(2), machine_q=z(2),
         m_torque0=z(2), hyb_out=z(HK.N_OUTPUTS), hyb_out0=z(HK.N_OUTPUTS),
         d_batt=z(N_BATTERY_STATES), d_batt2=z(N_BATTERY_STATES), batt_pred=z(N_BATTERY_STATES),
-        shaft_state=z(SK.N_STATES), shaft_d=z(SK.N_STATES), shaft_out=z((2, SK.N_OUTPUTS)))
+        shaft_state=z(SK.N_STATES), shaft_d=z(SK.N_STATES), shaft_out=z((2, SK.N_OUTPUTS)),
+        pose0=z(6), rate0=z(6), rate1=z(6), pose_sub=z(6), fuel_acc=z(2))
 
 
 @dataclass(frozen=True)
@@ -94,8 +96,14 @@ class PlantBuilder:
 
             mesh = ropax_hull(ship.hull, ship.mesh.scaled(fid.mesh_scale))
         prop_cfg = scenario.propulsion
+        sk_cfg = scenario.seakeeping
+        if fid.motion_dt is not None:
+            import dataclasses
+
+            sk_cfg = dataclasses.replace(sk_cfg, integrator=dataclasses.replace(
+                sk_cfg.integrator, dt=fid.motion_dt))
         self.motions, self.particulars = build_ship_motions(
-            ship, scenario.seakeeping, speed=scenario.speed, mesh=mesh,
+            ship, sk_cfg, speed=scenario.speed, mesh=mesh,
             prop_position=prop_cfg.propeller.position)
         hub_depth = -(self.motions.equilibrium[2] + prop_cfg.propeller.position[2])
         radius = 0.5 * prop_cfg.propeller.diameter
@@ -150,6 +158,7 @@ class PlantBuilder:
         ctl[L.K_TRIP_SPEED] = 1.15 * rated
         ctl[L.K_DT] = float(sk.params[SL.P_DT])
         ctl[L.K_WAVE_ON] = 1.0
+        ctl[L.K_SUBSTEPS] = float(fid.propulsion_substeps)
         self.model = PlantModel(sk=sk, prop=prop, shaft=shaft, hybrid=hybrid,
                                 engine=self.engine.params, governor=gov, idx=idx, ctl=ctl,
                                 bow_x=float(0.5 * ship.hull.lpp - ship.mass.lcg))

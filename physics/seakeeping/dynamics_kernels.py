@@ -344,32 +344,43 @@ def step(model, sea, scr, memory, t, s, thrust, out):
     hist = memory[:n_hist * 6].reshape((n_hist, 6))
     head = int(memory[n_hist * 6])
     fill = int(memory[n_hist * 6 + 1])
-    mu_hist = scr.mu_hist
+    # history part of the convolution at the step's start (lags k dt from t) and at its end
+    # (lags from t + dt: dnu(t) at lag dt); a stage at t + c dt takes their linear
+    # interpolation (1 - c) mu_0 + c mu_1, so that the memory is second-order accurate in dt
+    # at every stage, not lagged by c dt
+    mu0 = scr.mu_hist
+    mu1 = scr.mu_hist1
+    mu_c = scr.mu_stage
     if p[L.P_RADIATION] == L.CONVOLUTION:
-        convolution_history(model.ret_kernel, model.ret_pairs, hist, head, fill, dt, mu_hist)
+        convolution_history(model.ret_kernel, model.ret_pairs, hist, head, fill, dt, mu0)
+        nxt = head + 1 if head + 1 < n_hist else 0
+        convolution_history(model.ret_kernel, model.ret_pairs, hist, nxt, fill + 1, dt, mu1)
     else:
         for i in range(6):
-            mu_hist[i] = 0.0
+            mu0[i] = 0.0
+            mu1[i] = 0.0
+    for i in range(6):
+        mu_c[i] = 0.5 * (mu0[i] + mu1[i])
     k1, k2, k3, k4, st = scr.k1, scr.k2, scr.k3, scr.k4, scr.stage
     forces = out
     if p[L.P_METHOD] == L.RK4:
-        nw = rhs(model, sea, scr, t, s, thrust, mu_hist, forces, k1)
+        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k1[i]
-        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_hist, forces, k2)
+        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k2)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k2[i]
-        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_hist, forces, k3)
+        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k3)
         for i in range(n):
             st[i] = s[i] + dt * k3[i]
-        nw = rhs(model, sea, scr, t + dt, st, thrust, mu_hist, forces, k4)
+        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k4)
         for i in range(n):
             s[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
     else:
-        nw = rhs(model, sea, scr, t, s, thrust, mu_hist, forces, k1)
+        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1)
         for i in range(n):
             st[i] = s[i] + dt * k1[i]
-        nw = rhs(model, sea, scr, t + dt, st, thrust, mu_hist, forces, k2)
+        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k2)
         for i in range(n):
             s[i] += 0.5 * dt * (k1[i] + k2[i])
     # the velocity at t + dt joins the convolution history

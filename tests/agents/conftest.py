@@ -7,7 +7,8 @@ import yaml
 
 TINY_ENV = {
     "scenario": "scenarios/head_hs6.5.yaml",
-    "fidelity": {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mean_value"},
+    "fidelity": {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mean_value",
+                 "motion_dt": 0.5, "propulsion_substeps": 5},
     "settle": 10.0,
 }
 

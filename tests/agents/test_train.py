@@ -114,14 +114,16 @@ def _episode_return(policy, cfg, seeds):
 def test_short_training_improves_the_evaluation_reward(tiny_config, tmp_path):
     """Learnability: the SOC part pulls towards 0.7 from the initial 0.6, so charging (PTO,
     negative torque) pays; PPO finds that in 12,288 steps (about a minute; with 4,096 steps
-    it had not yet, for seeds 0-2). The zero action (the PI baseline, also what the untrained
-    network outputs) is the reference. Measured: -308.4 vs -318.4 with mean action -0.40
-    (constant full PTO, curtailed by the battery's charge limit: -294)."""
+    it had not yet, for seeds 0-2; at a learning rate of 3e-3 it drifted the other way after
+    the radiation-memory fix changed the trajectories' round-off). The zero action (the PI
+    baseline, also what the untrained network outputs) is the reference. Measured: -308.4 vs
+    -318.4 with mean action -0.51 (constant full PTO, curtailed by the battery's charge
+    limit: -294)."""
     cfg = load_train_config(tiny_config(
         total_timesteps=12288, n_envs=4,
         env={"reward": {"load": 0.0, "fuel": 0.0, "soc": 100.0, "limits": 0.0,
                         "soc_target": 0.7}},
-        ppo={"n_steps": 16, "batch_size": 64, "n_epochs": 10, "learning_rate": 3e-3,
+        ppo={"n_steps": 16, "batch_size": 64, "n_epochs": 10, "learning_rate": 1e-3,
              "log_std_init": -0.5, "gamma": 0.99, "gae_lambda": 0.95},
         eval={"freq": 100_000, "n_episodes": 2}, checkpoint_freq=100_000))
     run = train(cfg, tmp_path, progress=False, tensorboard=False)

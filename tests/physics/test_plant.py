@@ -87,3 +87,32 @@ def test_bad_scenario_value_is_refused(tmp_path):
     p.write_text(text.replace("speed_kn: 24.0", "speed_kn: -3"))
     with pytest.raises(ConfigError, match="speed_kn"):
         load(ScenarioConfig, p)
+
+
+def test_multi_rate_step_follows_the_single_rate_step():
+    """Motions in steps of 0.5 s with the propulsion chain in 5 sub-steps of 0.1 s (the
+    environments' training fidelity) against everything at 0.1 s, same sea, 300 s after the
+    settling: the statistics the studies use agree within the stated tolerances (measured:
+    brake-power std +1.8 %, heave std +0.3 %, speed +0.02 kn, fuel +0.00 %, correlation of
+    the engine-power records 0.994)."""
+    def run(dt, m):
+        fid = dataclasses.replace(FAST.fidelity, motion_dt=dt, propulsion_substeps=m)
+        return Simulator(dataclasses.replace(FAST, fidelity=fid)).run(300.0, settle=30.0)
+
+    one, multi = run(0.1, 1), run(0.5, 5)
+    assert multi.attrs["stop_reason"] == "completed"
+    keep = one["time"].values > 30.0
+    p1 = one["engine_power"].values[keep]
+    p5 = multi["engine_power"].values[keep]
+    ratio = p5.std(axis=0) / p1.std(axis=0)
+    z = multi["heave"].values[keep].std() / one["heave"].values[keep].std()
+    du = float(multi["speed"][keep].mean() - one["speed"][keep].mean())
+    fuel = float(multi["fuel_used"].sum() / one["fuel_used"].sum())
+    corr = np.corrcoef(p1[:, 0], p5[:, 0])[0, 1]
+    print(f"multi-rate / single-rate: power std {ratio}, heave std {z:.4f}, speed {du:+.3f} kn, "
+          f"fuel {fuel:.4f}, power correlation {corr:.3f}")
+    assert np.all(np.abs(ratio - 1.0) < 0.06)   # the 4-seed mean was +3.4 % (ship_env.config)
+    assert abs(z - 1.0) < 0.01
+    assert abs(du) < 0.1
+    assert abs(fuel - 1.0) < 0.003
+    assert corr > 0.9

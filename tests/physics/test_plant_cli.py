@@ -68,7 +68,7 @@ def test_simulate_writes_netcdf_summary_and_figures(runs):
 def test_netcdf_reopens_with_the_config_used(runs):
     with xr.open_dataset(runs["a"] / "coarse.nc", engine="h5netcdf") as ds:
         sc = json.loads(ds.attrs["scenario"])
-        assert sc["fidelity"] == COARSE
+        assert {k: sc["fidelity"][k] for k in COARSE} == COARSE
         assert sc["duration"] == 20.0 and sc["seed"] == 7 and ds.attrs["seed"] == 7
         assert sc["sea_state"]["hs"] == 6.5 and sc["speed_kn"] == 24.0
         assert ds.attrs["stop_reason"] == "completed" and ds.attrs["settle_s"] == 10.0

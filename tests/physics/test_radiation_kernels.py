@@ -109,3 +109,25 @@ def test_state_space_reproduces_frequency_domain(omega):
     np.testing.assert_allclose(out[late], np.real(k_hat(omega) * np.exp(1j * omega * ts[late])),
                                atol=1e-6)
     assert dx[2] == 0.0  # padded slot stays inert
+
+
+def test_history_at_the_step_end_equals_the_history_after_the_next_sample():
+    """The integrator's stages at t + dt take the history part with lags from t + dt
+    (``convolution_history`` on the ring one row ahead): the same sum as after the velocity at
+    t + dt has been pushed, whatever that velocity, including across the ring's wrap."""
+    rng = np.random.default_rng(3)
+    n_lag, dt = 7, 0.1
+    kernel = rng.normal(size=(n_lag, 2))
+    pairs = np.array([[2, 2], [4, 2]], dtype=np.int64)
+    hist = np.zeros((n_lag, 6))
+    head, n_valid = -1, 0
+    for _ in range(2 * n_lag + 3):  # wraps the ring twice
+        head, n_valid = push_history(hist, head, n_valid, rng.normal(size=6))
+        ahead = np.zeros(6)
+        nxt = head + 1 if head + 1 < n_lag else 0
+        convolution_history(kernel, pairs, hist, nxt, n_valid + 1, dt, ahead)
+        h2 = hist.copy()
+        head2, n2 = push_history(h2, head, n_valid, rng.normal(size=6))
+        after = np.zeros(6)
+        convolution_history(kernel, pairs, h2, head2, n2, dt, after)
+        np.testing.assert_allclose(ahead, after, rtol=0, atol=1e-12)

@@ -182,3 +182,24 @@ def test_parametric_roll_in_the_seeds_irregular_sea():
     peak = float(np.degrees(np.abs(ds["roll"])).max())
     print(f"max roll {peak:.1f} deg")
     assert 12.0 < peak < 35.0
+
+
+def test_heave_decay_converges_at_second_order_in_the_time_step():
+    """The radiation memory at each RK4 stage is the history part interpolated between the
+    step's start and end (not the start's, lagged by the stage offset): the heave decay
+    converges at second order. Measured on the single-DOF heave decay from 0.3 m (20 s),
+    largest error of the heave record against dt = 0.025 s: 5.1e-4 / 1.3e-4 m at dt 0.2 / 0.1 s
+    (ratio 4.0); with the lagged memory 9.6e-3 / 4.3e-3 m (ratio 2.3, first order)."""
+    def record(dt):
+        sk = dataclasses.replace(SK, integrator=dataclasses.replace(SK.integrator, dt=dt))
+        sm, _ = build_ship_motions(SHIP, sk, speed=0.0, free_dofs=single(2))
+        _, _, ds = decay_test(sm, "heave", 0.3, 20.0)
+        t = ds["time"].values
+        keep = np.isclose(np.mod(t + 1e-9, 0.4), 0.0, atol=1e-6)
+        return ds["z"].values[keep]
+
+    ref = record(0.025)
+    e = [np.abs(record(dt) - ref).max() for dt in (0.2, 0.1)]
+    print(f"heave decay errors dt 0.2 / 0.1: {e[0]:.2e} / {e[1]:.2e} m, ratio {e[0] / e[1]:.1f}")
+    assert e[0] / e[1] > 3.5
+    assert e[1] < 1e-3 * 0.3
