@@ -35,8 +35,8 @@ SeaArrays = namedtuple("SeaArrays", [
     "amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_amp", "dif_phase", "kx", "ky"])
 
 Scratch = namedtuple("Scratch", [
-    "fk", "f3", "m3", "rot", "pose", "tau", "tmp6", "nu", "dnu", "mu", "mu_hist", "mu_hist1", "mu_stage",
-    "k1", "k2", "k3", "k4", "stage", "a_pose", "m_pose"])
+    "fk", "f3", "m3", "rot", "pose", "tau", "tmp6", "nu", "dnu", "mu", "mu_hist", "mu_hist1",
+    "mu_stage", "k1", "k2", "k3", "k4", "stage", "a_pose", "m_pose"])
 
 
 @dataclass(frozen=True)
@@ -283,5 +283,6 @@ def build_scratch(model: SeakeepingModel, n_components: int) -> Scratch:
         fk=fk_work(model.verts.shape[0], model.faces.shape[0], model.edges.shape[0],
                    n_components),
         f3=e(3), m3=e(3), rot=e((3, 3)), pose=e(6), tau=e(6), tmp6=e(6), nu=e(6), dnu=e(6),
-        mu=e(6), mu_hist=e(6), mu_hist1=e(6), mu_stage=e(6), k1=e(ns), k2=e(ns), k3=e(ns), k4=e(ns), stage=e(ns),
+        mu=e(6), mu_hist=e(6), mu_hist1=e(6), mu_stage=e(6), k1=e(ns), k2=e(ns), k3=e(ns),
+        k4=e(ns), stage=e(ns),
         a_pose=e((6, 6)), m_pose=e((6, 7)))

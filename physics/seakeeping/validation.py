@@ -54,6 +54,51 @@ def fit_decay(t: np.ndarray, x: np.ndarray) -> tuple[float, float]:
     return 2 * math.pi / wn, float(zeta)
 
 
+def cummins_decay_reference(omega: np.ndarray, added_mass: np.ndarray, damping: np.ndarray,
+                            added_mass_inf: float, inertia: float, stiffness: float,
+                            offset: float, t: np.ndarray, *, omega_max: float = 30.0,
+                            d_omega: float = 5e-4) -> np.ndarray:
+    """Free decay of one DOF from rest at ``offset``, from its frequency-domain coefficients.
+
+    An independent reference for the time-domain decay (no retardation function, convolution
+    or integrator): the Cummins equation of one DOF, (I + A_inf) x'' + int K x' + C x = 0,
+    released from x(0) = x0 at rest after a rest at x0, has the Fourier transform
+
+        X(omega) = x0 [i omega (I + A(omega)) + B(omega)] / [C - omega^2 (I + A(omega))
+                   + i omega B(omega)],
+
+    and, x being causal, x(t) = 2/pi int_0^inf Re X(omega) cos(omega t) d omega for t > 0
+    (midpoint rule on a grid of ``d_omega`` up to ``omega_max`` [rad/s]).
+
+    The coefficients are interpolated linearly on the database grid ``omega`` (rad/s);
+    below its first frequency A is held and B falls linearly to 0 at omega = 0; above its last
+    frequency omega_N, A(omega) = A_inf + (A(omega_N) - A_inf) (omega_N / omega)^2 and
+    B(omega) = B(omega_N) (omega_N / omega)^4 (the decay of the potential-flow coefficients at
+    high frequency). Units: ``inertia``, ``added_mass`` [kg or kg m^2], ``damping`` [N s/m or
+    N m s], ``stiffness`` [N/m or N m], ``t`` [s]; returns x(t) in the unit of ``offset``.
+    """
+    omega = np.asarray(omega, float)
+    a_db = np.asarray(added_mass, float)
+    b_db = np.asarray(damping, float)
+    w = (np.arange(int(omega_max / d_omega)) + 0.5) * d_omega
+    a = np.interp(w, omega, a_db)
+    b = np.interp(w, omega, b_db)
+    low = w < omega[0]
+    b[low] = b_db[0] * w[low] / omega[0]
+    high = w > omega[-1]
+    r = omega[-1] / w[high]
+    a[high] = added_mass_inf + (a_db[-1] - added_mass_inf) * r**2
+    b[high] = b_db[-1] * r**4
+    m = inertia + a
+    x_w = offset * (1j * w * m + b) / (stiffness - w * w * m + 1j * w * b)
+    t = np.asarray(t, float)
+    out = np.empty_like(t)
+    for k0 in range(0, t.shape[0], 256):  # in blocks: the cosine table stays small
+        tt = t[k0:k0 + 256]
+        out[k0:k0 + 256] = (2.0 / math.pi) * d_omega * (np.cos(np.outer(tt, w)) @ x_w.real)
+    return out
+
+
 def _calm(n: int = 2) -> WaveComponents:
     return regular_wave(0.0, 0.5)
 
