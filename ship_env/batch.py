@@ -134,9 +134,8 @@ class ShipBatch:
         sfoc = fuel_ref / (dt * p_calm)
         rp[K.R_FUEL_EQ] = sfoc / machine.efficiency_generator
         rp[K.R_FUEL_EQ_CHG] = sfoc * machine.efficiency_motor
-        rp[K.R_PROP_REF] = sum(out0[L.O_SIDE + s * L.N_SIDE + L.S_PROP_TORQUE] * 2.0 * math.pi
-                               * out0[L.O_SIDE + s * L.N_SIDE + L.S_PROP_REV]
-                               for s in range(2)) * dt
+        rp[K.R_PROP_REF] = sum(out0[L.O_SIDE + s * L.N_SIDE + L.S_PROP_ENERGY]
+                               for s in range(2))
         self.rp = rp
         nc = b.n_components
         z = np.zeros

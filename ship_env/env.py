@@ -29,7 +29,8 @@ class ShipPropulsionEnv(gym.Env):
     (24 kn in ``head_hs6.5``); the waves make the propeller load, hence the engine brake power,
     fluctuate. The agent commands the shaft machines (boost with battery power or take power
     off the shaft) and/or offsets the governor setpoints, every ``control_interval`` seconds;
-    the plant advances in steps of its own ``dt`` (0.1 s) in between with the commands held.
+    the plant advances in steps of its own ``dt`` (0.5 s at the training fidelity: the motions
+    in one RK4 step, the propulsion chain in 5 sub-steps of 0.1 s) with the commands held.
 
     ## Action Space
     ``Box(-1, 1, (n,), float32)``, scaled linearly to physical commands:

@@ -93,7 +93,6 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
     p1 = 0.0
     n_ok = 0
     status = L.ST_OK
-    dt = model.ctl[L.K_DT]
     fuel_eq = 0.0
     e_prop = 0.0
     for _ in range(n_sub):
@@ -106,11 +105,11 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
         # battery energy as fuel: drawn energy costs the fuel that puts it back through the
         # PTO (SFOC / eta_gen); stored energy is worth the fuel it saves through the PTI
         # (SFOC x eta_motor), so a charge-discharge cycle costs its losses
-        e_b = out[L.O_BATTERY + L.B_POWER] * dt
+        e_b = out[L.O_BATTERY + L.B_ENERGY]
         fuel_eq += e_b * (rp[R_FUEL_EQ] if e_b > 0.0 else rp[R_FUEL_EQ_CHG])
         for side in range(2):
             o = L.O_SIDE + side * L.N_SIDE
-            e_prop += out[o + L.S_PROP_TORQUE] * 2.0 * math.pi * out[o + L.S_PROP_REV] * dt
+            e_prop += out[o + L.S_PROP_ENERGY]
             p = out[o + L.S_ENGINE_POWER]
             d = (p - aux[X_P_MEAN + side]) / rp[R_LOAD_SCALE]
             load += d * d

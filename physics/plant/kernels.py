@@ -163,8 +163,13 @@ def _propulsion_substep(model, pw, state, control, t, h, u):
     _shaft_rates(model, pw.omega_pred, pw.batt_pred, u, pw, control, pw.q_engine, pw.q_prop2,
                  pw.d_omega2, pw.d_batt2)
     for side in range(2):
+        # propeller energy over the sub-step by the trapezoidal rule of the two Heun stages
+        pw.energy_acc[side] += 0.5 * h * (pw.q_prop[side] * omega[side]
+                                          + pw.q_prop2[side] * pw.omega_pred[side])
         state[idx[L.I_SHAFT + side]] = omega[side] + 0.5 * h * (pw.d_omega[side]
                                                                 + pw.d_omega2[side])
+    pw.energy_acc[2] += 0.5 * h * (pw.hyb_out0[HK.O_BATTERY_POWER]
+                                   + pw.hyb_out[HK.O_BATTERY_POWER])
     for k in range(N_BATTERY_STATES):
         batt[k] += 0.5 * h * (pw.d_batt[k] + pw.d_batt2[k])
 
@@ -220,8 +225,10 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
         _pose_rates(sk, pw.rate1)
     # 4-5: the propulsion chain in m sub-steps; the pose within the motion step by cubic
     # Hermite interpolation of the pose and its rates at both ends, the surge speed linearly
-    pw.fuel_acc[0] = 0.0
-    pw.fuel_acc[1] = 0.0
+    for k in range(2):
+        pw.fuel_acc[k] = 0.0
+    for k in range(3):
+        pw.energy_acc[k] = 0.0
     for j in range(m):
         tj = t + j * h
         uj = u0
@@ -310,6 +317,7 @@ def _write_outputs(model, sk, pw, state, control, dt, out):
         out[o + L.S_MACHINE_FLAGS] = pw.hyb_out0[HK.O_FLAGS + side]
         out[o + L.S_MACHINE_POWER] = pw.hyb_out0[HK.O_ELECTRIC_POWER + side]
         out[o + L.S_FUEL_USED] = pw.fuel_acc[side]
+        out[o + L.S_PROP_ENERGY] = pw.energy_acc[side]
         if status == L.ST_OK:
             if eo[EL.O_STATUS] != 0.0:
                 status = L.ST_ENGINE
@@ -324,6 +332,7 @@ def _write_outputs(model, sk, pw, state, control, dt, out):
     out[b + L.B_DISCHARGE_LIMIT] = pw.hyb_out0[HK.O_DISCHARGE_LIMIT]
     out[b + L.B_CHARGE_LIMIT] = pw.hyb_out0[HK.O_CHARGE_LIMIT]
     out[b + L.B_STORED] = pw.hyb_out0[HK.O_BATTERY + 4]
+    out[b + L.B_ENERGY] = pw.energy_acc[2]
     if status == L.ST_OK:
         for k in range(out.shape[0] - 1):
             if not math.isfinite(out[k]):

@@ -116,3 +116,34 @@ def test_multi_rate_step_follows_the_single_rate_step():
     assert abs(du) < 0.1
     assert abs(fuel - 1.0) < 0.003
     assert corr > 0.9
+
+
+def test_step_energies_integrate_the_shaft_and_battery_power():
+    """``S_PROP_ENERGY`` and ``B_ENERGY`` are the propeller shaft energy and the battery's
+    terminal energy integrated over a step's sub-steps: over 60 s with the machines working,
+    they equal the sums of Q 2 pi n dt and P_battery dt at a 0.1 s step (single-rate, the
+    same trajectory) within 0.5 %, and the battery's terminal energy matches the fall of its
+    stored energy within its internal losses (< 5 % at these currents)."""
+    b = PlantBuilder(FAST)
+    sea, scr, pw = b.ship_arrays(b.sea(2))
+    state = b.initial_state()
+    mem = b.new_memory(state)
+    control = np.array([8000.0, 6000.0, 0.0, 0.0])
+    out = np.zeros(L.N_OUTPUTS)
+    e_int, e_smp, eb_int, eb_smp = 0.0, 0.0, 0.0, 0.0
+    stored0 = None
+    for _ in range(600):
+        plant_step(b.model, sea, scr, pw, state, mem, control, out)
+        if stored0 is None:
+            stored0 = out[L.O_BATTERY + L.B_STORED] + out[L.O_BATTERY + L.B_ENERGY]
+        for side in range(2):
+            o = L.O_SIDE + side * L.N_SIDE
+            e_int += out[o + L.S_PROP_ENERGY]
+            e_smp += out[o + L.S_PROP_TORQUE] * 2 * np.pi * out[o + L.S_PROP_REV] * 0.1
+        eb_int += out[L.O_BATTERY + L.B_ENERGY]
+        eb_smp += out[L.O_BATTERY + L.B_POWER] * 0.1
+    assert out[L.O_STATUS] == L.ST_OK
+    assert e_int == pytest.approx(e_smp, rel=5e-3)
+    assert eb_int == pytest.approx(eb_smp, rel=5e-3)
+    fall = stored0 - out[L.O_BATTERY + L.B_STORED]
+    assert eb_int > 0.0 and eb_int < fall < 1.05 * eb_int

@@ -27,18 +27,17 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
     rp = batch.rp
     load, fuel, over, curt, n = 0.0, 0.0, 0.0, 0.0, 0
     fuel_eq, e_prop = 0.0, 0.0
-    dt = batch.plant.dt
     out = np.zeros(L.N_OUTPUTS)
     for _ in range(n_sub):
         plant_step(batch.plant.builder.model, sea, scr, pw, state, memory, control, out)
         if out[L.O_STATUS] != 0:
             break
         n += 1
-        e_b = out[L.O_BATTERY + L.B_POWER] * dt
+        e_b = out[L.O_BATTERY + L.B_ENERGY]   # terminal energy of the step (its sub-steps)
         fuel_eq += e_b * (rp[K.R_FUEL_EQ] if e_b > 0 else rp[K.R_FUEL_EQ_CHG])
         for side in range(2):
             o = L.O_SIDE + side * L.N_SIDE
-            e_prop += out[o + L.S_PROP_TORQUE] * 2 * math.pi * out[o + L.S_PROP_REV] * dt
+            e_prop += out[o + L.S_PROP_ENERGY]
             p = out[o + L.S_ENGINE_POWER]
             load += 0.5 * ((p - p_mean[side]) / rp[K.R_LOAD_SCALE]) ** 2
             p_mean[side] = p_mean[side] + rp[K.R_ALPHA] * (p - p_mean[side])
