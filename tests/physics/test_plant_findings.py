@@ -86,9 +86,11 @@ def test_compressor_points_scatter_more_in_heavy_seas(runs):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
-    "known deviation: the speed drops by 3.8 kn, more than the seed's 2 kn and the 3.5 kn "
-    "allowed (added resistance of the non-linear Froude-Krylov integration, see "
-    "test_seakeeping_ropax; 5.2 kn before the diffraction and added-mass frame fixes)"))
+    "known deviation: the speed drops by 3.9 kn, more than the seed's 2 kn and the 3.5 kn "
+    "allowed (added resistance of the non-linear Froude-Krylov integration, about 1.5 x the "
+    "empirical estimate of test_added_resistance.py, see test_seakeeping_ropax; 3.8 kn before "
+    "the radiation memory was made second-order, 5.2 kn before the diffraction and "
+    "added-mass frame fixes)"))
 def test_speed_drop_of_about_two_knots(runs):
     drop = float(runs["still_water_24kn"]["speed"].mean() - runs["head_hs6.5"]["speed"].mean())
     print(f"speed drop {drop:.2f} kn")

@@ -154,13 +154,14 @@ def _sea(hs, tz, seed, n=100):
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason=(
-    "known deviation: the speed drops by 4.5 kn, not 1-3.5 kn (6.4 kn before the diffraction "
-    "force was projected into body axes, 4.9 kn before the added mass was). In earth axes the "
-    "mean surge balance is all Froude-Krylov: -0.63 MN on the moving hull (-20 kN on the hull "
-    "held at its calm equilibrium), radiation and diffraction ~0, thrust 1.27 MN, resistance "
-    "0.64 MN at the reduced speed: sigma_aw = R_aw / (rho g B^2 / L Hs^2 / 8) = 2.7, of the "
-    "order published for fast ships in long head waves (not yet checked against an "
-    "independent added-resistance computation for this hull). Under study."))
+    "known deviation: the speed drops by 4.7 kn, not 1-3.5 kn (4.5 kn before the radiation "
+    "memory was made second-order at every RK stage, 6.4 kn before the diffraction force and "
+    "4.9 kn before the added mass were turned into body axes). In earth axes the mean surge "
+    "balance is all Froude-Krylov (-0.63 MN on the moving hull, -20 kN on the hull held at "
+    "its calm equilibrium, measured before the memory fix), radiation and diffraction ~0. The "
+    "empirical STAwave-2-type estimate for this hull and sea (test_added_resistance.py) is "
+    "0.42 MN at 20 kn and a 2.8 kn loss at this thrust: the pressure integration's mean force "
+    "is about 1.5 x the empirical one. Under study."))
 def test_speed_drop_in_heavy_head_seas_and_no_blow_up():
     """Hs 6.5 m, Tz 12.5 s at the thrust that gives 24 kn in calm water: the mean speed drops
     by 1 to 3.5 kn (the seed: about 2 kn); 3,600 s without NaN or capsize."""
