@@ -3,8 +3,9 @@
     .venv/bin/python benchmarks/env.py [--steps 200] [--fidelity mesh_scale,n_components,engine]
 
 Default: the training fidelity (``ship_env.config.TRAINING_FIDELITY``: mesh 0.5, 40 wave
-components, mean-value engine) at the 0.5 s control interval (5 plant steps of 0.1 s per env
-step), head seas Hs 6.5 m, zero actions, N = 2, 8, 32, all in this one process (numba kernels
+components, mean-value engine, motions in one RK4 step of 0.5 s with the propulsion chain in 5
+sub-steps of 0.1 s) at the 0.5 s control interval (one plant step per env step), head seas
+Hs 6.5 m, zero actions, N = 2, 8, 32, all in this one process (numba kernels
 compiled and warmed before timing; ``--parallel`` adds the prange kernel, whose first compile
 takes minutes). One env step of a vector env of N counts N env steps.
 """

@@ -9,6 +9,7 @@ of one call of each force kernel times its calls per simulated second (RK4: 4 pe
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import numpy as np
@@ -54,7 +55,7 @@ def bench_mesh(label, mesh, ship, sk, sea, u, duration):
     n_hist = (sm.memory.shape[0] - 2) // 6
     hist = sm.memory[:n_hist * 6].reshape(n_hist, 6)
     t_rad = per_call(lambda: convolution_history(m.ret_kernel, m.ret_pairs, hist, 0, n_hist,
-                                                 0.1, out6))
+                                                 sk.integrator.dt, out6))
     ds = np.zeros_like(sm.state)
     forces = np.zeros(L.N_OUTPUTS)
     t_rhs = per_call(lambda: rhs(m, s_, scr, 10.0, sm.state, np.zeros(2), out6, forces, ds))
@@ -63,7 +64,7 @@ def bench_mesh(label, mesh, ship, sk, sea, u, duration):
     total = wall / duration
     shares = {"Froude-Krylov + hydrostatics": t_fk * evals,
               "diffraction": t_dif * evals,
-              "radiation memory (history, once per step)": t_rad * steps,
+              "radiation memory (history, twice per step)": 2.0 * t_rad * steps,
               "rest of the equations of motion": max(t_rhs - t_fk - t_dif, 0.0) * evals}
     print(f"\n{label} mesh: {mesh.n_faces} panels; real-time factor "
           f"{duration / wall:7.1f} x  ({1e3 * total:.1f} ms per simulated second)")
@@ -85,7 +86,13 @@ def main():
     for label, scale in (("default", 1.0), ("fine", 2.0)):
         mesh = ropax_hull(ship.hull, ship.mesh.scaled(scale))
         bench_mesh(label, mesh, ship, sk, sea, u, 60.0 if scale == 1.0 else 20.0)
-    print("\ntarget: >= 100 x real time on the default mesh")
+    # the motions alone converge at longer steps (pitch std within 0.2 % at 0.25 s of the
+    # 0.05 s value, 0.8 % at 0.5 s: the multi-rate plant step uses that); for information
+    for dt in (0.25, 0.5):
+        sk_dt = dataclasses.replace(sk, integrator=dataclasses.replace(sk.integrator, dt=dt))
+        bench_mesh(f"default (dt {dt} s)", ropax_hull(ship.hull, ship.mesh), ship, sk_dt, sea,
+                   u, 60.0)
+    print("\ntarget: >= 100 x real time on the default mesh at the default step")
 
 
 if __name__ == "__main__":
