@@ -14,7 +14,7 @@ env:
   hs_range: [3.0, 7.5]
 episode_steps: 600            # 300 s episodes
 n_envs: 8
-total_timesteps: 800000       # the shipped policy: 400,000 from scratch, then resumed to 800,000
+total_timesteps: 1200000      # the shipped policy: 1,200,128 steps from scratch (28 min)
 seed: 0
 ppo:
   learning_rate: 3.0e-4

@@ -1,4 +1,4 @@
-# PPO on the PTO/PTI torque with a wave-radar preview (shipped: ppo_pto_pti_preview_head_hs6.5; otherwise as ppo_pto_pti_head_hs6.5, 400k steps).
+# PPO on the PTO/PTI torque with a wave-radar preview (shipped: ppo_pto_pti_preview_head_hs6.5; otherwise as ppo_pto_pti_head_hs6.5, 800k steps).
 #
 # The seas of every training episode are new realisations (the env's generator), with Hs drawn
 # from [3, 7.5] m so that the policy also meets milder and rougher seas than the Hs 6.5 m it is
@@ -15,7 +15,7 @@ env:
   wave_preview: [0.0, 60.0, 120.0]   # wave radar: elevation 0, 60, 120 m ahead of the bow
 episode_steps: 600            # 300 s episodes
 n_envs: 8
-total_timesteps: 400000
+total_timesteps: 800000
 seed: 0
 ppo:
   learning_rate: 3.0e-4

@@ -6,7 +6,8 @@
 # Measured (401,408 steps, 1,255 s; 20 held-out seeds, Hs 6.5 m, 600 s): brake-power std
 # -33.5 % [-36.1, -30.9] against the PI, SOC still rising to 0.68, curtailed in 88 intervals
 # (the shipped policy: 177), speed 20.3 kn, fuel 700.5 kg: the drift is smaller but remains;
-# not shipped.
+# not shipped. (Measured with the physics before the 2026-12-13 radiation-memory fix and the
+# multi-rate training fidelity.)
 name: ppo_pto_pti_soc10_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0

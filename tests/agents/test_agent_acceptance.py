@@ -37,36 +37,37 @@ def hs65():
 
 @pytest.mark.parametrize("policy", [POLICY, PREVIEW])
 def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy):
-    """Measured: -36.0 % (PREVIEW -40.8 %) against the PI, on every seed; fuel 698.1 (699.7)
-    against 706.7 kg; SOC 0.59-0.69; no engine above 110 % MCR."""
+    """Measured: -39.4 % (PREVIEW -41.5 %) against the PI, on every seed; fuel 702.1 (697.9)
+    against 704.6 kg; SOC 0.60-0.66 (0.60-0.69); no engine above 110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
     print(f"\n{policy}: brake-power std change vs PI: {change:.1f} %")
     assert np.all(_std(ppo) < _std(pi))                    # on every held-out seed
-    assert change < -30.0
+    assert change < -35.0
     assert ppo["fuel"].mean() <= pi["fuel"].mean()          # no more fuel than the PI baseline
     assert ppo["soc_min"].min() > 0.2 and ppo["soc_max"].max() < 0.9
     assert ppo["over_limit"].sum() == 0 and ppo["soc_out"].sum() == 0
 
 
-def test_preview_policy_beats_peak_shaving_by_15_percent(hs65):
-    """With the wave radar the policy is 18.7 % below peak shaving (0.261 vs 0.321 MW)."""
-    assert _std(hs65[PREVIEW]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
+@pytest.mark.parametrize("policy", [POLICY, PREVIEW])
+def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy):
+    """Measured: -18.5 % (0.307 vs 0.376 MW); with the wave radar -21.4 % (0.296 MW)."""
+    assert _std(hs65[policy]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
 
 
 @pytest.mark.parametrize("policy", [POLICY, PREVIEW])
 @pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policies lower "
-                   "the brake-power std by 36.0 % (wave-radar preview: 40.8 %) against the PI "
-                   "governor (target 50 %); against peak shaving by 12 % (18.7 %; target 15 %)")
-def test_shipped_policy_reaches_the_issue_targets(hs65, policy):
-    pi, ps, ppo = hs65["PI governor"], hs65["peak shaving"], hs65[policy]
+                   "the brake-power std by 39.4 % (wave-radar preview: 41.5 %) against the PI "
+                   "governor (target 50 %); propeller emergence makes dips of 3-5 MW for 1-2 s, "
+                   "beyond the 1.8 MW machines")
+def test_shipped_policy_halves_the_fluctuation(hs65, policy):
+    pi, ppo = hs65["PI governor"], hs65[policy]
     assert _std(ppo).mean() <= 0.5 * _std(pi).mean()
-    assert _std(ppo).mean() <= 0.85 * _std(ps).mean()
 
 
-@pytest.mark.xfail(strict=True, reason="machine torque is curtailed in about 177 of the 1,080 "
+@pytest.mark.xfail(strict=True, reason="machine torque is curtailed in about 113 of the 1,080 "
                    "control intervals (the battery's charge-power limit: the policy charges from "
-                   "0.60 to 0.69 SOC), peak shaving in 75")
+                   "0.60 to 0.66 SOC), peak shaving in 85")
 def test_shipped_policy_has_no_limit_violation(hs65):
     assert hs65[POLICY]["violations"].sum() == 0
 
@@ -76,7 +77,7 @@ def test_shipped_policy_has_no_limit_violation(hs65):
     pytest.param("parametric_roll", marks=pytest.mark.xfail(
         strict=True, reason="the policy, trained at the 24 kn setting (engines near MCR), does "
         "not transfer to the 18 kn setting of the parametric-roll case (engines at 45 % MCR): "
-        "measured +35 % brake-power std against the PI on 20 seeds")),
+        "measured +180 % brake-power std against the PI on 20 seeds")),
 ])
 def test_shipped_policy_generalises(scenario):
     """Held-out Hs 3.25 m and the parametric-roll sea (10 seeds): not worse than the PI."""

@@ -10,6 +10,8 @@ env:
     mesh_scale: 0.5
     n_components: 40
     engine_model: mean_value
+    motion_dt: 0.5
+    propulsion_substeps: 5
   reward:
     load: 1.0
     fuel: 10.0
@@ -34,7 +36,7 @@ env:
 episode_steps: 600
 n_envs: 8
 parallel: false
-total_timesteps: 800000
+total_timesteps: 1200000
 seed: 0
 torch_threads: 1
 normalize_observations: true

@@ -10,6 +10,8 @@ env:
     mesh_scale: 0.5
     n_components: 40
     engine_model: mean_value
+    motion_dt: 0.5
+    propulsion_substeps: 5
   reward:
     load: 1.0
     fuel: 10.0
