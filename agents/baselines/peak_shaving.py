@@ -22,6 +22,9 @@ Default gains (tau 5 s, share 0.5, k_speed 1.5, k_soc 0.5) were chosen from a sm
 three 200 s head-sea (Hs 6.5 m) episodes (seeds 100, 105, 107) at the training fidelity: the
 power term alone (share 1) lowered the brake-power standard deviation by ~4 % on average over
 10 seeds and raised it on 3 of them; with the speed term it falls on every seed (slow test).
+The gains were chosen before the radiation-memory fix and the multi-rate training fidelity of
+2026-12-13 and kept: with them peak shaving lowers the brake-power std by 25.8 % against the
+PI governor on the 20 held-out seeds of ``docs/agents``.
 """
 
 from __future__ import annotations

@@ -147,4 +147,6 @@ def test_fuel_equivalence_factor_is_the_calm_water_specific_fuel():
     assert b.rp[K.R_FUEL_EQ_CHG] == pytest.approx(sfoc * eta_m, rel=1e-6)
     p_prop = sum(out[L.O_SIDE + s * L.N_SIDE + L.S_PROP_TORQUE] * 2 * math.pi
                  * out[L.O_SIDE + s * L.N_SIDE + L.S_PROP_REV] for s in range(2))
-    assert b.rp[K.R_PROP_REF] == pytest.approx(p_prop * b.plant.dt, rel=1e-12)
+    # the reference is the step's shaft energy integrated over its sub-steps; at the settled
+    # calm-water state it equals the end-of-step power times dt (measured: 6.5e-5 apart)
+    assert b.rp[K.R_PROP_REF] == pytest.approx(p_prop * b.plant.dt, rel=3e-4)
