@@ -224,17 +224,14 @@ class ShipBatch:
         if a.shape != shape:
             raise ValueError(f"action has shape {a.shape}; expected {shape} "
                              f"({', '.join(self.act_names)} in [-1, 1])")
-        a = a.reshape(self.n, self.n_act)
-        bad = ~np.isfinite(a)
-        if bad.any():
-            i, j = np.argwhere(bad)[0]
+        a = np.ascontiguousarray(a.reshape(self.n, self.n_act))
+        bad = K.apply_actions(a, mask, self.act_cols, self.act_scale, self.controls,
+                              self.clipped)
+        if bad >= 0:
+            i, j = divmod(int(bad), self.n_act)
             where = f"[{j}]" if single else f"[{i}, {j}]"
             raise ValueError(f"action{where} ({self.act_names[j]}) = {a[i, j]!r} is not "
                              "finite; allowed: -1 <= value <= 1 (larger values are clipped)")
-        clipped = np.clip(a, -1.0, 1.0)
-        self.clipped = np.any(clipped != a, axis=1)
-        for k, col in enumerate(self.act_cols):
-            self.controls[mask, col] = clipped[mask, k] * self.act_scale[k]
 
     def step(self, mask: np.ndarray) -> None:
         """Advance the ships of ``mask`` by one control interval."""

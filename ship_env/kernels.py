@@ -29,7 +29,7 @@ from physics.seakeeping import layout as SL
 from physics.waves.grid_kernels import component_phasors, grid_elevation
 
 __all__ = ["batch_interval", "batch_interval_parallel", "batch_observe", "ship_interval",
-           "observe"]
+           "observe", "apply_actions"]
 
 # --- reward parameters (rp) ----------------------------------------------------------------------
 R_W_LOAD = 0        # weight of the load-fluctuation part [-]
@@ -73,6 +73,35 @@ A_STEPS = 11        # plant steps done (< n_sub when the plant failed)
 A_STATUS = 12       # plant status code (layout.ST_*)
 A_TERMINATED = 13   # 1: the episode ends (plant failure, or SOC out of range if configured)
 N_ACC = 14
+
+
+@njit
+def apply_actions(a, mask, cols, scale, controls, clipped):
+    """Clip the actions ``a`` (n, m) to [-1, 1] and write the controls of the ships of ``mask``.
+
+    ``controls[i, cols[j]] = clip(a[i, j]) * scale[j]``; ``clipped`` (n,) says which rows had an
+    entry outside [-1, 1]. Returns the flat index i * m + j of the first non-finite entry
+    (nothing is written then), or -1.
+    """
+    n, m = a.shape
+    for i in range(n):
+        for j in range(m):
+            if not math.isfinite(a[i, j]):
+                return i * m + j
+    for i in range(n):
+        c = False
+        for j in range(m):
+            v = a[i, j]
+            if v > 1.0:
+                v = 1.0
+                c = True
+            elif v < -1.0:
+                v = -1.0
+                c = True
+            if mask[i]:
+                controls[i, cols[j]] = v * scale[j]
+        clipped[i] = c
+    return -1
 
 
 @njit
