@@ -65,6 +65,28 @@ def test_shipped_policy_halves_the_fluctuation(hs65, policy):
     assert _std(ppo).mean() <= 0.5 * _std(pi).mean()
 
 
+def test_halving_is_beyond_even_a_clairvoyant_machine():
+    """The -50 % target against the bound of :mod:`agents.bounds`: on the PI governor's own
+    records of the 20 held-out seeds, a lag-free, clairvoyant 1.8 MW machine (1.3 MW of
+    generator capacity left beside its hotel share to fill a dip, 2.3 MW of swing to shave a
+    peak) leaves 51.6 % of the brake-power standard deviation (a 48.4 % reduction at best;
+    the shipped policies reach 39.4 % and 41.5 %). Without the hotel load on the shaft
+    generators (1.8 MW either way) the bound would be 39.9 %."""
+    from agents.bounds import clairvoyant_residual_std, machine_capacities
+    from agents.evaluate import policy_spec, run_episodes
+    from physics.config import load
+    from physics.config.propulsion import PropulsionConfig
+
+    prop = load(PropulsionConfig, "propulsion/ropax_twin_screw.yaml")
+    pto, pti = machine_capacities(prop.machine, prop.hotel)
+    h = run_episodes(policy_spec("pi"), "scenarios/head_hs6.5.yaml", SEEDS, 600.0)
+    p = h["power"][120:]                       # after 60 s, 0.5 s samples
+    residual = clairvoyant_residual_std(p, pto, pti).mean()
+    ratio = residual / p.std(axis=0).mean()
+    print(f"\nclairvoyant-machine residual: {100 * ratio:.1f} % of the PI brake-power std")
+    assert ratio > 0.5
+
+
 @pytest.mark.xfail(strict=True, reason="machine torque is curtailed in about 113 of the 1,080 "
                    "control intervals (the battery's charge-power limit: the policy charges from "
                    "0.60 to 0.66 SOC), peak shaving in 85")
