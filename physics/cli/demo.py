@@ -22,8 +22,8 @@ about 30x), for 1200 s in still water and in each head sea, 1800 s in the parame
 each run first settles 120 s in calm water (not recorded; none for the ramp, whose first 60 s
 are calm). Measured on this project's 2-core machine on 2026-12-14 with the slow tests running
 on the other core: 1 min 26 s with numba's cache warm (85 s of CPU time), of which 24 s for
-the policy comparison (at the environments' multi-rate training fidelity). ``--fidelity scenario`` uses each scenario's own fidelity (the
-cycle engine, the full mesh) and its own duration (3600 s; 600 s for the governor ramp) unless
+the policy comparison (at the environments' multi-rate training fidelity). ``--fidelity
+scenario`` uses each scenario's own fidelity (the cycle engine, the full mesh) and its own duration (3600 s; 600 s for the governor ramp) unless
 ``--duration`` is given: about 2-3 minutes per hour-long wave scenario.
 """
 
