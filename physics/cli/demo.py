@@ -23,8 +23,9 @@ each run first settles 120 s in calm water (not recorded; none for the ramp, who
 are calm). Measured on this project's 2-core machine on 2026-12-14 with the slow tests running
 on the other core: 1 min 26 s with numba's cache warm (85 s of CPU time), of which 24 s for
 the policy comparison (at the environments' multi-rate training fidelity). ``--fidelity
-scenario`` uses each scenario's own fidelity (the cycle engine, the full mesh) and its own duration (3600 s; 600 s for the governor ramp) unless
-``--duration`` is given: about 2-3 minutes per hour-long wave scenario.
+scenario`` uses each scenario's own fidelity (the cycle engine, the full mesh) and its own
+duration (3600 s; 600 s for the governor ramp) unless ``--duration`` is given: about 2-3
+minutes per hour-long wave scenario.
 """
 
 from __future__ import annotations
