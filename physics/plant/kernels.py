@@ -365,7 +365,6 @@ def run_plant(model, sea, scr, pw, state, memory, control, n_steps, every, rec, 
     the fuel burnt summed over the recording interval. Stops at the first non-ok status (that
     step is recorded). Returns (steps done, rows written).
     """
-    fuel = pw.omega_pred  # two slots reused as fuel accumulators between records
     fuel_p = 0.0
     fuel_s = 0.0
     row = n_rec0
@@ -385,5 +384,4 @@ def run_plant(model, sea, scr, pw, state, memory, control, n_steps, every, rec, 
             fuel_s = 0.0
         if stop:
             return k + 1, row
-    fuel[0] = 0.0
     return n_steps, row
