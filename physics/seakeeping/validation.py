@@ -179,6 +179,25 @@ def regular_wave_rao(ship: ShipMotions, omega: float, *, amplitude: float = 0.5,
     return out
 
 
+def regular_wave_added_resistance(ship: ShipMotions, omega: float, *, amplitude: float = 1.0,
+                                  speed: float, duration: float = 300.0,
+                                  settle: float = 150.0) -> float:
+    """Mean added resistance [N] in regular head waves at a held speed.
+
+    The speed is held at ``speed`` [m/s] by :func:`speed_keeping_thrust`; after ``settle`` [s]
+    the added resistance is the mean thrust minus the mean still-water resistance (the viscous
+    surge force), i.e. minus the mean surge wave force the model produces (almost all from the
+    Froude-Krylov and hydrostatic pressure on the moving hull). Divide by amplitude^2 for the
+    transfer function.
+    """
+    ship.reset(regular_wave(amplitude, omega), speed=speed)
+    ds = ship.run(duration, speed_keeping_thrust(ship, speed))
+    keep = ds["time"].values > settle
+    thrust = ds["force_thrust"].values[keep, 0].mean()
+    still_water = -ds["force_viscous"].values[keep, 0].mean()
+    return float(thrust - still_water)
+
+
 def parametric_roll_run(ship: ShipMotions, *, wavelength: float, amplitude: float,
                         speed: float, duration: float = 600.0,
                         initial_roll: float = math.radians(0.5)) -> xr.Dataset:

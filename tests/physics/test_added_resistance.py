@@ -71,3 +71,48 @@ def test_ropax_estimate_in_heavy_head_seas():
     print(f"empirical speed loss at constant thrust: {drop:.2f} kn ({drop0:.2f} kn without the "
           "reflection speed factor)")
     assert 2.6 < drop < 3.0 and 2.3 < drop0 < drop
+
+
+def _td_and_empirical(omegas):
+    from physics.config.hull import ShipConfig
+    from physics.seakeeping.ship import build_ship_motions
+    from physics.seakeeping.validation import regular_wave_added_resistance
+
+    ship = load(ShipConfig, "ships/ropax.yaml")
+    sk = load(SeakeepingConfig, "seakeeping/ropax.yaml")
+    u = 20.0 * KNOT
+    sm, _ = build_ship_motions(ship, sk, speed=u)
+    norm = 1025.0 * 9.81 * 28.0**2 / 180.0
+    td = np.array([regular_wave_added_resistance(sm, w, speed=u) for w in omegas]) / norm
+    emp = (motion_added_resistance(omegas, u, **SHIP)
+           + reflection_added_resistance(omegas, u, lpp=180.0, beam=28.0, draft=6.6)) / norm
+    for w, a, b in zip(omegas, td, emp, strict=True):
+        lam = 2 * np.pi * 9.81 / w**2 / 180.0
+        print(f"omega {w:.2f} rad/s, lambda/L {lam:.2f}: model {a:.2f}, empirical {b:.2f}")
+    return td, emp
+
+
+@pytest.mark.slow
+def test_regular_wave_added_resistance_peaks_where_the_empirical_one_does():
+    """Regular head waves of 1 m at 20 kn (speed held), sigma_aw = R_aw / (rho g zeta^2 B^2/L).
+    Measured: model 2.90 / 6.70 / 8.68 / 5.09 / 0.56 at lambda/L 1.94 / 1.27 / 1.09 / 0.89 /
+    0.70, empirical 1.00 / 5.94 / 5.42 / 3.21 / 2.35: the peaks lie at lambda/L 1.1-1.3 in both,
+    the model's within 1.6 x the empirical height; below lambda/L ~ 0.8 the model has almost no
+    added resistance (no mean diffraction force in the blended model: the reflection part is
+    missing)."""
+    omegas = np.array([0.42, 0.52, 0.56, 0.62, 0.70])
+    td, emp = _td_and_empirical(omegas)
+    assert np.argmax(td) in (1, 2) and np.argmax(emp) in (1, 2)
+    assert td.max() < 1.7 * emp.max()
+    assert td[-1] < 0.5 * emp[-1]
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="known deviation: in long head waves (lambda/L 1.9-2.8) "
+                   "the model's added resistance is 3-8 x the empirical one (sigma_aw 2.9 vs "
+                   "1.0 at lambda/L 1.94, 1.15 vs 0.14 at 2.8); these waves carry most of the "
+                   "energy of the Tz 12.5 s sea (peak lambda/L ~ 2.2), so the excess speed loss "
+                   "in that sea comes mostly from here")
+def test_long_wave_added_resistance_is_small():
+    td, emp = _td_and_empirical(np.array([0.35, 0.42]))
+    assert np.all(td < 2.0 * emp)
