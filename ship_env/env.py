@@ -132,8 +132,8 @@ class ShipPropulsionEnv(gym.Env):
     - ``control_interval`` (float, s, a multiple of the plant step; default 0.5);
     - ``episode_length`` (float | None, s);
     - ``fidelity`` (FidelityConfig | mapping: ``mesh_scale``, ``n_components``,
-      ``engine_model`` "cycle" | "mean_value"; default ``ship_env.config.TRAINING_FIDELITY``:
-      0.5, 40, "mean_value");
+      ``engine_model`` "cycle" | "mean_value", ``motion_dt`` (s), ``propulsion_substeps``;
+      default ``ship_env.config.TRAINING_FIDELITY``: 0.5, 40, "mean_value", 0.5 s, 5);
     - ``reward`` (RewardConfig | mapping): weights and scales above;
     - ``observations`` (sequence of names | None), ``wave_preview`` (distances, m);
     - ``hs_range`` ((low, high) m | None); ``max_setpoint_offset`` (-, of rated speed, 0.03);
