@@ -1,0 +1,36 @@
+# Experiment: as ppo_pto_pti_head_hs6.5 (1.2 M steps) with ten times the weight of the limits
+# part of the reward (machine torque curtailment, engine overload, SOC out of range), and
+# five times the SOC weight.
+#
+# The shipped policy's commands are curtailed by the battery's charge-power limit in about 113
+# of 1,080 intervals in Hs 6.5 m (it charges the battery steadily); the issue asks for no limit
+# violations. This run asks how much smoothing remains when curtailment costs more.
+name: ppo_pto_pti_limits10_head_hs6.5
+algorithm: ppo
+env_id: ShipPropulsion-v0
+env:
+  scenario: scenarios/head_hs6.5.yaml
+  action_mode: pto_pti
+  control_interval: 0.5
+  hs_range: [3.0, 7.5]
+  reward:
+    limits: 10.0              # ten times the default limits weight
+    soc: 5.0                  # five times the default SOC weight (less steady charging)
+episode_steps: 600            # 300 s episodes
+n_envs: 8
+total_timesteps: 1200000
+seed: 0
+ppo:
+  learning_rate: 3.0e-4
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.9                  # the load part is immediate: a short horizon learns faster
+  gae_lambda: 0.9
+  log_std_init: -1.0
+  net_arch: [64, 64]
+eval:
+  freq: 40000
+  n_episodes: 4
+  seed: 900000
+checkpoint_freq: 50000
