@@ -5,6 +5,11 @@
 # The shipped policy's commands are curtailed by the battery's charge-power limit in about 113
 # of 1,080 intervals in Hs 6.5 m (it charges the battery steadily); the issue asks for no limit
 # violations. This run asks how much smoothing remains when curtailment costs more.
+# Measured (1,200,128 steps, 1,090 s with the second core mostly idle; 20 held-out seeds,
+# Hs 6.5 m, 600 s): brake-power std -39.8 % [-42.4, -37.1] against the PI (shipped: -39.4 %),
+# curtailed in 47.9 intervals (shipped: 113.4), but the SOC rises further (0.60 -> 0.73) and
+# the speed falls to 20.1 kn (PI 20.5): the curtailment halves, the steady charging grows;
+# fuel 691.8 kg (PI 704.6). Not shipped.
 name: ppo_pto_pti_limits10_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0
