@@ -234,3 +234,30 @@ def plot_rao_comparison(ds: xr.Dataset, path) -> None:
     fig.suptitle("Head seas: heave and pitch RAOs, small regular waves")
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def plot_added_resistance_comparison(omega, model, empirical, lpp: float, path, *,
+                                     speed_kn: float) -> None:
+    """Figure: the model's regular-wave added resistance against the empirical estimate.
+
+    ``omega`` [rad/s]; ``model``, ``empirical`` the non-dimensional sigma_aw =
+    R_aw / (rho g zeta^2 B^2 / L) at those frequencies; ``lpp`` [m] for the lambda/L axis.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    omega = np.asarray(omega, float)
+    lam = 2.0 * math.pi * 9.81 / omega**2 / lpp
+    fig, ax = plt.subplots(figsize=(6.5, 4), constrained_layout=True)
+    ax.plot(lam, empirical, "-", color="C0", label="empirical (STAwave-2 type)")
+    ax.plot(lam, model, "o-", color="C1", label="time domain (blended non-linear)")
+    ax.set_xlabel("wavelength / ship length [-]")
+    ax.set_ylabel("sigma_aw = R_aw / (rho g zeta^2 B^2 / L) [-]")
+    ax.set_xlim(0.3, 3.0)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title(f"Added resistance in regular head waves, {speed_kn:.0f} kn")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

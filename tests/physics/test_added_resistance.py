@@ -93,15 +93,20 @@ def _td_and_empirical(omegas):
 
 
 @pytest.mark.slow
-def test_regular_wave_added_resistance_peaks_where_the_empirical_one_does():
+def test_regular_wave_added_resistance_peaks_where_the_empirical_one_does(tmp_path):
     """Regular head waves of 1 m at 20 kn (speed held), sigma_aw = R_aw / (rho g zeta^2 B^2/L).
     Measured: model 2.90 / 6.70 / 8.68 / 5.09 / 0.56 at lambda/L 1.94 / 1.27 / 1.09 / 0.89 /
     0.70, empirical 1.00 / 5.94 / 5.42 / 3.21 / 2.35: the peaks lie at lambda/L 1.1-1.3 in both,
     the model's within 1.6 x the empirical height; below lambda/L ~ 0.8 the model has almost no
     added resistance (no mean diffraction force in the blended model: the reflection part is
     missing)."""
+    from physics.seakeeping.validation import plot_added_resistance_comparison
+
     omegas = np.array([0.42, 0.52, 0.56, 0.62, 0.70])
     td, emp = _td_and_empirical(omegas)
+    # the figure of docs/seakeeping_added_resistance.png (there with 13 frequencies)
+    plot_added_resistance_comparison(omegas, td, emp, 180.0, tmp_path / "raw.png", speed_kn=20.0)
+    assert (tmp_path / "raw.png").stat().st_size > 10_000
     assert np.argmax(td) in (1, 2) and np.argmax(emp) in (1, 2)
     assert td.max() < 1.7 * emp.max()
     assert td[-1] < 0.5 * emp[-1]
