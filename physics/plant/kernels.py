@@ -39,12 +39,13 @@ from physics._jit import njit
 from physics.engine import layout as EL
 from physics.engine.step_kernels import engine_advance
 from physics.governor import kernels as GK
+from physics.hull.panel_kernels import rotation_matrix
 from physics.hybrid import hybrid_kernels as HK
 from physics.hybrid.battery_kernels import N_STATES as N_BATTERY_STATES
 from physics.plant import layout as L
 from physics.propeller import propeller_kernels as PK
 from physics.seakeeping import layout as SL
-from physics.seakeeping import rigid_body_kernels as RB
+from physics.seakeeping.dynamics_kernels import perturbation_velocity
 from physics.seakeeping.dynamics_kernels import step as seakeeping_step
 from physics.shaft import shaft_kernels as SK
 from physics.waves.grid_kernels import component_phasors, grid_elevation
@@ -96,17 +97,14 @@ def _shaft_rates(model, omega, batt, u, pw, control, q_engine, q_prop, d_omega, 
 
 
 @njit
-def _pose_rates(sk, out):
-    """Earth-frame pose rates d(x, y, z, phi, theta, psi)/dt of a seakeeping state into ``out``."""
-    cf, sf = math.cos(sk[SL.S_ROLL]), math.sin(sk[SL.S_ROLL])
-    ct, st = math.cos(sk[SL.S_PITCH]), math.sin(sk[SL.S_PITCH])
-    cp, sp = math.cos(sk[SL.S_YAW]), math.sin(sk[SL.S_YAW])
-    u, v, w = sk[SL.S_U], sk[SL.S_V], sk[SL.S_W]
-    # R = Rz(psi) Ry(theta) Rx(phi) times the body velocity
-    out[0] = cp * ct * u + (cp * st * sf - sp * cf) * v + (cp * st * cf + sp * sf) * w
-    out[1] = sp * ct * u + (sp * st * sf + cp * cf) * v + (sp * st * cf - cp * sf) * w
-    out[2] = -st * u + ct * sf * v + ct * cf * w
-    RB.euler_rates(sk[SL.S_ROLL], sk[SL.S_PITCH], sk[SL.S_P], sk[SL.S_Q], sk[SL.S_R], out[3:6])
+def _pose_rates(sk, rot, out):
+    """Earth-frame pose rates d(x, y, z, phi, theta, psi)/dt of a seakeeping state into ``out``.
+
+    R nu and the Euler-angle rates (the perturbation velocity with no reference speed);
+    ``rot`` (3, 3) is scratch for R.
+    """
+    rotation_matrix(sk[SL.S_ROLL], sk[SL.S_PITCH], sk[SL.S_YAW], rot)
+    perturbation_velocity(sk, 0.0, rot, out)
 
 
 @njit
@@ -211,7 +209,7 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
         pw.omega[side] = state[idx[L.I_SHAFT + side]]
     for k in range(6):
         pw.pose0[k] = pose[k]
-    _pose_rates(sk, pw.rate0)
+    _pose_rates(sk, pw.rot, pw.rate0)
     # 1-3: the hull thrust held over the motion step is the propellers' thrust at its midpoint,
     # with the pose predicted from the start's pose and rates (second-order accurate in dt for
     # the thrust's mean over the step) and the shaft speeds and surge speed of the start
@@ -222,7 +220,7 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
     seakeeping_step(model.sk, sea, scr, memory, t, sk, pw.thrust, pw.sk_out)
     u1 = sk[SL.S_U]
     if m > 1:
-        _pose_rates(sk, pw.rate1)
+        _pose_rates(sk, pw.rot, pw.rate1)
     # 4-5: the propulsion chain in m sub-steps; the pose within the motion step by cubic
     # Hermite interpolation of the pose and its rates at both ends, the surge speed linearly
     for k in range(2):
