@@ -6,27 +6,41 @@ Equations (body axes at the CG; see :mod:`physics.seakeeping.rigid_body_kernels`
                             + F_thrust + F_rudder - C_RB(nu) nu,
 
 - F_FK+hs: incident-wave and hydrostatic pressure on the instantaneous wetted hull
-  (:mod:`physics.seakeeping.froude_krylov_kernels`), rotated from earth to body axes;
+  (:mod:`physics.seakeeping.froude_krylov_kernels`), integrated in earth axes and expressed in
+  body axes;
 - F_gravity = R^T (0, 0, -m g);
 - F_diffraction: linear superposition over the wave components of the database's diffraction
   transfer functions at each component's frequency and heading, phased by the ship's
   instantaneous earth position (so the encounter frequency follows the actual speed);
+  a body-fixed force (see "Rotation of the linear forces" below);
 - mu: radiation memory, by convolution of the retardation functions with the perturbation
   velocity history, or by state-space models (:mod:`physics.seakeeping.radiation_kernels`).
   The radiation coefficients are the database's zero-speed ones used at the encounter
   frequency, which refer to the equilibrium frame moving steadily at U_ref: so the memory
   acts on that frame's perturbation velocities (earth-frame R nu minus U_ref along x, and the
   Euler rates; :func:`perturbation_velocity`), and A_inf on that frame's acceleration
-  R (nu_dot + omega x v), its force turned to body axes. Written in body axes, the latter is
-  A_b nu_dot (mass side, A_b = T^T A_inf T with T = diag(R, I): :func:`pose_added_mass`, so the
-  mass matrix follows the pose and is solved at every stage) plus a transport term
-  A_b (omega x v). Without it, body-axis velocities would bring in
-  speed-dependent couplings (U theta in heave) that the database does not contain;
+  R (nu_dot + omega x v). The force is body-fixed (below): -A_b nu_dot on the mass side with
+  A_b = A_inf T, T = diag(R, I) (:func:`pose_added_mass`, so the mass matrix follows the pose
+  and is solved at every stage), and a transport term -A_b (omega x v). Without the
+  equilibrium-frame kinematics, body-axis velocities would bring in speed-dependent couplings
+  (U theta in heave) that the database does not contain;
 - F_viscous: roll -(B1 p + B2 p|p|), sway -Y_v' ... U v and yaw -N_r' ... U r (Clarke);
 - F_resistance = -R(u) in surge (the still-water curve, sign of u);
 - F_thrust: the effective thrust (1 - t) T of each propeller along body x at its position
   (the moments of the thrust lines about the CG included);
 - F_rudder: a lift force at the rudder, Y = -N_delta delta / x_R, from the PD autopilot.
+
+Rotation of the linear forces: the radiation and diffraction forces are integrals of linear
+pressures over the hull, whose normals turn with it, so they act as body-fixed vectors: their
+database components are applied along body axes (and the Froude-Krylov force, integrated on the
+instantaneous hull, turns with it by construction). This keeps the rotation term of the mean
+second-order force, alpha x F^(1) (Pinkster's term IV), consistent: alpha times the *total*
+first-order force M x_ddot. Applying the radiation and diffraction forces along earth axes
+instead keeps only alpha x F_FK^(1) = alpha x (M x_ddot - F_rad - F_dif); the pitch times the
+heave damping force -B33 w, with pitch and heave velocity in phase in long waves, then leaves a
+spurious mean surge force: the speed loss in Hs 6.5 m head seas was 4.7 kn instead of 2.3 kn,
+and the regular-wave added resistance in long waves 3-8 x the empirical one
+(tests/physics/test_added_resistance.py).
 
 Integration: classical RK4 (4th order) or Heun (2nd order) at a fixed step dt; the thrust is
 held over the step, the convolution's history part is evaluated once per step (the current
@@ -179,26 +193,23 @@ def _rudder_rate(p, s, r):
 
 @njit
 def pose_added_mass(a_inf, rot, out):
-    """Infinite-frequency added mass (6, 6) in body axes at the pose of rotation ``rot``.
+    """Infinite-frequency added mass (6, 6) on the body-axis accelerations at pose ``rot``.
 
-    A_b = T^T A_inf T with T = diag(R, I): the translational rows and columns of the
-    equilibrium-frame matrix are turned into body axes (R^T A_tt R, R^T A_tr, A_rt R); the
-    rotational block is kept (the Euler-rate and body-rate frames differ at second order).
+    A_b = A_inf T with T = diag(R, I): the equilibrium-frame matrix acts on the
+    equilibrium-frame acceleration (R v_dot, and the angular acceleration: the Euler-rate and
+    body-rate frames differ at second order), and its force is body-fixed (the pressure acts
+    on the turning hull), i.e. its components are taken along body axes. Not symmetric away
+    from the equilibrium pose; :func:`solve_accelerations` pivots.
     """
     for i in range(3):
         for j in range(3):
             att = 0.0
-            atr = 0.0
             art = 0.0
             for k in range(3):
-                rk = 0.0
-                for m in range(3):
-                    rk += a_inf[k, m] * rot[m, j]
-                att += rot[k, i] * rk
-                atr += rot[k, i] * a_inf[k, 3 + j]
+                att += a_inf[i, k] * rot[k, j]
                 art += a_inf[3 + i, k] * rot[k, j]
             out[i, j] = att
-            out[i, 3 + j] = atr
+            out[i, 3 + j] = a_inf[i, 3 + j]
             out[3 + i, j] = art
             out[3 + i, 3 + j] = a_inf[3 + i, 3 + j]
 
@@ -257,13 +268,9 @@ def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds):
     tmp = scr.tmp6
     diffraction_force(sea.dif_amp, sea.dif_phase, sea.omega, sea.kx, sea.ky, t, s[L.S_X],
                       s[L.S_Y], tmp)
-    # like the radiation memory below, the diffraction force acts in the equilibrium frame:
-    # its force part to body axes (R^T), as the Froude-Krylov force is (without it the
-    # vertical diffraction force, in phase with the pitch, leaves a spurious mean surge force)
+    # the diffraction force is body-fixed (linear pressure on the turning hull), like the
+    # radiation force below: see "Rotation of the linear forces" in the module docstring
     rot = scr.rot
-    f0, f1, f2 = tmp[0], tmp[1], tmp[2]
-    for i in range(3):
-        tmp[i] = rot[0, i] * f0 + rot[1, i] * f1 + rot[2, i] * f2
     _add(tau, forces, L.O_DIFF, tmp)
     nu = scr.nu
     for i in range(6):
@@ -272,15 +279,13 @@ def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds):
     perturbation_velocity(s, p[L.P_U_REF], rot, dnu)
     mu = scr.mu
     _radiation_memory(model, s, dnu, mu_hist, mu, ds)
-    # the memory force acts in the equilibrium frame: its force part to body axes (R^T); the
-    # moments are taken as they are (the Euler-rate and body-rate frames differ at 2nd order)
-    for i in range(3):
-        tmp[i] = -(rot[0, i] * mu[0] + rot[1, i] * mu[1] + rot[2, i] * mu[2])
-        tmp[3 + i] = -mu[3 + i]
-    # A_inf acts on the equilibrium-frame acceleration, d/dt(R v) = R (v_dot + omega x v),
-    # and its force in that frame is turned to body axes: in body axes the added mass is
-    # A_b = T^T A_inf T (T = diag(R, I)), on the mass side with v_dot, and the transport part
-    # -A_b (omega x v) is added here
+    # the memory force of the equilibrium-frame velocities is body-fixed (as the moments: the
+    # Euler-rate and body-rate frames differ at second order)
+    for i in range(6):
+        tmp[i] = -mu[i]
+    # A_inf acts on the equilibrium-frame acceleration, d/dt(R v) = R (v_dot + omega x v), and
+    # its force is body-fixed: A_b = A_inf T (T = diag(R, I)) on the mass side with v_dot, and
+    # the transport part -A_b (omega x v) here
     a_b = scr.a_pose
     pose_added_mass(model.a_inf, rot, a_b)
     wx = nu[4] * nu[2] - nu[5] * nu[1]

@@ -50,7 +50,10 @@ def test_ropax_estimate_in_heavy_head_seas():
     Tz 12.5 s head seas at 20 kn, R_AW = 0.33 MN (motions) + 0.09 MN (reflection; 0.04 MN
     without the speed factor), and at the thrust of 24 kn in calm water the speed falls to
     21.2 kn (a 2.8 kn loss; 2.4 kn without the reflection speed factor). The time-domain
-    model's mean wave force at its reduced speed is -0.63 MN, about 1.5 x this estimate."""
+    model (test_seakeeping_ropax.py::test_speed_drop_in_heavy_head_seas_and_no_blow_up) loses
+    2.33 kn; its mean wave force in earth x at its reduced speed, 21.7 kn, is -0.38 MN
+    (Froude-Krylov and hydrostatic -0.74, diffraction -0.14, radiation +0.54, the added-mass
+    inertia of the turning hull about +0.04 MN; seed 1, 600-3,600 s)."""
     sk = load(SeakeepingConfig, "seakeeping/ropax.yaml")
     res_u = np.array(sk.resistance.speeds_kn) * KNOT
     res_r = np.array(sk.resistance.resistance_kn) * 1e3
@@ -95,10 +98,12 @@ def _td_and_empirical(omegas):
 @pytest.mark.slow
 def test_regular_wave_added_resistance_peaks_where_the_empirical_one_does(tmp_path):
     """Regular head waves of 1 m at 20 kn (speed held), sigma_aw = R_aw / (rho g zeta^2 B^2/L).
-    Measured: model 2.90 / 6.70 / 8.68 / 5.09 / 0.56 at lambda/L 1.94 / 1.27 / 1.09 / 0.89 /
+    Measured: model 0.96 / 5.22 / 7.96 / 4.75 / 0.70 at lambda/L 1.94 / 1.27 / 1.09 / 0.89 /
     0.70, empirical 1.00 / 5.94 / 5.42 / 3.21 / 2.35: the peaks lie at lambda/L 1.1-1.3 in both,
-    the model's within 1.6 x the empirical height; below lambda/L ~ 0.8 the model has almost no
-    added resistance (no mean diffraction force in the blended model: the reflection part is
+    the model's 1.5 x the empirical height (the empirical formula is a fit with a scatter of
+    tens of per cent; the blended model lacks the second-order waterline and velocity terms of
+    the radiated and diffracted waves); below lambda/L ~ 0.8 the model has almost no added
+    resistance (no mean diffraction force in the blended model: the reflection part is
     missing)."""
     from physics.seakeeping.validation import plot_added_resistance_comparison
 
@@ -113,11 +118,13 @@ def test_regular_wave_added_resistance_peaks_where_the_empirical_one_does(tmp_pa
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="known deviation: in long head waves (lambda/L 1.9-2.8) "
-                   "the model's added resistance is 3-8 x the empirical one (sigma_aw 2.9 vs "
-                   "1.0 at lambda/L 1.94, 1.15 vs 0.14 at 2.8); these waves carry most of the "
-                   "energy of the Tz 12.5 s sea (peak lambda/L ~ 2.2), so the excess speed loss "
-                   "in that sea comes mostly from here")
 def test_long_wave_added_resistance_is_small():
+    """In long head waves the added resistance is small, as the empirical one: the ship follows
+    the wave. Measured sigma_aw: -0.25 (empirical 0.14) at lambda/L 2.8, 0.96 (1.00) at 1.94,
+    against a peak of about 8. The check of the rotation term of the mean force (Pinkster's
+    alpha x F^(1) with the *total* first-order force): with the radiation and diffraction forces
+    applied along earth axes instead of turning with the hull the model gave 1.15 and 2.90
+    here, 3-8 x the empirical values (physics.seakeeping.dynamics_kernels)."""
     td, emp = _td_and_empirical(np.array([0.35, 0.42]))
-    assert np.all(td < 2.0 * emp)
+    assert abs(td[0]) < 0.5
+    assert td[1] == pytest.approx(emp[1], rel=0.3)

@@ -69,12 +69,11 @@ def test_power_fluctuates_more_in_heavy_seas_not_in_proportion(runs):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=(
-    "known deviation: at the 24 kn setting (97 % MCR in calm water) the engines run on their "
-    "torque limit at reduced speed in Hs 6.5 m, where this engine's SFOC is lower "
-    "(measured 187.7 against 189.9 g/kWh in Hs 3.25 m)"))
 def test_mean_sfoc_is_higher_in_heavy_seas(runs):
-    assert port(runs["head_hs6.5"], "sfoc").mean() > port(runs["head_hs3.25"], "sfoc").mean()
+    sfoc6 = port(runs["head_hs6.5"], "sfoc").mean()
+    sfoc3 = port(runs["head_hs3.25"], "sfoc").mean()
+    print(f"mean SFOC {sfoc6:.1f} g/kWh in Hs 6.5 m, {sfoc3:.1f} g/kWh in Hs 3.25 m")
+    assert sfoc6 > sfoc3
 
 
 @pytest.mark.slow
@@ -85,13 +84,9 @@ def test_compressor_points_scatter_more_in_heavy_seas(runs):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=(
-    "known deviation: the speed drops by 3.9 kn, more than the seed's 2 kn and the 3.5 kn "
-    "allowed (added resistance of the non-linear Froude-Krylov integration, about 1.5 x the "
-    "empirical estimate of test_added_resistance.py, see test_seakeeping_ropax; 3.8 kn before "
-    "the radiation memory was made second-order, 5.2 kn before the diffraction and "
-    "added-mass frame fixes)"))
 def test_speed_drop_of_about_two_knots(runs):
+    """At the 24 kn governor setting Hs 6.5 m costs 1.99 kn (the seed: about 2 kn; 3.9 kn while
+    the radiation and diffraction forces did not turn with the hull)."""
     drop = float(runs["still_water_24kn"]["speed"].mean() - runs["head_hs6.5"]["speed"].mean())
     print(f"speed drop {drop:.2f} kn")
     assert 1.0 <= drop <= 3.5

@@ -102,13 +102,15 @@ def test_decays_match_the_frequency_domain_solution(dof, i, offset):
 @pytest.mark.slow
 @pytest.mark.parametrize("speed_kn", [0.0, 24.0])
 def test_heave_and_pitch_raos_match_the_frequency_domain(speed_kn):
-    """Small regular head waves (0.5 m) at six frequencies: the time-domain heave and pitch
-    amplitudes within 10 % of the database's frequency-domain RAOs (where the RAO is above
-    10 % of its peak; below that the absolute difference is under 0.01 of the peak).
+    """Small regular head waves (amplitude 0.25 m) at six frequencies: the time-domain heave
+    and pitch amplitudes within 10 % of the database's frequency-domain RAOs (where the RAO is
+    above 10 % of its peak; below that the absolute difference is under 0.01 of the peak).
 
-    Deviation: at 24 kn the pitch at 0.55 rad/s is 15 % above the frequency-domain value (the
-    flare's knuckle at the waterline makes the pitch restoring differ up and down even in small
-    waves); pitch at speed is held to 16 %, the rest to 10 %."""
+    The time-domain model is non-linear (Froude-Krylov and restoring on the wetted hull, whose
+    bow flare starts with a knuckle at the waterline), so "small" matters: at 24 kn and
+    0.55 rad/s (lambda/L 1.13) its pitch is 2.7 / 6.5 / 12.7 % above the linear frequency-domain
+    value for amplitudes 0.1 / 0.25 / 0.5 m (heave 0.9 / 2.1 / 3.9 %); at 0.45 and 0.65 rad/s
+    the pitch is within 0.2 / 4 % at all three amplitudes."""
     u = speed_kn * KNOT
     sm, part = build_ship_motions(SHIP, SK, speed=u)
     db = load_database(SHIP)
@@ -118,13 +120,12 @@ def test_heave_and_pitch_raos_match_the_frequency_domain(speed_kn):
     omegas = np.array([0.35, 0.45, 0.55, 0.65, 0.8, 1.0])
     fd = np.abs(frequency_domain_rao(db, m, part.stiffness, omegas, speed=u))
     td = np.array([[r["heave"], r["pitch"]] for r in
-                   (regular_wave_rao(sm, w, speed=u) for w in omegas)])
+                   (regular_wave_rao(sm, w, amplitude=0.25, speed=u) for w in omegas)])
     for k, col in ((0, 2), (1, 4)):
         peak = fd[:, col].max()
         big = fd[:, col] > 0.1 * peak
         assert big.sum() >= 4
-        rtol = 0.16 if (col == 4 and speed_kn > 0) else 0.10
-        np.testing.assert_allclose(td[big, k], fd[big, col], rtol=rtol)
+        np.testing.assert_allclose(td[big, k], fd[big, col], rtol=0.10)
         assert np.all(np.abs(td[~big, k] - fd[~big, col]) < 0.01 * peak)
 
 
@@ -153,18 +154,14 @@ def _sea(hs, tz, seed, n=100):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=(
-    "known deviation: the speed drops by 4.7 kn, not 1-3.5 kn (4.5 kn before the radiation "
-    "memory was made second-order at every RK stage, 6.4 kn before the diffraction force and "
-    "4.9 kn before the added mass were turned into body axes). In earth axes the mean surge "
-    "balance is all Froude-Krylov (-0.63 MN on the moving hull, -20 kN on the hull held at "
-    "its calm equilibrium, measured before the memory fix), radiation and diffraction ~0. The "
-    "empirical STAwave-2-type estimate for this hull and sea (test_added_resistance.py) is "
-    "0.42 MN at 20 kn and a 2.8 kn loss at this thrust: the pressure integration's mean force "
-    "is about 1.5 x the empirical one. Under study."))
 def test_speed_drop_in_heavy_head_seas_and_no_blow_up():
     """Hs 6.5 m, Tz 12.5 s at the thrust that gives 24 kn in calm water: the mean speed drops
-    by 1 to 3.5 kn (the seed: about 2 kn); 3,600 s without NaN or capsize."""
+    by 1 to 3.5 kn (the seed: about 2 kn); 3,600 s without NaN or capsize.
+
+    Measured (seed 1, mean after 600 s): 2.33 kn; the empirical STAwave-2-type estimate for
+    this hull and sea is 2.8 kn (test_added_resistance.py). It was 4.7 kn while the radiation
+    and diffraction forces were applied along earth axes instead of turning with the hull
+    (see "Rotation of the linear forces" in physics.seakeeping.dynamics_kernels)."""
     u = 24.0 * KNOT
     sm, _ = build_ship_motions(SHIP, SK, speed=u)
     thrust = float(resistance(sm.model.res_u, sm.model.res_r, u))
