@@ -1,4 +1,4 @@
-"""Validation runs of the 6-DoF model: free decay, regular-wave RAOs, parametric roll.
+"""Validation runs of the 6-DoF model: decays, RAOs, added resistance, parametric roll.
 
 Used by the tests and by ``shipsim seakeeping``; every function runs the time-domain model
 (:class:`~physics.seakeeping.simulation.ShipMotions`) and reduces its record to the quantity a
@@ -17,8 +17,10 @@ from physics.seakeeping.dynamics_kernels import resistance
 from physics.seakeeping.simulation import ShipMotions
 from physics.waves.realisation import WaveComponents, dispersion_wavenumber, regular_wave
 
-__all__ = ["fit_decay", "decay_test", "speed_keeping_thrust", "harmonic_amplitude",
-           "regular_wave_rao", "parametric_roll_run", "plot_rao_comparison"]
+__all__ = ["fit_decay", "cummins_decay_reference", "decay_test", "speed_keeping_thrust",
+           "harmonic_amplitude", "regular_wave_rao", "regular_wave_added_resistance",
+           "parametric_roll_run", "rao_comparison", "added_resistance_comparison",
+           "plot_rao_comparison", "plot_added_resistance_comparison"]
 
 _DOF_STATE = {"heave": L.S_Z, "roll": L.S_ROLL, "pitch": L.S_PITCH}
 
@@ -259,5 +261,162 @@ def plot_added_resistance_comparison(omega, model, empirical, lpp: float, path, 
     ax.grid(alpha=0.3)
     ax.legend()
     ax.set_title(f"Added resistance in regular head waves, {speed_kn:.0f} kn")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _progress(total: int, desc: str, show: bool):
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="run", disable=not show)
+
+
+def rao_comparison(ship_cfg, sk_cfg, *, speeds_kn=(0.0, 24.0), omegas=None,
+                   amplitude: float = 0.25, progress: bool = False) -> xr.Dataset:
+    """Time-domain heave and pitch RAOs in small regular head waves against the database's.
+
+    For each speed [kn] and wave frequency [rad/s] the time-domain model sails in a regular
+    head wave of ``amplitude`` [m] (:func:`regular_wave_rao`); the frequency-domain RAOs come
+    from the same hull's Capytaine database (:func:`physics.seakeeping.rao.frequency_domain_rao`,
+    zero-speed coefficients at the encounter frequency). Returns a Dataset with ``heave_td``,
+    ``heave_fd`` [m/m], ``pitch_td``, ``pitch_fd`` [rad/m] over (speed_kn, omega), for
+    :func:`plot_rao_comparison`.
+    """
+    from physics.config.seakeeping import KNOT
+    from physics.hydro.database import load_database
+    from physics.seakeeping.rao import frequency_domain_rao
+    from physics.seakeeping.ship import build_ship_motions
+
+    omegas = np.linspace(0.3, 1.1, 9) if omegas is None else np.asarray(omegas, float)
+    speeds_kn = np.asarray(speeds_kn, float)
+    db = load_database(ship_cfg)
+    shape = (speeds_kn.size, omegas.size)
+    out = {f"{d}_{s}": np.empty(shape) for d in ("heave", "pitch") for s in ("td", "fd")}
+    with _progress(shape[0] * shape[1], "RAOs", progress) as bar:
+        for i, kn in enumerate(speeds_kn):
+            u = float(kn) * KNOT
+            sm, part = build_ship_motions(ship_cfg, sk_cfg, speed=u)
+            m = np.zeros((6, 6))
+            m[:3, :3] = part.mass * np.eye(3)
+            m[3:, 3:] = part.inertia
+            fd = np.abs(frequency_domain_rao(db, m, part.stiffness, omegas, speed=u))
+            out["heave_fd"][i] = fd[:, 2]
+            out["pitch_fd"][i] = fd[:, 4]
+            for j, w in enumerate(omegas):
+                r = regular_wave_rao(sm, float(w), amplitude=amplitude, speed=u)
+                out["heave_td"][i, j] = r["heave"]
+                out["pitch_td"][i, j] = r["pitch"]
+                bar.update()
+    units = {"heave": "m/m", "pitch": "rad/m"}
+    return xr.Dataset(
+        {k: (("speed_kn", "omega"), v, {"units": units[k.split("_")[0]]}) for k, v in out.items()},
+        coords={"speed_kn": ("speed_kn", speeds_kn, {"units": "kn"}),
+                "omega": ("omega", omegas, {"units": "rad/s"})},
+        attrs={"wave_amplitude_m": amplitude, "heading_deg": 180.0})
+
+
+def added_resistance_comparison(ship_cfg, sk_cfg, *, speed_kn: float = 20.0, omegas=None,
+                                amplitude: float = 1.0, progress: bool = False) -> xr.Dataset:
+    """The model's mean added resistance in regular head waves against the empirical one.
+
+    Time domain: :func:`regular_wave_added_resistance` at the held speed; empirical: the
+    STAwave-2-type motion and reflection parts of :mod:`physics.seakeeping.added_resistance`
+    from the ship's main particulars (C_B from the equilibrium volume, k_yy / L_pp from the mass
+    config). Returns ``sigma_td`` and ``sigma_empirical``, the non-dimensional
+    sigma_aw = R_aw / (rho g zeta^2 B^2 / L_pp), over ``omega`` [rad/s], for
+    :func:`plot_added_resistance_comparison`.
+    """
+    from physics.config.seakeeping import KNOT
+    from physics.seakeeping.added_resistance import (
+        motion_added_resistance,
+        reflection_added_resistance,
+    )
+    from physics.seakeeping.ship import build_ship_motions
+
+    omegas = np.linspace(0.3, 0.9, 13) if omegas is None else np.asarray(omegas, float)
+    u = float(speed_kn) * KNOT
+    sm, part = build_ship_motions(ship_cfg, sk_cfg, speed=u)
+    h = ship_cfg.hull
+    cb = part.volume / (h.lpp * h.beam * h.draft)
+    rho, g = float(sm.model.params[L.P_RHO]), float(sm.model.params[L.P_G])
+    norm = rho * g * h.beam**2 / h.lpp
+    td = np.empty(omegas.size)
+    with _progress(omegas.size, "added resistance", progress) as bar:
+        for j, w in enumerate(omegas):
+            td[j] = regular_wave_added_resistance(sm, float(w), amplitude=amplitude,
+                                                  speed=u) / amplitude**2 / norm
+            bar.update()
+    emp = (motion_added_resistance(omegas, u, lpp=h.lpp, beam=h.beam, draft=h.draft, cb=cb,
+                                   kyy=ship_cfg.mass.kyy / h.lpp)
+           + reflection_added_resistance(omegas, u, lpp=h.lpp, beam=h.beam, draft=h.draft))
+    return xr.Dataset(
+        {"sigma_td": ("omega", td, {"units": "-"}),
+         "sigma_empirical": ("omega", emp / norm, {"units": "-"})},
+        coords={"omega": ("omega", omegas, {"units": "rad/s"})},
+        attrs={"speed_kn": float(speed_kn), "wave_amplitude_m": amplitude, "lpp_m": h.lpp,
+               "normalisation": "R_aw / (rho g zeta^2 B^2 / L_pp)"})
+
+
+def decay_comparison(ship_cfg, sk_cfg, *, duration: float = 40.0,
+                     offsets=(("heave", 0.3), ("pitch", 0.3 * math.pi / 180.0)),
+                     progress: bool = False) -> xr.Dataset:
+    """Single-DOF heave and pitch decays against the exact linear Cummins solution.
+
+    Each DOF alone is released from its offset [m or rad] in calm water at zero speed
+    (:func:`decay_test`) and compared with :func:`cummins_decay_reference` from the same
+    database coefficients. Returns the records ``<dof>_td`` and ``<dof>_exact`` (offset from
+    the equilibrium) over ``time`` [s], and the fitted periods [s] and damping ratios as
+    attributes, for :func:`plot_decay_comparison`.
+    """
+    from physics.hydro.database import load_database
+    from physics.seakeeping.ship import build_ship_motions
+
+    db = load_database(ship_cfg)
+    data, attrs, t = {}, {}, None
+    with _progress(len(offsets), "decays", progress) as bar:
+        for dof, offset in offsets:
+            i = _DOF_STATE[dof]
+            free = [False] * 6
+            free[i] = True
+            sm, part = build_ship_motions(ship_cfg, sk_cfg, speed=0.0, free_dofs=free)
+            period, zeta, ds = decay_test(sm, dof, offset, duration)
+            t = ds["time"].values
+            inertia = part.mass if i == 2 else part.inertia[i - 3, i - 3]
+            ref = cummins_decay_reference(db.omega.values, db.added_mass.values[:, i, i],
+                                          db.radiation_damping.values[:, i, i],
+                                          float(db.added_mass_inf.values[i, i]), inertia,
+                                          part.stiffness[i, i], offset, t)
+            unit = "m" if dof == "heave" else "rad"
+            x = ds[{"heave": "z", "pitch": "pitch", "roll": "roll"}[dof]].values
+            data[f"{dof}_td"] = ("time", x - sm.equilibrium[i], {"units": unit})
+            data[f"{dof}_exact"] = ("time", ref, {"units": unit})
+            p_ref, z_ref = fit_decay(t, ref)
+            attrs.update({f"{dof}_period_td_s": period, f"{dof}_period_exact_s": p_ref,
+                          f"{dof}_zeta_td": zeta, f"{dof}_zeta_exact": z_ref})
+            bar.update()
+    return xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})}, attrs=attrs)
+
+
+def plot_decay_comparison(ds: xr.Dataset, path) -> None:
+    """Figure: time-domain decays against the exact linear solution (:func:`decay_comparison`)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    dofs = [v[:-3] for v in ds.data_vars if v.endswith("_td")]
+    fig, axes = plt.subplots(1, len(dofs), figsize=(5 * len(dofs), 3.6), constrained_layout=True)
+    for ax, dof in zip(np.atleast_1d(axes), dofs, strict=True):
+        scale, unit = (1.0, "m") if dof == "heave" else (math.degrees(1.0), "deg")
+        p_ex, p_td = ds.attrs[f"{dof}_period_exact_s"], ds.attrs[f"{dof}_period_td_s"]
+        ax.plot(ds["time"], scale * ds[f"{dof}_exact"], "-", color="C0",
+                label=f"exact linear (inverse Fourier), T = {p_ex:.2f} s")
+        ax.plot(ds["time"], scale * ds[f"{dof}_td"], "--", color="C1",
+                label=f"time domain (RK4, convolution), T = {p_td:.2f} s")
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel(f"{dof} [{unit}]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle("Single-DOF free decay in calm water, zero speed")
     fig.savefig(path, dpi=110)
     plt.close(fig)

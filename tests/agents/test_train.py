@@ -113,22 +113,28 @@ def _episode_return(policy, cfg, seeds):
 
 def test_short_training_improves_the_evaluation_reward(tiny_config, tmp_path):
     """Learnability: the SOC part pulls towards 0.7 from the initial 0.6, so charging (PTO,
-    negative torque) pays; PPO finds that in 12,288 steps (about a minute; with 4,096 steps
-    it had not yet, for seeds 0-2; at a learning rate of 3e-3 it drifted the other way after
-    the radiation-memory fix changed the trajectories' round-off). The zero action (the PI
-    baseline, also what the untrained network outputs) is the reference. Measured: -308.4 vs
-    -318.4 with mean action -0.51 (constant full PTO, curtailed by the battery's charge
-    limit: -294)."""
+    negative torque) pays, and constant full PTO (curtailed by the battery's charge limit) is
+    the best policy: -294.1 against -318.4 for the zero action (the PI baseline, also what the
+    untrained network outputs) and -355.7 for full PTI. PPO finds it in 12,288 steps (about
+    40 s): measured -294.1 with mean action -0.99 to -1.00 for training seeds 0-3.
+
+    The problem is posed so that it is learnable: the policy sees the SOC only (the other
+    observations are noise for this reward), and the discount horizon (gamma 0.9: 10 steps) is
+    short against the 40-step episode. With gamma 0.99 (a 100-step horizon) and no observation
+    of the time left, the value function learnt that a low SOC goes with a high return-to-go
+    (states late in an episode under a discharging policy), and the bootstrapped advantages
+    then rewarded discharging: training seeds 1 and 3 converged on full PTI (-355.7)."""
     cfg = load_train_config(tiny_config(
         total_timesteps=12288, n_envs=4,
         env={"reward": {"load": 0.0, "fuel": 0.0, "soc": 100.0, "limits": 0.0,
-                        "soc_target": 0.7}},
+                        "soc_target": 0.7},
+             "observations": ["soc"]},
         ppo={"n_steps": 16, "batch_size": 64, "n_epochs": 10, "learning_rate": 1e-3,
-             "log_std_init": -0.5, "gamma": 0.99, "gae_lambda": 0.95},
+             "log_std_init": -0.5, "gamma": 0.9, "gae_lambda": 0.95},
         eval={"freq": 100_000, "n_episodes": 2}, checkpoint_freq=100_000))
     run = train(cfg, tmp_path, progress=False, tensorboard=False)
     seeds = [5, 6, 7, 8]
     base, _ = _episode_return(PIGovernorPolicy(gymnasium.spaces.Box(-1, 1, (2,))), cfg, seeds)
     trained, mean_action = _episode_return(TrainedPolicy(run / "final"), cfg, seeds)
-    assert mean_action < -0.2          # it charges
-    assert trained > base + 5.0        # and that is worth it (deterministic; found: +10.0)
+    assert mean_action < -0.5          # it charges
+    assert trained > base + 15.0       # and that is worth it (deterministic; found: +24.3)

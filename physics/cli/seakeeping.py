@@ -1,0 +1,89 @@
+"""``shipsim seakeeping validate``: the 6-DoF model against its independent references.
+
+Writes, into ``--out`` (default ``seakeeping_validation``):
+
+- ``seakeeping_raos.png``: heave and pitch RAOs in small regular head waves at 0 and 24 kn,
+  time domain (the blended non-linear model) against the frequency-domain RAOs of the same
+  hull's Capytaine database;
+- ``seakeeping_added_resistance.png``: the mean added resistance in regular head waves at
+  20 kn against the empirical STAwave-2-type estimate from the main particulars;
+- ``seakeeping_decays.png``: single-DOF heave and pitch decays against the exact linear
+  Cummins solution (inverse Fourier transform of the database coefficients);
+- ``seakeeping_validation.nc``: the numbers behind the three figures (groups ``raos``,
+  ``added_resistance``, ``decays``).
+
+About two minutes on one core (about 40 simulated runs of 40-300 s each).
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+__all__ = ["register"]
+
+
+def register(subparsers) -> None:
+    """Add the ``seakeeping`` sub-command."""
+    p = subparsers.add_parser("seakeeping", help="validation of the 6-DoF seakeeping model",
+                              description=__doc__,
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="seakeeping_command", metavar="ACTION", required=True)
+    v = sub.add_parser("validate", help="RAOs, added resistance and decays against references")
+    v.add_argument("--ship", default="ships/ropax.yaml", help="ship config")
+    v.add_argument("--seakeeping", default="seakeeping/ropax.yaml", help="seakeeping config")
+    v.add_argument("--out", default="seakeeping_validation", help="output folder")
+    v.add_argument("--amplitude", type=float, default=0.25,
+                   help="wave amplitude of the RAO runs [m] (small: the model is non-linear)")
+    v.add_argument("--quick", action="store_true",
+                   help="fewer frequencies (4 RAO, 5 added-resistance points)")
+    v.set_defaults(func=_validate)
+
+
+def _validate(args) -> int:
+    import numpy as np
+
+    from physics.config import load
+    from physics.config.hull import ShipConfig
+    from physics.config.seakeeping import SeakeepingConfig
+    from physics.seakeeping.validation import (
+        added_resistance_comparison,
+        decay_comparison,
+        plot_added_resistance_comparison,
+        plot_decay_comparison,
+        plot_rao_comparison,
+        rao_comparison,
+    )
+
+    if not 0.0 < args.amplitude <= 2.0:
+        raise ValueError(f"--amplitude = {args.amplitude} m; allowed: (0, 2] m")
+    ship = load(ShipConfig, args.ship)
+    sk = load(SeakeepingConfig, args.seakeeping)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    rao_w = np.array([0.35, 0.5, 0.65, 0.8]) if args.quick else None
+    ar_w = np.array([0.35, 0.42, 0.52, 0.56, 0.7]) if args.quick else None
+    raos = rao_comparison(ship, sk, omegas=rao_w, amplitude=args.amplitude, progress=True)
+    plot_rao_comparison(raos, out / "seakeeping_raos.png")
+    ar = added_resistance_comparison(ship, sk, omegas=ar_w, progress=True)
+    lpp = ship.hull.lpp
+    plot_added_resistance_comparison(ar["omega"].values, ar["sigma_td"].values,
+                                     ar["sigma_empirical"].values, lpp,
+                                     out / "seakeeping_added_resistance.png",
+                                     speed_kn=ar.attrs["speed_kn"])
+    decays = decay_comparison(ship, sk, progress=True)
+    plot_decay_comparison(decays, out / "seakeeping_decays.png")
+    nc = out / "seakeeping_validation.nc"
+    for i, (group, ds) in enumerate((("raos", raos), ("added_resistance", ar),
+                                     ("decays", decays))):
+        ds.to_netcdf(nc, group=group, mode="w" if i == 0 else "a")
+    err = np.abs(raos["pitch_td"] / raos["pitch_fd"] - 1.0).where(
+        raos["pitch_fd"] > 0.1 * raos["pitch_fd"].max("omega"))
+    print(f"pitch RAO: largest relative difference {float(err.max()):.1%} "
+          f"(where above 10 % of the peak, wave amplitude {args.amplitude} m)")
+    for dof in ("heave", "pitch"):
+        print(f"{dof} decay: period {decays.attrs[f'{dof}_period_td_s']:.3f} s, exact "
+              f"{decays.attrs[f'{dof}_period_exact_s']:.3f} s")
+    print(f"wrote {out}/seakeeping_raos.png, seakeeping_added_resistance.png, "
+          "seakeeping_decays.png, seakeeping_validation.nc")
+    return 0
