@@ -89,6 +89,10 @@ class TrainConfig:
                                doc="control intervals per training episode (time limit)")
     n_envs: int = param(8, unit="-", ge=1, le=1024,
                         doc="ships of the native vector env stepped together")
+    extra_scenarios: tuple[str, ...] = param(
+        (), doc="further scenarios trained on beside env.scenario: the ships are split evenly "
+                "over env.scenario and these (each in its own native vector env, at its own "
+                "sea state and speed setting; env.hs_range applies to env.scenario only)")
     parallel: bool = param(False, doc="step the ships in numba threads (prange)")
     total_timesteps: int = param(200_000, unit="env steps", ge=1, le=1_000_000_000,
                                  doc="env steps of the whole run (all ships)")
@@ -112,6 +116,13 @@ class TrainConfig:
         return self.ppo.gamma if self.algorithm == "ppo" else self.sac.gamma
 
     def _validate(self) -> None:
+        n_groups = 1 + len(self.extra_scenarios)
+        if self.n_envs % n_groups:
+            raise ValueError(f"n_envs = {self.n_envs} does not split evenly over the {n_groups} "
+                             "scenarios (env.scenario and extra_scenarios)")
+        if self.eval.n_episodes % n_groups:
+            raise ValueError(f"eval.n_episodes = {self.eval.n_episodes} does not split evenly "
+                             f"over the {n_groups} scenarios")
         if self.algorithm == "ppo" and self.ppo.batch_size > self.ppo.n_steps * self.n_envs:
             raise ValueError(f"ppo.batch_size = {self.ppo.batch_size} exceeds the rollout of "
                              f"ppo.n_steps x n_envs = {self.ppo.n_steps * self.n_envs}")

@@ -73,17 +73,32 @@ def env_kwargs(env_cfg) -> dict[str, Any]:
 
 
 def make_training_env(cfg: TrainConfig, n_envs: int, *, fixed_seed: int | None = None):
-    """The SB3 ``VecEnv`` over a native vector env of ``n_envs`` ships of ``cfg``."""
+    """The SB3 ``VecEnv`` over native vector envs of ``n_envs`` ships of ``cfg`` in all.
+
+    One native vector env of ``env.scenario``, or, with ``extra_scenarios``, one per scenario
+    with ``n_envs`` split evenly, joined by :class:`ship_env.sb3.ConcatVecEnv` (the ships of
+    group g reset with seed + their index in the whole batch).
+    """
     from gymnasium.vector import AutoresetMode
 
     import ship_env  # noqa: F401  (registers the ids)
-    from ship_env.sb3 import SB3VecEnv
+    from ship_env.sb3 import ConcatVecEnv, SB3VecEnv
     from ship_env.vector import ShipPropulsionVectorEnv
 
-    venv = ShipPropulsionVectorEnv(
-        n_envs, max_episode_steps=cfg.episode_steps, autoreset_mode=AutoresetMode.SAME_STEP,
-        parallel=cfg.parallel, **env_kwargs(cfg.env))
-    return SB3VecEnv(venv, fixed_seed=fixed_seed)
+    scenarios = (cfg.env.scenario, *cfg.extra_scenarios)
+    per = n_envs // len(scenarios)
+    envs = []
+    for g, scenario in enumerate(scenarios):
+        kw = env_kwargs(cfg.env)
+        kw["scenario"] = scenario
+        if g > 0:
+            kw["hs_range"] = None
+        venv = ShipPropulsionVectorEnv(
+            per if len(scenarios) > 1 else n_envs, max_episode_steps=cfg.episode_steps,
+            autoreset_mode=AutoresetMode.SAME_STEP, parallel=cfg.parallel, **kw)
+        envs.append(SB3VecEnv(venv, fixed_seed=None if fixed_seed is None
+                              else fixed_seed + g * per))
+    return envs[0] if len(envs) == 1 else ConcatVecEnv(envs)
 
 
 def _algorithm(cfg: TrainConfig):

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["SB3VecEnv", "make_sb3_vec_env"]
+__all__ = ["SB3VecEnv", "ConcatVecEnv", "make_sb3_vec_env"]
 
 
 def _vec_env_base():
@@ -110,6 +110,83 @@ class SB3VecEnv(_vec_env_base()):
         if isinstance(indices, int):
             return [indices]
         return indices
+
+
+class ConcatVecEnv(_vec_env_base()):
+    """Several :class:`SB3VecEnv` (e.g. of different scenarios) as one SB3 ``VecEnv``.
+
+    The envs' observation and action spaces must be equal; env i of the whole batch is env
+    i - offset of its group. Seeds: group g's ships get seed + (their index in the batch).
+    """
+
+    def __init__(self, envs):
+        envs = list(envs)
+        if not envs:
+            raise ValueError("ConcatVecEnv needs at least one env")
+        for e in envs[1:]:
+            if (e.observation_space != envs[0].observation_space
+                    or e.action_space != envs[0].action_space):
+                raise ValueError("ConcatVecEnv: the envs' observation and action spaces differ "
+                                 f"({e.observation_space} vs {envs[0].observation_space})")
+        self.envs = envs
+        self._offsets = np.cumsum([0] + [e.num_envs for e in envs])
+        super().__init__(int(self._offsets[-1]), envs[0].observation_space,
+                         envs[0].action_space)
+
+    def reset(self):
+        """Reset all groups; the observations (n_envs, n_obs)."""
+        return np.concatenate([e.reset() for e in self.envs])
+
+    def step_async(self, actions: np.ndarray) -> None:
+        """Hand each group its rows of ``actions``."""
+        for e, a, b in zip(self.envs, self._offsets[:-1], self._offsets[1:], strict=True):
+            e.step_async(actions[a:b])
+
+    def step_wait(self):
+        """Step all groups: (obs, rewards, dones, infos), concatenated."""
+        res = [e.step_wait() for e in self.envs]
+        infos: list[dict[str, Any]] = []
+        for r in res:
+            infos.extend(r[3])
+        return (np.concatenate([r[0] for r in res]), np.concatenate([r[1] for r in res]),
+                np.concatenate([r[2] for r in res]), infos)
+
+    def seed(self, seed: int | None = None):
+        """Seed of the next reset (ship i of the whole batch gets seed + i)."""
+        out = []
+        for e, a in zip(self.envs, self._offsets[:-1], strict=True):
+            out.extend(e.seed(None if seed is None else seed + int(a)))
+        return out
+
+    def close(self) -> None:
+        """Close every group."""
+        for e in self.envs:
+            e.close()
+
+    def _groups(self, indices):
+        idx = range(self.num_envs) if indices is None else (
+            [indices] if isinstance(indices, int) else indices)
+        for i in idx:
+            g = int(np.searchsorted(self._offsets, i, side="right") - 1)
+            yield self.envs[g], i - int(self._offsets[g])
+
+    def get_attr(self, attr_name: str, indices=None):
+        """Attribute of each selected env's group."""
+        return [e.get_attr(attr_name, j)[0] for e, j in self._groups(indices)]
+
+    def set_attr(self, attr_name: str, value, indices=None) -> None:
+        """Set an attribute in every group."""
+        for e in self.envs:
+            e.set_attr(attr_name, value)
+
+    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs):
+        """Call a method of each selected env's group."""
+        return [e.env_method(method_name, *method_args, indices=j, **method_kwargs)[0]
+                for e, j in self._groups(indices)]
+
+    def env_is_wrapped(self, wrapper_class, indices=None):
+        """No env of the batch is wrapped."""
+        return [False for _ in self._groups(indices)]
 
 
 def make_sb3_vec_env(env_id: str = "ShipPropulsion-v0", num_envs: int = 8,

@@ -138,3 +138,30 @@ def test_short_training_improves_the_evaluation_reward(tiny_config, tmp_path):
     trained, mean_action = _episode_return(TrainedPolicy(run / "final"), cfg, seeds)
     assert mean_action < -0.5          # it charges
     assert trained > base + 15.0       # and that is worth it (deterministic; found: +24.3)
+
+
+def test_training_over_two_scenarios(tiny_config, tmp_path):
+    """``extra_scenarios``: the ships split over the scenarios, each group at its own speed
+    setting and sea, in one SB3 VecEnv; seeds run on through the groups."""
+    from agents.train import make_training_env
+
+    cfg = load_train_config(tiny_config(
+        n_envs=4, extra_scenarios=["scenarios/parametric_roll.yaml"],
+        eval={"freq": 128, "n_episodes": 2}))
+    venv = make_training_env(cfg, 4)
+    assert venv.num_envs == 4
+    assert venv.seed(7) == [7, 8, 9, 10]
+    obs = venv.reset()
+    assert obs.shape == (4, venv.observation_space.shape[0])
+    venv.step_async(np.zeros((4, 2)))
+    obs, rew, dones, infos = venv.step_wait()
+    assert obs.shape[0] == rew.shape[0] == dones.shape[0] == len(infos) == 4
+    # head seas at the 24 kn setting in ships 0-1, the 18 kn parametric-roll case in 2-3
+    speed = [info["ship_speed"] for info in infos]
+    assert min(speed[:2]) > max(speed[2:]) + 2.0
+    venv.close()
+    run = train(cfg, tmp_path, progress=False, tensorboard=False)
+    assert (run / "final" / "model.zip").exists()
+    with pytest.raises(ConfigError, match="n_envs = 3"):
+        load_train_config(tiny_config(name="bad.yaml", n_envs=3,
+                                      extra_scenarios=["scenarios/parametric_roll.yaml"]))
