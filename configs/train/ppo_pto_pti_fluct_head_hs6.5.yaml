@@ -6,7 +6,11 @@
 # 24 kn head-sea values (roll ~0), so at another speed setting or in parametric roll they are
 # far outside what the network has seen (the shipped policy of the previous physics made the
 # power fluctuate 2.8 x more than the PI governor in the parametric-roll case).
-# Otherwise as ppo_pto_pti_head_hs6.5.yaml.
+# Otherwise as ppo_pto_pti_head_hs6.5.yaml but at the 24 kn head-sea point only (8 ships, Hs
+# from [3, 7.5] m). Measured (1,200,128 steps, 20 held-out seeds): Hs 6.5 m -17.1 % brake-power
+# std against the PI (peak shaving -18.3 %), parametric-roll case +42.4 %: leaving out the
+# absolute levels does not make the policy transfer; training on both points does
+# (ppo_pto_pti_head_hs6.5.yaml). Not shipped.
 name: ppo_pto_pti_fluct_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0

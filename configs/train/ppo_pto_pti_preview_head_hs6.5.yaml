@@ -1,9 +1,8 @@
-# PPO on the PTO/PTI torque with a wave-radar preview (shipped: ppo_pto_pti_preview_head_hs6.5; otherwise as ppo_pto_pti_head_hs6.5, 800k steps).
-#
-# The seas of every training episode are new realisations (the env's generator), with Hs drawn
-# from [3, 7.5] m so that the policy also meets milder and rougher seas than the Hs 6.5 m it is
-# judged on. The machines are rated at 15 % of the engine MCR (configs/propulsion); action 1 is
-# the full rating. Evaluation during training: 4 ships on fixed seeds (900000 + i).
+# PPO on the PTO/PTI torque with a wave-radar preview: the incident-wave elevation 0, 60 and
+# 120 m ahead of the bow joins the observations. Trained on the same mix of operating points as
+# the shipped ppo_pto_pti_head_hs6.5.yaml (24 kn head seas with Hs from [3, 7.5] m and Hs 6.5 m,
+# and the 18 kn parametric-roll case); trained at the head-sea point alone on the current
+# physics it reached only -21.6 % brake-power std against the PI (peak shaving -18.3 %).
 name: ppo_pto_pti_preview_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0
@@ -13,9 +12,10 @@ env:
   control_interval: 0.5
   hs_range: [3.0, 7.5]
   wave_preview: [0.0, 60.0, 120.0]   # wave radar: elevation 0, 60, 120 m ahead of the bow
+extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml]
 episode_steps: 600            # 300 s episodes
-n_envs: 8
-total_timesteps: 800000
+n_envs: 12                    # 4 ships per scenario
+total_timesteps: 1200000
 seed: 0
 ppo:
   learning_rate: 3.0e-4
@@ -28,6 +28,6 @@ ppo:
   net_arch: [64, 64]
 eval:
   freq: 40000
-  n_episodes: 4
+  n_episodes: 6
   seed: 900000
 checkpoint_freq: 50000

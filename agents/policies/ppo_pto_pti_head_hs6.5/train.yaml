@@ -34,7 +34,10 @@ env:
   obs_clip: 10.0
   history: 300.0
 episode_steps: 600
-n_envs: 8
+n_envs: 12
+extra_scenarios:
+- scenarios/head_hs6.5.yaml
+- scenarios/parametric_roll.yaml
 parallel: false
 total_timesteps: 1200000
 seed: 0
@@ -73,6 +76,6 @@ sac:
   - 64
 eval:
   freq: 40000
-  n_episodes: 4
+  n_episodes: 6
   seed: 900000
 checkpoint_freq: 50000

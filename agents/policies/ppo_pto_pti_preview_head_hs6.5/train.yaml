@@ -38,6 +38,7 @@ env:
   history: 300.0
 episode_steps: 600
 n_envs: 8
+extra_scenarios: []
 parallel: false
 total_timesteps: 800000
 seed: 0

@@ -35,6 +35,7 @@ env:
   history: 300.0
 episode_steps: 600
 n_envs: 8
+extra_scenarios: []
 parallel: false
 total_timesteps: 200000
 seed: 0
