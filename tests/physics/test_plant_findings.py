@@ -72,7 +72,7 @@ def test_power_fluctuates_more_in_heavy_seas_not_in_proportion(runs):
 def test_mean_sfoc_is_higher_in_heavy_seas(runs):
     sfoc6 = port(runs["head_hs6.5"], "sfoc").mean()
     sfoc3 = port(runs["head_hs3.25"], "sfoc").mean()
-    print(f"mean SFOC {sfoc6:.1f} g/kWh in Hs 6.5 m, {sfoc3:.1f} g/kWh in Hs 3.25 m")
+    print(f"mean SFOC {sfoc6:.3f} g/kWh in Hs 6.5 m, {sfoc3:.3f} g/kWh in Hs 3.25 m")
     assert sfoc6 > sfoc3
 
 
