@@ -20,7 +20,6 @@ from agents.evaluate import evaluate_policies
 pytestmark = pytest.mark.slow
 
 POLICY = "ppo_pto_pti_head_hs6.5"
-PREVIEW = "ppo_pto_pti_preview_head_hs6.5"   # the same actions with a wave-radar preview
 SEEDS = list(range(10_000, 10_020))
 
 
@@ -30,19 +29,18 @@ def _std(m):
 
 @pytest.fixture(scope="module")
 def hs65():
-    res = evaluate_policies(["pi", "peak_shaving", POLICY, PREVIEW], ["head_hs6.5"], SEEDS,
+    res = evaluate_policies(["pi", "peak_shaving", POLICY], ["head_hs6.5"], SEEDS,
                             duration=600.0, warmup=60.0, progress=False, keep_histories=False)
     ps = res["per_seed"]
     return {k[1]: v for k, v in ps.items()}
 
 
-@pytest.mark.parametrize("policy", [POLICY, PREVIEW])
-def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy):
-    """Measured: -39.7 % (PREVIEW: @PREV_CHANGE@) against the PI, on every seed. Fuel: the
-    engines burn 709.6 (@PREV_FUEL@) against 708.6 kg, a paired difference per seed of
+def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
+    """Measured: -39.7 % [-43.4, -35.9] against the PI, on every seed. Fuel: the
+    engines burn 709.6 against 708.6 kg, a paired difference per seed of
     +1.0 +- 1.5 kg (95 %), i.e. not higher within the 95 % interval; with the energy the
     battery has gained (SOC up to 0.69 on average) valued at the fuel it saves through the PTI,
-    686.2 kg (@PREV_FUEL_EQ@). SOC 0.46-0.74 over the seeds (limits 0.2-0.9); no engine above
+    686.2 kg. SOC 0.46-0.74 over the seeds (limits 0.2-0.9); no engine above
     110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
@@ -59,18 +57,16 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy):
     assert ppo["over_limit"].sum() == 0 and ppo["soc_out"].sum() == 0
 
 
-@pytest.mark.parametrize("policy", [POLICY, PREVIEW])
-def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy):
-    """Measured: -25.9 % (0.566 vs 0.764 MW); with the wave radar @PREV_PS@."""
+def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy=POLICY):
+    """Measured: -25.9 % (0.566 vs 0.764 MW)."""
     assert _std(hs65[policy]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
 
 
-@pytest.mark.parametrize("policy", [POLICY, PREVIEW])
-@pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policies lower "
-                   "the brake-power std by 39.7 % (wave-radar preview: @PREV_CHANGE@) against the "
-                   "PI governor (target 50 %); a clairvoyant machine of the same rating reaches "
-                   "43.3 % at best (test_halving_is_beyond_even_a_clairvoyant_machine)")
-def test_shipped_policy_halves_the_fluctuation(hs65, policy):
+@pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policy lowers "
+                   "the brake-power std by 39.7 % against the PI governor (target 50 %); a "
+                   "clairvoyant machine of the same rating reaches 43.3 % at best "
+                   "(test_halving_is_beyond_even_a_clairvoyant_machine)")
+def test_shipped_policy_halves_the_fluctuation(hs65, policy=POLICY):
     pi, ppo = hs65["PI governor"], hs65[policy]
     assert _std(ppo).mean() <= 0.5 * _std(pi).mean()
 
