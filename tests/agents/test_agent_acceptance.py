@@ -36,7 +36,8 @@ def hs65():
 
 
 def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
-    """Measured: -39.7 % [-43.4, -35.9] against the PI, on every seed. Fuel: the
+    """Measured: -39.4 % against the PI (ratio of the mean stds; the table's mean per-seed change
+    is -39.7 % [-43.4, -35.9]), lower on every seed. Fuel: the
     engines burn 709.6 against 708.6 kg, a paired difference per seed of
     +1.0 +- 1.5 kg (95 %), i.e. not higher within the 95 % interval; with the energy the
     battery has gained (SOC up to 0.69 on average) valued at the fuel it saves through the PTI,
