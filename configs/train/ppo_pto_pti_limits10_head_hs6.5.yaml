@@ -9,7 +9,9 @@
 # Hs 6.5 m, 600 s): brake-power std -39.8 % [-42.4, -37.1] against the PI (shipped: -39.4 %),
 # curtailed in 47.9 intervals (shipped: 113.4), but the SOC rises further (0.60 -> 0.73) and
 # the speed falls to 20.1 kn (PI 20.5): the curtailment halves, the steady charging grows;
-# fuel 691.8 kg (PI 704.6). Not shipped.
+# fuel 691.8 kg (PI 704.6). Not shipped. (Measured with the physics before the 2026-12-14
+# body-fixed radiation and diffraction forces, when ppo_pto_pti_head_hs6.5 trained at the 24 kn
+# head-sea point only, as this config does.)
 name: ppo_pto_pti_limits10_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0

@@ -7,7 +7,8 @@
 # -33.5 % [-36.1, -30.9] against the PI, SOC still rising to 0.68, curtailed in 88 intervals
 # (the shipped policy: 177), speed 20.3 kn, fuel 700.5 kg: the drift is smaller but remains;
 # not shipped. (Measured with the physics before the 2026-12-13 radiation-memory fix and the
-# multi-rate training fidelity.)
+# multi-rate training fidelity, when ppo_pto_pti_head_hs6.5 trained at the 24 kn head-sea point
+# only, as this config does.)
 name: ppo_pto_pti_soc10_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0

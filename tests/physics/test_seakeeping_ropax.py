@@ -132,8 +132,8 @@ def test_heave_and_pitch_raos_match_the_frequency_domain(speed_kn):
 @pytest.mark.slow
 def test_parametric_roll_in_regular_head_waves():
     """Wavelength = Lpp, H = 3.2 m: at the speed where T_e = T_roll / 2 a 0.5 deg roll grows
-    past 15 deg (15.9 deg in 600 s); at 12 m/s (T_e = 6.3 s, far from T_roll / 2 = 8.75 s) it
-    stays below 2 deg (0.75 deg). In steeper waves (H 3.5 m and more) the instability region of
+    past 15 deg (15.3 deg in 600 s); at 12 m/s (T_e = 6.3 s, far from T_roll / 2 = 8.75 s) it
+    stays below 2 deg (0.65 deg). In steeper waves (H 3.5 m and more) the instability region of
     this form is wide enough to reach 12 m/s too."""
     lpp = SHIP.hull.lpp
     sm, part = build_ship_motions(SHIP, SK, speed=4.0)
@@ -198,8 +198,8 @@ def test_state_space_radiation_gives_the_same_decay():
 @pytest.mark.slow
 def test_parametric_roll_in_the_seeds_irregular_sea():
     """Hs 4.5 m, Tz 9.0 s head seas at 15 kn, 0.5 deg initial roll: the roll develops to the
-    order of 20 deg (seeds 1-10 in this session, 1,200 s: 19.4, 20.3, 20.0, 18.6, 21.3, 19.3,
-    18.5, 18.3, 18.1, 20.5 deg)."""
+    order of 20 deg (seeds 1-10, 1,200 s, measured 2026-12-14: 18.0, 18.6, 18.8, 16.7, 19.5,
+    17.8, 17.4, 17.3, 16.9, 18.7 deg, mean 18.0)."""
     u = 15.0 * KNOT
     sm, _ = build_ship_motions(SHIP, SK, speed=u)
     from physics.seakeeping.validation import speed_keeping_thrust
