@@ -15,9 +15,8 @@ from physics.seakeeping.dynamics_kernels import resistance
 from physics.seakeeping.rao import frequency_domain_rao
 from physics.seakeeping.ship import build_ship_motions
 from physics.seakeeping.validation import (
-    cummins_decay_reference,
+    decay_comparison,
     decay_test,
-    fit_decay,
     parametric_roll_run,
     regular_wave_rao,
 )
@@ -73,29 +72,21 @@ def test_single_dof_decay_periods(dof, i, offset, tol):
     assert period == pytest.approx(2 * math.pi / part.uncoupled_frequencies[dof], rel=tol)
 
 
-@pytest.mark.parametrize(("dof", "i", "offset"), [("heave", 2, 0.3),
-                                                ("pitch", 4, math.radians(0.3))])
-def test_decays_match_the_frequency_domain_solution(dof, i, offset):
+@pytest.mark.parametrize(("dof", "offset"), [("heave", 0.3), ("pitch", math.radians(0.3))])
+def test_decays_match_the_frequency_domain_solution(dof, offset):
     """Single-DOF decays against the exact linear Cummins solution from the database's A(w),
     B(w) and the hydrostatic stiffness, by inverse Fourier transform
-    (:func:`physics.seakeeping.validation.cummins_decay_reference`; no retardation function,
+    (:func:`physics.seakeeping.validation.cummins_decay_reference`, through
+    :func:`~physics.seakeeping.validation.decay_comparison`; no retardation function,
     convolution or integrator). Measured: heave 7.178 vs 7.184 s, pitch 7.404 vs 7.392 s,
     records within 0.2 % / 0.5 % of the offset. Tolerances: 1 % on the period, 2 % of the
     offset on the record (the database's linear interpolation in 0.05 rad/s and the tail
     beyond 2 rad/s)."""
-    sm, part = build_ship_motions(SHIP, SK, speed=0.0, free_dofs=single(i))
-    period, zeta, ds = decay_test(sm, dof, offset, 40.0)
-    db = load_database(SHIP)
-    t = ds["time"].values
-    inertia = part.mass if i == 2 else part.inertia[i - 3, i - 3]
-    ref = cummins_decay_reference(db.omega.values, db.added_mass.values[:, i, i],
-                                  db.radiation_damping.values[:, i, i],
-                                  float(db.added_mass_inf.values[i, i]), inertia,
-                                  part.stiffness[i, i], offset, t)
-    x = ds[{"heave": "z", "pitch": "pitch"}[dof]].values - sm.equilibrium[i]
-    p_ref, zeta_ref = fit_decay(t, ref)
-    assert period == pytest.approx(p_ref, rel=0.01)
-    assert zeta == pytest.approx(zeta_ref, abs=0.01)
+    ds = decay_comparison(SHIP, SK, offsets=((dof, offset),))
+    a = ds.attrs
+    assert a[f"{dof}_period_td_s"] == pytest.approx(a[f"{dof}_period_exact_s"], rel=0.01)
+    assert a[f"{dof}_zeta_td"] == pytest.approx(a[f"{dof}_zeta_exact"], abs=0.01)
+    x, ref = ds[f"{dof}_td"].values, ds[f"{dof}_exact"].values
     assert np.abs(x - ref).max() < 0.02 * offset
 
 
