@@ -2,7 +2,7 @@
 # of the limits part of the reward (machine torque curtailment, engine overload, SOC out of
 # range) and five times the SOC weight: how much smoothing remains when the curtailment at the
 # battery's charge-power limit, and the steady charging behind it, cost more.
-# Measured (1,201,152 steps in 1,426 s, with nothing else running; 20 held-out seeds of Hs
+# Measured (1,201,152 steps in 1,426 s, the second core mostly idle; 20 held-out seeds of Hs
 # 6.5 m, 600 s, final policy): brake-power std 0.651 MW, -30.3 % against the PI (shipped:
 # -39.7 %) and -14.8 % against peak shaving; curtailed in 29.8 of 1,080 intervals (shipped:
 # 219); no steady charging (SOC 0.58-0.61); fuel 700.8 kg (PI 708.6). The curtailment falls
