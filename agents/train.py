@@ -94,7 +94,7 @@ def make_training_env(cfg: TrainConfig, n_envs: int, *, fixed_seed: int | None =
         if g > 0:
             kw["hs_range"] = None
         venv = ShipPropulsionVectorEnv(
-            per if len(scenarios) > 1 else n_envs, max_episode_steps=cfg.episode_steps,
+            per, max_episode_steps=cfg.episode_steps,
             autoreset_mode=AutoresetMode.SAME_STEP, parallel=cfg.parallel, **kw)
         envs.append(SB3VecEnv(venv, fixed_seed=None if fixed_seed is None
                               else fixed_seed + g * per))
