@@ -1,7 +1,10 @@
 """The one place that holds the numba JIT options of every kernel in :mod:`physics`.
 
 ``fastmath`` stays off: the kernels must give the same trajectory bit for bit for the same seed
-on one machine, and must agree with their NumPy references to round-off. ``cache=True`` keeps
+on one machine, and must agree with their NumPy references to round-off. The one exception is
+floating-point contraction (``fastmath={"contract"}``, fused multiply-adds, one rounding instead
+of two), which keeps both properties; the wave-sum kernel
+:func:`physics.waves.grid_kernels.grid_sum_factors` uses it. ``cache=True`` keeps
 compiled kernels on disk (``__pycache__``) so a second process starts fast.
 
 Set the environment variable ``SHIPSIM_DISABLE_JIT=1`` (or numba's own ``NUMBA_DISABLE_JIT=1``)

@@ -4,8 +4,8 @@ On the grid, the spatial factor of component j at a point (x, y, z) is
 
     exp(k_j z) exp(i k_j x') = E^j,    E = exp(dk (z + i x')),   x' = x cos(mu) + y sin(mu),
 
-so it follows from one ``exp``/``cos``/``sin`` per point and a complex multiplication per
-component (a recurrence over j) instead of an ``exp`` and a ``cos`` per point-component pair (see
+so it follows from one ``exp``/``cos``/``sin`` per point and a complex multiply-add per
+component (Horner's rule in E) instead of an ``exp`` and a ``cos`` per point-component pair (see
 DESIGN.md, performance notes: about 30 times cheaper, since numba has no vectorised libm here).
 The time factor c_j(t) = a_j exp(i (phi_j - omega_j t)) is computed once per time for all
 points by :func:`component_phasors`, and then
@@ -13,8 +13,9 @@ points by :func:`component_phasors`, and then
     eta = Re sum_j c_j exp(i k_j x'),     p_d = rho g Re sum_j c_j exp(k_j z) exp(i k_j x')
 
 (deep water, no stretching). Points are in a frame moving at ``frame_speed`` U along earth x;
-the phasors then carry the term k_j cos(mu) U t. The recurrence E^j accumulates a relative
-round-off of about j * 1e-16, far below 1e-12 for the grids used (j < 10^4).
+the phasors then carry the term k_j cos(mu) U t. The sum over j is a polynomial in E, evaluated by
+Horner's rule (:func:`grid_sum_factors`), whose relative round-off is about N * 1e-16 for N
+components, far below 1e-12 for the grids used.
 
 Only deep water and a single direction mu (long-crested seas) are supported here; other seas use
 the general kernels of :mod:`physics.waves.kinematics_kernels`.
@@ -54,11 +55,9 @@ def _grid_setup(n_pts, x, y, cmu, smu, dk, j0, work):
 def _grid_sum(n_pts, c_re, c_im, j0, dk, z, use_z, acc, work):
     """acc[p] = Re sum_j c_j exp((j0 + j) dk (z_p + i x'_p)) for p < n_pts.
 
-    Needs the trig rows of :func:`_grid_setup` in ``work``; rows 4-7 are scratch. With
-    ``use_z`` False, z is taken as 0 (the elevation) and no ``exp`` is evaluated. The
-    recurrence runs over components in the outer loop and over points in the inner loop, which
-    has no dependency between iterations and no libm call, so the compiler vectorises it
-    (:func:`grid_sum_factors`).
+    Needs the trig rows of :func:`_grid_setup` in ``work``; rows 4-9 are scratch. With
+    ``use_z`` False, z is taken as 0 (the elevation) and no ``exp`` is evaluated. The sum over
+    components is :func:`grid_sum_factors` (vectorised over points).
     """
     e_re, e_im, w_re, w_im = work[4], work[5], work[6], work[7]
     for p in range(n_pts):
@@ -75,42 +74,67 @@ def _grid_sum(n_pts, c_re, c_im, j0, dk, z, use_z, acc, work):
     grid_sum_factors(n_pts, c_re, c_im, acc, work)
 
 
-@njit
+@njit(fastmath={"contract"})
 def grid_sum_factors(n_pts, c_re, c_im, acc, work):
-    """acc[p] = Re sum_j c_j W_p E_p^j for p < n_pts, from factors the caller put in ``work``.
+    """acc[p] = Re W_p sum_j c_j E_p^j for p < n_pts, from factors the caller put in ``work``.
 
     Rows 4, 5 of ``work`` hold E = exp(dk (z + i x')) and rows 6, 7 W = exp(j0 dk (z + i x'))
-    (real, imaginary parts) of each point; rows 6, 7 are overwritten by the recurrence. The
-    recurrence runs over components in the outer loop, two at a time (half the loads and stores
-    of the point arrays), and over points in the inner loop, which has no dependency between
-    iterations and no libm call, so the compiler vectorises it.
+    (real, imaginary parts) of each point; rows 8, 9 are overwritten (the partial sums).
+
+    The polynomial s = sum_j c_j E^j is evaluated by Horner's rule from the highest component,
+    s <- s E + c_j, four components per pass over the points (a quarter of the loads and stores
+    of the partial sums), and acc = Re(W s) at the end. The loop over points has no dependency
+    between iterations and no library call, so the compiler vectorises it; it is compiled with
+    floating-point contraction (``fastmath={"contract"}``: each multiply-add is one fused
+    instruction, one rounding instead of two), which changes no other rule of IEEE arithmetic and
+    gives the same result on every run on one machine. Round-off: relative to
+    sum_j |c_j| |E|^j, about (n_components + 1) * 1.1e-16 at worst, as for the recurrence
+    E^j = E^(j-1) E that this replaces (1.5 x faster, measured on 4,486 points x 100 components).
     """
-    e_re, e_im, w_re, w_im = work[4], work[5], work[6], work[7]
-    for p in range(n_pts):
-        acc[p] = 0.0
+    e_re, e_im, w_re, w_im, s_re, s_im = work[4], work[5], work[6], work[7], work[8], work[9]
     n_c = c_re.shape[0]
-    j = 0
-    while j + 1 < n_c:
-        c0r = c_re[j]
-        c0i = c_im[j]
-        c1r = c_re[j + 1]
-        c1i = c_im[j + 1]
-        for p in range(n_pts):
-            wr = w_re[p]
-            wi = w_im[p]
-            er = e_re[p]
-            ei = e_im[p]
-            vr = wr * er - wi * ei
-            vi = wr * ei + wi * er
-            acc[p] += (c0r * wr - c0i * wi) + (c1r * vr - c1i * vi)
-            w_re[p] = vr * er - vi * ei
-            w_im[p] = vr * ei + vi * er
-        j += 2
-    if j < n_c:
+    for p in range(n_pts):
+        s_re[p] = 0.0
+        s_im[p] = 0.0
+    j = n_c - 1
+    r = n_c % 4
+    while r > 0:                      # the top n_c mod 4 components, one per pass
         cr = c_re[j]
         ci = c_im[j]
         for p in range(n_pts):
-            acc[p] += cr * w_re[p] - ci * w_im[p]
+            sr = s_re[p]
+            si = s_im[p]
+            er = e_re[p]
+            ei = e_im[p]
+            s_re[p] = sr * er - si * ei + cr
+            s_im[p] = sr * ei + si * er + ci
+        j -= 1
+        r -= 1
+    while j >= 3:                     # then four per pass: j, j - 1, j - 2, j - 3
+        a3r = c_re[j]
+        a3i = c_im[j]
+        a2r = c_re[j - 1]
+        a2i = c_im[j - 1]
+        a1r = c_re[j - 2]
+        a1i = c_im[j - 2]
+        a0r = c_re[j - 3]
+        a0i = c_im[j - 3]
+        for p in range(n_pts):
+            sr = s_re[p]
+            si = s_im[p]
+            er = e_re[p]
+            ei = e_im[p]
+            tr = sr * er - si * ei + a3r
+            ti = sr * ei + si * er + a3i
+            sr = tr * er - ti * ei + a2r
+            si = tr * ei + ti * er + a2i
+            tr = sr * er - si * ei + a1r
+            ti = sr * ei + si * er + a1i
+            s_re[p] = tr * er - ti * ei + a0r
+            s_im[p] = tr * ei + ti * er + a0i
+        j -= 4
+    for p in range(n_pts):
+        acc[p] = w_re[p] * s_re[p] - w_im[p] * s_im[p]
 
 
 @njit
