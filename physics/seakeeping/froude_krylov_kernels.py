@@ -35,8 +35,12 @@ exp(dk (z - eta + i x')) and exp(k_0 (z - eta + i x')) are the products of the t
 half-factors exp(dk (z - eta + i x') / 2), computed once per vertex: products of exponentials,
 exact up to round-off (relative 1e-16 per product).
 
-The wave field is evaluated by the recurrence kernels of :mod:`physics.waves.grid_kernels`, so
-the sea must be long-crested on an equal wavenumber grid (``wavenumber_grid`` method).
+The wave field is evaluated by the Horner kernels of :mod:`physics.waves.grid_kernels`, so
+the sea must be long-crested on an equal wavenumber grid (``wavenumber_grid`` method). The
+coordinate x' along the wave direction is measured from the CG's (the phasors carry the
+factor exp(i k_j x'_CG)): the point factors then have arguments below about 1 rad wherever the
+ship is, which the library's cos, sin take on their fast path (30 % of the kernel's time 40 km
+from the origin otherwise).
 """
 
 from __future__ import annotations
@@ -48,7 +52,7 @@ import numpy as np
 
 from physics._jit import njit
 from physics.hull.panel_kernels import clip_panels_shared, integrate_pressure, transform_vertices
-from physics.waves.grid_kernels import component_phasors, grid_sum_factors
+from physics.waves.grid_kernels import component_phasors_about, grid_sum_factors
 
 __all__ = ["FKWork", "fk_work", "froude_krylov_force"]
 
@@ -112,12 +116,14 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
     points, weights, eta_p, p_dyn = w.points, w.weights, w.eta_p, w.p_dyn
     wv, wp = w.work_v, w.work_p
     transform_vertices(verts_body, pose, verts_e)
-    component_phasors(amp, omega, k, phase, cmu, t, 0.0, w.c_re, w.c_im)
+    # x' from the CG's: the point factors have arguments of at most k x' ~ 1 rad
+    x_o = pose[0] * cmu + pose[1] * smu
+    component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
     n_v = verts_e.shape[0]
     k0 = j0 * dk
     # vertices: half-angle factors, and the full ones (z = 0) for the surface elevation
     for i in range(n_v):
-        xp = verts_e[i, 0] * cmu + verts_e[i, 1] * smu
+        xp = verts_e[i, 0] * cmu + verts_e[i, 1] * smu - x_o
         hr = math.cos(0.5 * dk * xp)
         hi = math.sin(0.5 * dk * xp)
         gr = math.cos(0.5 * k0 * xp)
@@ -135,7 +141,7 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
                                w.edge_w, w.edge_wet)
     # points of cut triangles: factors from their own coordinates (Wheeler-stretched height)
     for i in range(n_cut):
-        xp = points[i, 0] * cmu + points[i, 1] * smu
+        xp = points[i, 0] * cmu + points[i, 1] * smu - x_o
         zz = points[i, 2] - eta_p[i]
         eu = math.exp(dk * zz)
         e0 = math.exp(k0 * zz)

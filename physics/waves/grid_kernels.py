@@ -31,8 +31,19 @@ from physics._jit import njit
 @njit
 def component_phasors(amp, omega, k, phase, cmu, t, frame_speed, c_re, c_im):
     """c_j = a_j exp(i (phi_j - omega_j t + k_j cos(mu) U t)) into ``c_re``/``c_im`` (N,)."""
+    component_phasors_about(amp, omega, k, phase, t, cmu * frame_speed * t, c_re, c_im)
+
+
+@njit
+def component_phasors_about(amp, omega, k, phase, t, x_origin, c_re, c_im):
+    """c_j = a_j exp(i (phi_j - omega_j t + k_j x_o)) into ``c_re``/``c_im`` (N,).
+
+    The phasors of points whose coordinate along the wave direction, x', is measured from
+    x' = ``x_origin`` [m] instead of from the earth origin, so that the point factors
+    exp(i k x') have small arguments (the library's fast path for cos/sin, and exact products).
+    """
     for j in range(amp.shape[0]):
-        arg = phase[j] - omega[j] * t + k[j] * cmu * frame_speed * t
+        arg = phase[j] - omega[j] * t + k[j] * x_origin
         c_re[j] = amp[j] * math.cos(arg)
         c_im[j] = amp[j] * math.sin(arg)
 
