@@ -41,6 +41,17 @@ coordinate x' along the wave direction is measured from the CG's (the phasors ca
 factor exp(i k_j x'_CG)): the point factors then have arguments below about 1 rad wherever the
 ship is, which the library's cos, sin take on their fast path (30 % of the kernel's time 40 km
 from the origin otherwise).
+
+Precision: the wave sums (phasors, Horner factors and partial sums) run in single precision by
+default (``fk_work(..., sum_dtype=np.float32)``), twice the numbers per vector instruction:
+the kernel is 15-25 % faster on the default mesh with 100 components. Their relative round-off
+is about N * 6e-8 of sum_j a_j (N components) in the dynamic pressure and the elevation, i.e.
+micrometres of wave elevation; the hydrostatic pressure, the coordinates, the clipping and the
+integration stay in double precision. Measured on the reference ro-pax in Hs 6.5 m over 200 s:
+the force differs from the double-precision sums by at most 6 N (3e-8 of the displacement,
+1e-5 of the mean added resistance), the moment by at most 180 N m
+(``tests/physics/test_froude_krylov.py::test_single_precision_wave_sums``). The result is the
+same on every run on one machine.
 """
 
 from __future__ import annotations
@@ -62,17 +73,25 @@ FKWork = namedtuple("FKWork", [
 """Scratch arrays of :func:`froude_krylov_force` (one set per ship; see :func:`fk_work`)."""
 
 
-def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int) -> FKWork:
+def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int,
+            sum_dtype=np.float32) -> FKWork:
     """Scratch arrays of :func:`froude_krylov_force` for a mesh and a number of wave components.
 
-    Integration points: at most 6 per cut triangle plus one per mesh edge.
+    Integration points: at most 6 per cut triangle plus one per mesh edge. ``sum_dtype`` is the
+    precision of the wave sums (the phasors and the Horner factors and partial sums,
+    ``c_re``, ``c_im``, ``work_v``, ``work_p``): single precision by default (see the module
+    docstring, "Precision"); everything else is double.
     """
     n_pts = 6 * int(n_faces) + int(n_edges)
     e = np.empty
+    dt = np.dtype(sum_dtype)
+    if dt not in (np.dtype(np.float32), np.dtype(np.float64)):
+        raise ValueError(f"sum_dtype = {dt}: must be float32 or float64")
     return FKWork(verts_e=e((n_vertices, 3)), vert_f=e((6, n_vertices)), eta_v=e(n_vertices),
                   points=e((n_pts, 3)), weights=e((n_pts, 3)), eta_p=e(n_pts), p_dyn=e(n_pts),
-                  c_re=e(n_components), c_im=e(n_components), work_v=e((10, n_vertices)),
-                  work_p=e((10, n_pts)), edge_w=e((n_edges, 3)), edge_wet=e(n_edges))
+                  c_re=e(n_components, dt), c_im=e(n_components, dt),
+                  work_v=e((10, n_vertices), dt), work_p=e((10, n_pts), dt),
+                  edge_w=e((n_edges, 3)), edge_wet=e(n_edges))
 
 
 @njit

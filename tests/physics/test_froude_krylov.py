@@ -23,7 +23,7 @@ def rot(roll, pitch, yaw):
     return rz @ ry @ rx
 
 
-def call_kernel(mesh, cg, pose, comps, t):
+def call_kernel(mesh, cg, pose, comps, t, sum_dtype=np.float64):
     vb = mesh.body_vertices(cg)
     nv, nf, n = len(vb), mesh.n_faces, comps.n
     j0, dk = comps.wavenumber_grid()
@@ -33,7 +33,7 @@ def call_kernel(mesh, cg, pose, comps, t):
     npts = froude_krylov_force(
         vb, mesh.faces, edges, face_edges, np.asarray(pose, float), t, comps.amplitude,
         comps.omega, comps.wavenumber, comps.phase, j0, dk, math.cos(mu), math.sin(mu), RHO, G,
-        fk_work(nv, nf, len(edges), n), f, m)
+        fk_work(nv, nf, len(edges), n, sum_dtype), f, m)
     return f, m, npts
 
 
@@ -173,3 +173,25 @@ def test_shared_edge_midpoints_equal_the_per_triangle_rule(pose_angles):
     np.testing.assert_allclose(f, fr, rtol=0, atol=1e-11 * scale_f)
     np.testing.assert_allclose(m, mr, rtol=0, atol=1e-11 * scale_f * 100.0)
     assert n_shared < 0.7 * n_tri
+
+
+@pytest.mark.parametrize("t", [3.1, 17.9, 40.2])
+def test_single_precision_wave_sums(t):
+    """The kernel's default single-precision wave sums give the force of double-precision sums
+    to 1e-7 of the displacement and the moment to 1e-7 of displacement x length (their round-off
+    is about N * 6e-8 of sum_j a_j in the pressure, N = 100 components here; the coordinates,
+    clipping, hydrostatics and integration are double either way)."""
+    comps = grid_sea(6.5, tz=12.5, n=100)
+    pose = [25.0, 0.5, CG[2] - 6.0, 0.06, -0.03, 0.01]
+    f64, m64, n64 = call_kernel(BOX, CG, pose, comps, t, np.float64)
+    f32, m32, n32 = call_kernel(BOX, CG, pose, comps, t, np.float32)
+    disp = RHO * G * 100 * 20 * 6.0
+    assert n32 == n64
+    np.testing.assert_allclose(f32, f64, rtol=0, atol=1e-7 * disp)
+    np.testing.assert_allclose(m32, m64, rtol=0, atol=1e-7 * disp * 100.0)
+    assert np.abs(f32 - f64).max() > 0.0   # the sums did run in single precision
+
+
+def test_wave_sum_precision_is_checked():
+    with pytest.raises(ValueError, match="sum_dtype"):
+        fk_work(10, 10, 20, 5, np.float16)
