@@ -30,10 +30,12 @@ edge midpoints as integration points, and the two triangles that share an interi
 its midpoint, so the pressure is evaluated once per wet mesh edge with the summed weights
 (:func:`physics.hull.panel_kernels.clip_panels_shared`); only the triangles cut by the surface
 get their own points. Since the midpoint's coordinates, and its height below the (linearly
-interpolated) surface, are the means of the edge's two vertices, its wave factors
-exp(dk (z - eta + i x')) and exp(k_0 (z - eta + i x')) are the products of the two vertices'
-half-factors exp(dk (z - eta + i x') / 2), computed once per vertex: products of exponentials,
-exact up to round-off (relative 1e-16 per product).
+interpolated) surface, are the means of the edge's two vertices, its wave factor
+E = exp(dk (z - eta + i x')) is the product of the two vertices' half-factors
+exp(dk (z - eta + i x') / 2), computed once per vertex: products of exponentials, exact up to
+round-off (relative 1e-16 per product). The first component's factor exp(k_0 (z - eta + i x'))
+of every point is E^j0 (k_0 = j0 dk), by binary exponentiation vectorised over the points
+(:func:`physics.waves.grid_kernels.factor_power`).
 
 The wave field is evaluated by the Horner kernels of :mod:`physics.waves.grid_kernels`, so
 the sea must be long-crested on an equal wavenumber grid (``wavenumber_grid`` method). The
@@ -63,7 +65,7 @@ import numpy as np
 
 from physics._jit import njit
 from physics.hull.panel_kernels import clip_panels_shared, integrate_pressure, transform_vertices
-from physics.waves.grid_kernels import component_phasors_about, grid_sum_factors
+from physics.waves.grid_kernels import component_phasors_about, factor_power, grid_sum_factors
 
 __all__ = ["FKWork", "fk_work", "froude_krylov_force"]
 
@@ -87,7 +89,7 @@ def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int,
     dt = np.dtype(sum_dtype)
     if dt not in (np.dtype(np.float32), np.dtype(np.float64)):
         raise ValueError(f"sum_dtype = {dt}: must be float32 or float64")
-    return FKWork(verts_e=e((n_vertices, 3)), vert_f=e((6, n_vertices)), eta_v=e(n_vertices),
+    return FKWork(verts_e=e((n_vertices, 3)), vert_f=e((3, n_vertices)), eta_v=e(n_vertices),
                   points=e((n_pts, 3)), weights=e((n_pts, 3)), eta_p=e(n_pts), p_dyn=e(n_pts),
                   c_re=e(n_components, dt), c_im=e(n_components, dt),
                   work_v=e((10, n_vertices), dt), work_p=e((10, n_pts), dt),
@@ -139,40 +141,28 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
     x_o = pose[0] * cmu + pose[1] * smu
     component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
     n_v = verts_e.shape[0]
-    k0 = j0 * dk
     # vertices: half-angle factors, and the full ones (z = 0) for the surface elevation
     for i in range(n_v):
         xp = verts_e[i, 0] * cmu + verts_e[i, 1] * smu - x_o
         hr = math.cos(0.5 * dk * xp)
         hi = math.sin(0.5 * dk * xp)
-        gr = math.cos(0.5 * k0 * xp)
-        gi = math.sin(0.5 * k0 * xp)
         vf[0, i] = hr
         vf[1, i] = hi
-        vf[2, i] = gr
-        vf[3, i] = gi
         wv[4, i] = hr * hr - hi * hi
         wv[5, i] = 2.0 * hr * hi
-        wv[6, i] = gr * gr - gi * gi
-        wv[7, i] = 2.0 * gr * gi
+    factor_power(n_v, j0, wv)
     grid_sum_factors(n_v, w.c_re, w.c_im, eta_v, wv)
     n_cut = clip_panels_shared(verts_e, faces, face_edges, eta_v, points, weights, eta_p,
                                w.edge_w, w.edge_wet)
     # points of cut triangles: factors from their own coordinates (Wheeler-stretched height)
     for i in range(n_cut):
         xp = points[i, 0] * cmu + points[i, 1] * smu - x_o
-        zz = points[i, 2] - eta_p[i]
-        eu = math.exp(dk * zz)
-        e0 = math.exp(k0 * zz)
+        eu = math.exp(dk * (points[i, 2] - eta_p[i]))
         wp[4, i] = eu * math.cos(dk * xp)
         wp[5, i] = eu * math.sin(dk * xp)
-        wp[6, i] = e0 * math.cos(k0 * xp)
-        wp[7, i] = e0 * math.sin(k0 * xp)
     # wet edge midpoints: factors as products of the vertices' half-factors
     for i in range(n_v):
-        d = verts_e[i, 2] - eta_v[i]
-        vf[4, i] = math.exp(0.5 * dk * d)
-        vf[5, i] = math.exp(0.5 * k0 * d)
+        vf[2, i] = math.exp(0.5 * dk * (verts_e[i, 2] - eta_v[i]))
     n = n_cut
     edge_w, edge_wet = w.edge_w, w.edge_wet
     for e in range(edges.shape[0]):
@@ -184,13 +174,11 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
             points[n, c] = 0.5 * (verts_e[a, c] + verts_e[b, c])
             weights[n, c] = edge_w[e, c]
         eta_p[n] = 0.5 * (eta_v[a] + eta_v[b])
-        ev = vf[4, a] * vf[4, b]
-        e0 = vf[5, a] * vf[5, b]
+        ev = vf[2, a] * vf[2, b]
         wp[4, n] = ev * (vf[0, a] * vf[0, b] - vf[1, a] * vf[1, b])
         wp[5, n] = ev * (vf[0, a] * vf[1, b] + vf[1, a] * vf[0, b])
-        wp[6, n] = e0 * (vf[2, a] * vf[2, b] - vf[3, a] * vf[3, b])
-        wp[7, n] = e0 * (vf[2, a] * vf[3, b] + vf[3, a] * vf[2, b])
         n += 1
+    factor_power(n, j0, wp)
     grid_sum_factors(n, w.c_re, w.c_im, p_dyn, wp)
     rho_g = rho * g
     for i in range(n):

@@ -149,6 +149,35 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
 
 
 @njit
+def factor_power(n_pts, j0, work):
+    """W = E^j0 into rows 6, 7 of ``work`` from E in rows 4, 5 (p < n_pts); rows 8, 9 scratch.
+
+    Binary exponentiation (about 2 log2 j0 complex products per point, in the precision of
+    ``work``), with the loop over points innermost so that it vectorises: the first-component
+    factor exp(j0 dk (z + i x')) of :func:`grid_sum_factors` without a library call.
+    """
+    e_re, e_im, w_re, w_im, b_re, b_im = work[4], work[5], work[6], work[7], work[8], work[9]
+    for p in range(n_pts):
+        w_re[p] = 1.0
+        w_im[p] = 0.0
+        b_re[p] = e_re[p]
+        b_im[p] = e_im[p]
+    m = j0
+    while m > 0:
+        if m & 1:
+            for p in range(n_pts):
+                wr = w_re[p]
+                w_re[p] = wr * b_re[p] - w_im[p] * b_im[p]
+                w_im[p] = wr * b_im[p] + w_im[p] * b_re[p]
+        m >>= 1
+        if m > 0:
+            for p in range(n_pts):
+                br = b_re[p]
+                b_re[p] = br * br - b_im[p] * b_im[p]
+                b_im[p] = 2.0 * br * b_im[p]
+
+
+@njit
 def grid_elevation_pressure(x, y, z, j0, dk, cmu, smu, c_re, c_im, rho_g, stretching, eta_out,
                             p_out, work):
     """Elevation [m] above (x, y) and dynamic pressure [Pa] at (x, y, z) for P points.

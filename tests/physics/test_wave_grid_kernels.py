@@ -1,4 +1,4 @@
-"""The recurrence kernels on a wavenumber grid against the general kernels (same formula)."""
+"""The Horner kernels on a wavenumber grid against the general kernels (same formula)."""
 
 import numpy as np
 import pytest
@@ -7,7 +7,9 @@ from physics.config import SeaStateConfig, from_mapping
 from physics.waves import RHO_SEA, G, dynamic_pressure, elevation, realise
 from physics.waves.grid_kernels import (
     component_phasors,
+    factor_power,
     grid_elevation_pressure,
+    grid_sum_factors,
 )
 
 
@@ -45,3 +47,29 @@ def test_non_grid_realisation_is_refused():
     cfg = from_mapping(SeaStateConfig, {"hs": 4.5, "tz": 9.0})
     with pytest.raises(ValueError, match="not on an equal grid"):
         realise(cfg, np.random.default_rng(1)).wavenumber_grid()
+
+
+@pytest.mark.parametrize("j0", [0, 1, 3, 8, 37])
+def test_factor_power_is_the_complex_power(j0):
+    rng = np.random.default_rng(j0)
+    e = 0.97 * np.exp(1j * rng.uniform(-1, 1, 50)) ** 0.5
+    work = np.zeros((10, 50))
+    work[4], work[5] = e.real, e.imag
+    factor_power(50, j0, work)
+    np.testing.assert_allclose(work[6] + 1j * work[7], e ** j0, rtol=1e-14, atol=0)
+
+
+def test_horner_sum_is_the_direct_sum():
+    """Re W sum_j c_j E^j by Horner's rule (N = 1..9 covers the four-at-a-time passes and every
+    remainder) against the direct sum."""
+    rng = np.random.default_rng(5)
+    e = 0.9 * np.exp(1j * rng.uniform(-1, 1, 40))
+    w = np.exp(1j * rng.uniform(-3, 3, 40))
+    for n in range(1, 10):
+        c = rng.normal(size=n) + 1j * rng.normal(size=n)
+        work = np.zeros((10, 40))
+        work[4], work[5], work[6], work[7] = e.real, e.imag, w.real, w.imag
+        acc = np.empty(40)
+        grid_sum_factors(40, c.real.copy(), c.imag.copy(), acc, work)
+        direct = (w * sum(c[j] * e ** j for j in range(n))).real
+        np.testing.assert_allclose(acc, direct, rtol=0, atol=1e-14 * np.abs(c).sum())
