@@ -50,7 +50,7 @@ def bench_mesh(label, mesh, ship, sk, sea, u, duration):
         m.verts, m.faces, m.edges, m.face_edges, pose, 10.0, s_.amp, s_.omega, s_.k, s_.phase,
         s_.j0, s_.dk, s_.cmu, s_.smu, 1025.0, 9.81, scr.fk, scr.f3, scr.m3))
     out6 = np.zeros(6)
-    t_dif = per_call(lambda: diffraction_force(s_.dif_amp, s_.dif_phase, s_.omega, s_.kx,
+    t_dif = per_call(lambda: diffraction_force(s_.dif_cos, s_.dif_sin, s_.omega, s_.kx,
                                                s_.ky, 10.0, 0.0, 0.0, out6))
     n_hist = (sm.memory.shape[0] - 2) // 6
     hist = sm.memory[:n_hist * 6].reshape(n_hist, 6)

@@ -80,14 +80,21 @@ def resistance(res_u, res_r, u):
 
 
 @njit
-def diffraction_force(sea_dif_amp, sea_dif_phase, omega, kx, ky, t, x, y, out):
-    """Diffraction force [N, N m] (6,): sum_j |a X_j| cos(omega_j t - k_j.x_ship + arg)."""
+def diffraction_force(dif_cos, dif_sin, omega, kx, ky, t, x, y, out):
+    """Diffraction force [N, N m] (6,): Re sum_j a_j X_j exp(i (omega_j t - k_j.x_ship - phi_j)).
+
+    ``dif_cos``, ``dif_sin`` (N, 6) are the real and imaginary parts of the phased amplitudes
+    a_j X_j exp(-i phi_j) (:func:`physics.seakeeping.model.build_sea`), so each component
+    costs one cos and one sin of its phase, whatever the number of DOFs.
+    """
     for i in range(6):
         out[i] = 0.0
     for j in range(omega.shape[0]):
         th = omega[j] * t - kx[j] * x - ky[j] * y
+        c = math.cos(th)
+        sn = math.sin(th)
         for i in range(6):
-            out[i] += sea_dif_amp[j, i] * math.cos(th + sea_dif_phase[j, i])
+            out[i] += dif_cos[j, i] * c - dif_sin[j, i] * sn
 
 
 @njit
@@ -266,7 +273,7 @@ def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds):
     tau = scr.tau
     n_wet = _hull_pressure_forces(model, sea, scr, t, s, tau, forces)
     tmp = scr.tmp6
-    diffraction_force(sea.dif_amp, sea.dif_phase, sea.omega, sea.kx, sea.ky, t, s[L.S_X],
+    diffraction_force(sea.dif_cos, sea.dif_sin, sea.omega, sea.kx, sea.ky, t, s[L.S_X],
                       s[L.S_Y], tmp)
     # the diffraction force is body-fixed (linear pressure on the turning hull), like the
     # radiation force below: see "Rotation of the linear forces" in the module docstring

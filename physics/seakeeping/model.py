@@ -32,7 +32,7 @@ SeakeepingModel = namedtuple("SeakeepingModel", [
     "ret_kernel", "ret_pairs", "ss_a", "ss_b", "ss_c", "ss_order", "ss_pairs", "res_u", "res_r"])
 
 SeaArrays = namedtuple("SeaArrays", [
-    "amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_amp", "dif_phase", "kx", "ky"])
+    "amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_cos", "dif_sin", "kx", "ky"])
 
 Scratch = namedtuple("Scratch", [
     "fk", "f3", "m3", "rot", "pose", "tau", "tmp6", "nu", "dnu", "mu", "mu_hist", "mu_hist1",
@@ -265,12 +265,13 @@ def build_sea(components: WaveComponents, hydro: HydroCoefficients) -> SeaArrays
     # frequencies beyond the table (the realised sea's short-wave tail) take its end values
     x = interpolate_transfer(hydro.omega, hydro.headings, hydro.diffraction, components.omega,
                              mu, clamp=True)
-    a = components.amplitude[:, None]
+    # phased amplitudes a_j X_j exp(-i phi_j), as real and imaginary parts (N, 6)
+    ax = components.amplitude[:, None] * x * np.exp(-1j * components.phase[:, None])
     return SeaArrays(
         amp=components.amplitude, omega=components.omega, k=components.wavenumber,
         phase=components.phase, j0=int(j0), dk=float(dk), cmu=float(np.cos(mu[0])),
-        smu=float(np.sin(mu[0])), dif_amp=np.ascontiguousarray(a * np.abs(x)),
-        dif_phase=np.ascontiguousarray(np.angle(x) - components.phase[:, None]),
+        smu=float(np.sin(mu[0])), dif_cos=np.ascontiguousarray(ax.real),
+        dif_sin=np.ascontiguousarray(ax.imag),
         kx=np.ascontiguousarray(components.wavenumber * np.cos(mu)),
         ky=np.ascontiguousarray(components.wavenumber * np.sin(mu)))
 
