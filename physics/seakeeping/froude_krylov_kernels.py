@@ -41,8 +41,9 @@ The wave field is evaluated by the Horner kernels of :mod:`physics.waves.grid_ke
 the sea must be long-crested on an equal wavenumber grid (``wavenumber_grid`` method). The
 coordinate x' along the wave direction is measured from the CG's (the phasors carry the
 factor exp(i k_j x'_CG)): the point factors then have arguments below about 1 rad wherever the
-ship is, which the library's cos, sin take on their fast path (30 % of the kernel's time 40 km
-from the origin otherwise).
+ship is: the cos, sin and exp of the vertices and the cut points are then Taylor series in
+vectorised loops (:mod:`physics.series_kernels`, exact to 1-3 ulp; the library functions if an
+argument exceeds 1), and the library's cos, sin of the phasors are on their fast path.
 
 Precision: the wave sums (phasors, Horner factors and partial sums) run in single precision by
 default (``fk_work(..., sum_dtype=np.float32)``), twice the numbers per vector instruction:
@@ -58,20 +59,20 @@ same on every run on one machine.
 
 from __future__ import annotations
 
-import math
 from collections import namedtuple
 
 import numpy as np
 
 from physics._jit import njit
 from physics.hull.panel_kernels import clip_panels_shared, integrate_pressure, transform_vertices
+from physics.series_kernels import cis_array, exp_array
 from physics.waves.grid_kernels import component_phasors_about, factor_power, grid_sum_factors
 
 __all__ = ["FKWork", "fk_work", "froude_krylov_force"]
 
 FKWork = namedtuple("FKWork", [
     "verts_e", "vert_f", "eta_v", "points", "weights", "eta_p", "p_dyn", "c_re", "c_im",
-    "work_v", "work_p", "edge_w", "edge_wet"])
+    "work_v", "work_p", "edge_w", "edge_wet", "arg"])
 """Scratch arrays of :func:`froude_krylov_force` (one set per ship; see :func:`fk_work`)."""
 
 
@@ -93,7 +94,8 @@ def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int,
                   points=e((n_pts, 3)), weights=e((n_pts, 3)), eta_p=e(n_pts), p_dyn=e(n_pts),
                   c_re=e(n_components, dt), c_im=e(n_components, dt),
                   work_v=e((10, n_vertices), dt), work_p=e((10, n_pts), dt),
-                  edge_w=e((n_edges, 3)), edge_wet=e(n_edges))
+                  edge_w=e((n_edges, 3)), edge_wet=e(n_edges),
+                  arg=e((5, max(n_pts, n_vertices))))
 
 
 @njit
@@ -142,12 +144,13 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
     component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
     n_v = verts_e.shape[0]
     # vertices: half-angle factors, and the full ones (z = 0) for the surface elevation
+    arg = w.arg
     for i in range(n_v):
-        xp = verts_e[i, 0] * cmu + verts_e[i, 1] * smu - x_o
-        hr = math.cos(0.5 * dk * xp)
-        hi = math.sin(0.5 * dk * xp)
-        vf[0, i] = hr
-        vf[1, i] = hi
+        arg[0, i] = 0.5 * dk * (verts_e[i, 0] * cmu + verts_e[i, 1] * smu - x_o)
+    cis_array(arg[0], n_v, vf[0], vf[1])
+    for i in range(n_v):
+        hr = vf[0, i]
+        hi = vf[1, i]
         wv[4, i] = hr * hr - hi * hi
         wv[5, i] = 2.0 * hr * hi
     factor_power(n_v, j0, wv)
@@ -156,13 +159,17 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
                                w.edge_w, w.edge_wet)
     # points of cut triangles: factors from their own coordinates (Wheeler-stretched height)
     for i in range(n_cut):
-        xp = points[i, 0] * cmu + points[i, 1] * smu - x_o
-        eu = math.exp(dk * (points[i, 2] - eta_p[i]))
-        wp[4, i] = eu * math.cos(dk * xp)
-        wp[5, i] = eu * math.sin(dk * xp)
+        arg[0, i] = dk * (points[i, 0] * cmu + points[i, 1] * smu - x_o)
+        arg[1, i] = dk * (points[i, 2] - eta_p[i])
+    cis_array(arg[0], n_cut, arg[2], arg[3])
+    exp_array(arg[1], n_cut, arg[4])
+    for i in range(n_cut):
+        wp[4, i] = arg[4, i] * arg[2, i]
+        wp[5, i] = arg[4, i] * arg[3, i]
     # wet edge midpoints: factors as products of the vertices' half-factors
     for i in range(n_v):
-        vf[2, i] = math.exp(0.5 * dk * (verts_e[i, 2] - eta_v[i]))
+        arg[0, i] = 0.5 * dk * (verts_e[i, 2] - eta_v[i])
+    exp_array(arg[0], n_v, vf[2])
     n = n_cut
     edge_w, edge_wet = w.edge_w, w.edge_wet
     for e in range(edges.shape[0]):
