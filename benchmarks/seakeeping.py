@@ -41,9 +41,11 @@ def bench_mesh(label, mesh, ship, sk, sea, u, duration):
     thrust = float(resistance(sm.model.res_u, sm.model.res_r, u))
     sm.reset(sea, speed=u)
     sm.run(2.0, thrust)  # compile
-    t0 = time.perf_counter()
-    sm.run(duration, thrust)
-    wall = time.perf_counter() - t0
+    wall = float("inf")
+    for _ in range(3):  # the best of three runs (the run continues): other tenants only slow it
+        t0 = time.perf_counter()
+        sm.run(duration, thrust)
+        wall = min(wall, time.perf_counter() - t0)
     m, s_, scr = sm.model, sm.sea, sm.scratch
     pose = sm.state[:6].copy()
     t_fk = per_call(lambda: froude_krylov_force(

@@ -6,17 +6,21 @@ everything at 0.1 s (the scenario default) and with the multi-rate step (motions
 of 0.5 s, the propulsion chain in 5 sub-steps of 0.1 s: ``fidelity.motion_dt``,
 ``propulsion_substeps``); also the coarse training fidelity (mesh_scale 0.5, 40 components,
 mean-value engine, multi-rate) used by the environments. Each line runs 120 simulated seconds
-after a short compile-and-settle run in the same process.
+after a short compile-and-settle run in the same process, three times (the run continues), and
+shows the best: on a shared machine other tenants only ever slow a run down.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 
 from physics.config import load
 from physics.config.scenario import ScenarioConfig
 from physics.plant.simulator import Simulator
+
+REPEATS = 3
 
 CASES = (
     # label, engine, mesh scale, components, motion dt [s], propulsion sub-steps
@@ -41,9 +45,11 @@ def main():
             propulsion_substeps=m))
         sim = Simulator(sc)
         sim.run(5.0, settle=5.0)
-        t0 = time.perf_counter()
-        ds = sim.run(120.0, settle=0.0)
-        wall = time.perf_counter() - t0
+        wall = math.inf
+        for _ in range(REPEATS):
+            t0 = time.perf_counter()
+            ds = sim.run(120.0, settle=0.0)
+            wall = min(wall, time.perf_counter() - t0)
         print(f"  {label:68s} {120.0 / wall:8.1f} x real time  ({ds.attrs['stop_reason']})")
     print("targets: >= 50 x (cycle), >= 500 x (mean value), default mesh")
 
