@@ -196,13 +196,28 @@ def energy_range(omega_p: float, shape: JonswapShape, fraction: float = 0.995,
         above the m0 range is about 5 % of m2 for gamma = 3.3).
     """
     _check("energy_fraction", fraction, "[-]", 0.9, False, 0.999999)
+    if m2_fraction is not None:
+        _check("m2_fraction", m2_fraction, "[-]", 0.5, False, 0.9999)
+    x_lo, x_hi = _energy_range_x(shape.gamma, shape.sigma_a, shape.sigma_b, float(fraction),
+                                 None if m2_fraction is None else float(m2_fraction))
+    return x_lo * omega_p, x_hi * omega_p
+
+
+@functools.lru_cache(maxsize=256)
+def _energy_range_x(gamma: float, sigma_a: float, sigma_b: float, fraction: float,
+                    m2_fraction: float | None) -> tuple[float, float]:
+    """:func:`energy_range` in x = omega / omega_p, cached: a property of the shape alone.
+
+    The root finding on the integrated shape takes about 64 ms; it ran at every realisation of
+    a sea (every env reset) before.
+    """
+    shape = JonswapShape(gamma, sigma_a, sigma_b)
     tail = 0.5 * (1.0 - fraction)
     x_lo = optimize.brentq(lambda x: shape.cdf(x) - tail, 0.2, 1.0, xtol=1e-12)
     x_hi = optimize.brentq(lambda x: shape.cdf(x) - (1.0 - tail), 1.0, 200.0, xtol=1e-12)
     if m2_fraction is not None:
-        _check("m2_fraction", m2_fraction, "[-]", 0.5, False, 0.9999)
         below = shape.cdf(x_lo, 2)
         x_hi2 = optimize.brentq(lambda x: shape.cdf(x, 2) - below - m2_fraction, 1.0, 2000.0,
                                 xtol=1e-12)
         x_hi = max(x_hi, x_hi2)
-    return x_lo * omega_p, x_hi * omega_p
+    return x_lo, x_hi
