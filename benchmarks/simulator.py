@@ -5,9 +5,10 @@ Head seas Hs 6.5 m, Tz 12.5 s at the 24 kn setting, 100 wave components, default
 everything at 0.1 s (the scenario default) and with the multi-rate step (motions in RK4 steps
 of 0.5 s, the propulsion chain in 5 sub-steps of 0.1 s: ``fidelity.motion_dt``,
 ``propulsion_substeps``); also the coarse training fidelity (mesh_scale 0.5, 40 components,
-mean-value engine, multi-rate) used by the environments. Each line runs 120 simulated seconds
-after a short compile-and-settle run in the same process, three times (the run continues), and
-shows the best: on a shared machine other tenants only ever slow a run down.
+mean-value engine, multi-rate) used by the environments. Each line times ``Simulator.run`` of
+DURATION simulated seconds (600 s, the length of the evaluation runs; the run's setup, about
+6 ms, and its Dataset included) three times after a short compile-and-settle run in the same
+process, and shows the best: on a shared machine other tenants only ever slow a run down.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from physics.config.scenario import ScenarioConfig
 from physics.plant.simulator import Simulator
 
 REPEATS = 3
+DURATION = 600.0  # s
 
 CASES = (
     # label, engine, mesh scale, components, motion dt [s], propulsion sub-steps
@@ -48,9 +50,9 @@ def main():
         wall = math.inf
         for _ in range(REPEATS):
             t0 = time.perf_counter()
-            ds = sim.run(120.0, settle=0.0)
+            ds = sim.run(DURATION, settle=0.0)
             wall = min(wall, time.perf_counter() - t0)
-        print(f"  {label:68s} {120.0 / wall:8.1f} x real time  ({ds.attrs['stop_reason']})")
+        print(f"  {label:68s} {DURATION / wall:8.1f} x real time  ({ds.attrs['stop_reason']})")
     print("targets: >= 50 x (cycle), >= 500 x (mean value), default mesh")
 
 
