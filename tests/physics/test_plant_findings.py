@@ -117,3 +117,19 @@ def test_parametric_roll_and_engines_in_antiphase():
     assert rolling.sum() > 100
     assert _corr(pp[early], ps[early]) > 0.8
     assert _corr(pp[rolling], ps[rolling]) < -0.1
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["still_water_24kn", "head_hs3.25", "head_hs6.5",
+                                  "parametric_roll", "governor_ramp"])
+def test_every_scenario_runs_its_full_duration_at_the_default_settings(name):
+    """Each shipped scenario over its own duration (3,600 s; the governor ramp 600 s) at the
+    default fidelity (cycle engine, everything at 0.1 s): completed, nothing non-finite."""
+    sc = load(ScenarioConfig, f"scenarios/{name}.yaml")
+    ds = Simulator(sc).run()
+    assert ds.attrs["stop_reason"] == "completed"
+    assert float(ds["time"].values[-1]) == pytest.approx(sc.duration, abs=1.0)
+    for var in ds.data_vars:
+        v = ds[var].values
+        if np.issubdtype(v.dtype, np.floating):
+            assert np.all(np.isfinite(v)), var
