@@ -41,9 +41,9 @@ The wave field is evaluated by the Horner kernels of :mod:`physics.waves.grid_ke
 the sea must be long-crested on an equal wavenumber grid (``wavenumber_grid`` method). The
 coordinate x' along the wave direction is measured from the CG's (the phasors carry the
 factor exp(i k_j x'_CG)): the point factors then have arguments below about 1 rad wherever the
-ship is: the cos, sin and exp of the vertices and the cut points are then Taylor series in
+ship is, and the cos, sin and exp of the vertices and the cut points are Taylor series in
 vectorised loops (:mod:`physics.series_kernels`, exact to 1-3 ulp; the library functions if an
-argument exceeds 1), and the library's cos, sin of the phasors are on their fast path.
+argument exceeds 1).
 
 Precision: the wave sums (phasors, Horner factors and partial sums) run in single precision by
 default (``fk_work(..., sum_dtype=np.float32)``), twice the numbers per vector instruction:

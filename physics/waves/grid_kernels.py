@@ -40,7 +40,8 @@ def component_phasors_about(amp, omega, k, phase, t, x_origin, c_re, c_im):
 
     The phasors of points whose coordinate along the wave direction, x', is measured from
     x' = ``x_origin`` [m] instead of from the earth origin, so that the point factors
-    exp(i k x') have small arguments (the library's fast path for cos/sin, and exact products).
+    exp(i k x') have small arguments wherever the points are (within about 1 rad for a ship's
+    hull: the series of :mod:`physics.series_kernels` apply).
     """
     for j in range(amp.shape[0]):
         arg = phase[j] - omega[j] * t + k[j] * x_origin
@@ -98,9 +99,11 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
     between iterations and no library call, so the compiler vectorises it; it is compiled with
     floating-point contraction (``fastmath={"contract"}``: each multiply-add is one fused
     instruction, one rounding instead of two), which changes no other rule of IEEE arithmetic and
-    gives the same result on every run on one machine. Round-off: relative to
-    sum_j |c_j| |E|^j, about (n_components + 1) * 1.1e-16 at worst, as for the recurrence
-    E^j = E^(j-1) E that this replaces (1.5 x faster, measured on 4,486 points x 100 components).
+    gives the same result on every run on one machine. It runs in the precision of the
+    arrays it is given (float64, or float32 for the Froude-Krylov kernel). Round-off: relative
+    to sum_j |c_j| |E|^j, about (n_components + 1) u at worst (u = 1.1e-16 in double, 6e-8 in
+    single precision), as for the recurrence E^j = E^(j-1) E that this replaces (1.5 x faster
+    in double precision, measured on 4,486 points x 100 components).
     """
     e_re, e_im, w_re, w_im, s_re, s_im = work[4], work[5], work[6], work[7], work[8], work[9]
     n_c = c_re.shape[0]
