@@ -74,6 +74,21 @@ def test_overspeed_trip_ends_the_run_with_its_reason():
     assert ds.sizes["time"] >= 1
 
 
+def test_stall_ends_the_run_with_its_reason():
+    s = Simulator(FAST)
+    s.builder.model.ctl[L.K_STALL_SPEED] = 2.0 * s.builder.engine.rated_speed
+    ds = s.run(20.0, settle=0.0)
+    assert ds.attrs["stop_reason"] == "engine stall"
+
+
+def test_capsize_ends_the_coupled_run_with_its_reason():
+    sc = dataclasses.replace(FAST, initial_roll_deg=8.0, seakeeping=dataclasses.replace(
+        FAST.seakeeping, capsize_roll_deg=6.0))
+    ds = Simulator(sc).run(20.0, settle=0.0)
+    assert ds.attrs["stop_reason"] == "capsize"
+    assert float(ds["time"].values[-1]) < 1.0
+
+
 def test_speed_beyond_the_plant_is_refused():
     with pytest.raises(ValueError, match="of the engine MCR"):
         PlantBuilder(dataclasses.replace(FAST, speed_kn=29.0))
