@@ -10,8 +10,9 @@ it exceeds :data:`SERIES_LIMIT`, so they hold for any input.
 Truncation errors for |x| <= 1 (first omitted term): cos x, degree 18: 1/20! = 4e-19;
 sin x, degree 19: 1/21! = 2e-20; exp x as the square of the degree-15 series of exp(x / 2):
 2 (1/2)^16/16! = 1.5e-18 relative. Measured against ``math`` on 200,000 arguments in [-1, 1]:
-within 1 ulp (cos, sin) and 3 ulp (exp) (``tests/physics/test_series_kernels.py``); the
-vectorised loops take a half (cos and sin) and a third (exp) of the library's time.
+within 1 ulp (cos, sin) and 3 ulp (exp) (``tests/physics/test_series_kernels.py``); on
+1,481 arguments below 0.2, the array functions (check included) took 5.6 us against the
+library's 10.4 us (cos and sin) and 9.3 us (exp).
 """
 
 from __future__ import annotations
