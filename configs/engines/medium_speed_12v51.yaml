@@ -22,24 +22,28 @@ inlet_valves: {n_valves: 2, diameter: 0.16, max_lift: 0.045, opens_deg: 310.0,
 exhaust_valves: {n_valves: 2, diameter: 0.15, max_lift: 0.045, opens_deg: 128.0,
                  closes_deg: 400.0, discharge_coefficient: 0.7}
 combustion:
-  start_deg: -6.0
-  start_retard_per_load: 8.0
-  premixed_fraction: 0.08
+  start_deg: -6.0              # deg, start of combustion at zero fuel ...
+  start_retard_per_load: 8.0   # ... later by 8 deg per unit relative fuel: +2 deg at rated fuel
+  premixed_fraction: 0.08      # constant over load
   premixed_duration_deg: 10.0
   diffusion_duration_deg: 62.0
   duration_fuel_exponent: 0.5
   lambda_ref: 1.7
   lambda_duration_gain: 1.2
 heat_transfer: {woschni_scale: 1.0, wall_temperature: 480.0}
-friction: {a: 0.75e+5, b: 0.04e+5, c: 0.008e+5}
+friction: {a: 0.75e+5, b: 0.04e+5, c: 0.008e+5}   # Pa, Pa s/m, Pa s^2/m^2 (2.0 bar at MCR)
 manifolds:
   intake_volume: 2.5
   exhaust_volume: 1.8
   intercooler_effectiveness: 0.92
   coolant_temperature: 305.0
 turbocharger:
-  inertia: 4.0
+  inertia: 4.0                 # kg m^2
   mechanical_efficiency: 0.98
+  # "design" values are the map scaling points (where the generic maps' normalised point 1
+  # falls), not the engine's match point: at MCR the engine runs the compressor at pressure
+  # ratio 4.04 and the turbine at expansion ratio 3.53.
+  # design_blade_speed_ratio is not used by the current turbine efficiency model.
   compressor: {design_pressure_ratio: 4.6, design_corrected_flow: 23.0,
                design_speed_rpm: 15000.0, peak_efficiency: 0.82}
   turbine: {design_pressure_ratio: 3.8, design_mass_flow: 26.0, peak_efficiency: 0.82,

@@ -17,6 +17,10 @@ class GovernorConfig:
     and cycle. The speed error is normalised by the rated speed, so ``kp`` is rack per unit
     relative speed error and ``ki`` the same per second. The gains of the packaged engine come
     from ``shipsim engine tune`` (Ziegler-Nichols from a fuel-rack step, then refined).
+
+    Speeds are in rpm (at most 4,000) and charge-air pressures in bar absolute (at most 12);
+    inside an engine config the setpoints and torque-limiter speeds are also checked against
+    the engine's rated speed (:class:`physics.config.engine.EngineConfig`).
     """
 
     kp: float = param(unit="-", gt=0.0, le=1000.0,
@@ -25,19 +29,21 @@ class GovernorConfig:
                       doc="integral gain, rack per unit relative speed error per second (> 0)")
     setpoint_rate_rpm_per_s: float = param(0.75, unit="rpm/s", gt=0.0, le=100.0,
                                            doc="setpoint rate limiter")
-    setpoint_min_rpm: float = param(150.0, unit="rpm", gt=0.0, doc="lowest speed setpoint")
-    setpoint_max_rpm: float = param(540.0, unit="rpm", gt=0.0, doc="highest speed setpoint")
+    setpoint_min_rpm: float = param(150.0, unit="rpm", gt=0.0, le=4000.0,
+                                    doc="lowest speed setpoint")
+    setpoint_max_rpm: float = param(540.0, unit="rpm", gt=0.0, le=4000.0,
+                                    doc="highest speed setpoint")
     rack_min: float = param(0.0, unit="-", ge=0.0, le=1.0, doc="lowest rack")
     rack_max: float = param(1.0, unit="-", gt=0.0, le=1.5, doc="mechanical rack stop")
     smoke_charge_air_bar: tuple[float, ...] = param(
-        (1.0, 1.5, 2.0, 2.5, 3.5, 4.5), unit="bar", gt=0.0,
-        doc="smoke limiter breakpoints: absolute charge-air pressure")
+        (1.0, 1.5, 2.0, 2.5, 3.5, 4.5), unit="bar", gt=0.0, le=12.0,
+        doc="smoke limiter breakpoints: absolute charge-air pressure (bar, not Pa)")
     smoke_max_rack: tuple[float, ...] = param(
         (0.5, 0.63, 0.76, 0.88, 1.01, 1.1), unit="-", gt=0.0, le=2.0,
         doc="smoke limiter: highest rack at each breakpoint")
     torque_speed_rpm: tuple[float, ...] = param(
-        (150.0, 300.0, 400.0, 450.0, 514.0, 560.0), unit="rpm", gt=0.0,
-        doc="torque limiter breakpoints: crankshaft speed")
+        (150.0, 300.0, 400.0, 450.0, 514.0, 560.0), unit="rpm", gt=0.0, le=4000.0,
+        doc="torque limiter breakpoints: crankshaft speed (rpm, not rad/s)")
     torque_max_rack: tuple[float, ...] = param(
         (0.45, 0.75, 0.95, 1.0, 1.0, 1.0), unit="-", gt=0.0, le=2.0,
         doc="torque limiter: highest rack at each breakpoint")

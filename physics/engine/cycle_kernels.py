@@ -180,6 +180,8 @@ def orifice_flow(params, area, p_up, t_up, r_up, p_down):
     """
     ratio = p_down / p_up
     fx = ratio * (N_PSI - 1)
+    if not fx >= 0.0:  # negative or NaN pressure (non-physical state): stay inside the table
+        fx = 0.0
     i = int(fx)
     if i >= N_PSI - 1:
         return 0.0
@@ -190,8 +192,18 @@ def orifice_flow(params, area, p_up, t_up, r_up, p_down):
 
 @njit
 def _wiebe(params, off, a0, a1, dur):
+    """Share of the fuel burnt between ``a0`` and ``a1`` [deg] after the start, duration ``dur``.
+
+    The table index is kept inside the table (numba does no bounds check): a valid start and
+    crank angle give ``0 <= a0 < a1``; a negative or NaN argument (a non-physical state) reads
+    the first entry instead of memory before the table.
+    """
     y0 = a0 / dur
     y1 = a1 / dur
+    if not y0 >= 0.0:
+        y0 = 0.0
+    if not y1 >= 0.0:
+        y1 = 0.0
     if y0 >= 1.0:
         return 0.0
     if y1 > 1.0:
@@ -215,7 +227,13 @@ def _latch(params, state, b, m, x, p, t, fuel):
     air = m * (1.0 - x)
     lam = air / (fuel * afr) if fuel > 0.0 else 10.0
     f_rel = fuel / params[P_MF_RATED]
+    # start of combustion: P_SOC at zero fuel, retarded by P_SOC_RETARD per unit relative fuel
     soc = params[P_SOC] + params[P_SOC_RETARD] * f_rel
+    # wrapped into one cycle, 0 <= soc <= 720, so the burn angle of _burn stays >= 0 and the
+    # Wiebe tables are read inside their bounds; a start more than a cycle from TDC (only
+    # absurd fuel gives one) is first reduced modulo 720
+    if soc >= N_CA or soc < -N_CA:
+        soc = soc % N_CA
     if soc < 0.0:
         soc += N_CA
     dur = params[P_DUR_D] * max(f_rel, 0.05) ** params[P_DUR_EXP]
@@ -233,7 +251,16 @@ def _latch(params, state, b, m, x, p, t, fuel):
 
 @njit
 def _burn(params, state, b, idx):
-    """Fuel mass [kg] that burns (is injected) during crank step ``idx`` -> ``idx + 1``."""
+    """Fuel mass [kg] that burns (is injected) during crank step ``idx`` -> ``idx + 1``.
+
+    Burning is counted from the first whole crank step at or after the start: for a start
+    between whole degrees (any load whose ``P_SOC + P_SOC_RETARD f_rel`` is not whole), the
+    Wiebe share between the start and the next whole degree is never injected, so slightly less
+    fuel than latched burns: 0.07-0.37 % of the charge at the steady states of the default
+    engine along the propeller law (25-100 % load), none at a whole-degree start. The fuel-rate
+    and SFOC outputs are those of the commanded fuel; the energy and mass accumulators count the
+    fuel that burns. Left as is: the engine's calibration and published results include it.
+    """
     mf = state[b + C_MF]
     if mf <= 0.0:
         return 0.0
@@ -312,8 +339,12 @@ def _cylinder_step(params, state, b, idx, dt, omega, fuel,
     hc = _woschni(params, state, b, idx, p, t, omega)
     q_wall = hc * params[T_AWALL + idx] * (t - params[P_T_WALL]) * dt
     dvol = params[T_VOL + idx + 1] - vol
-    # p dV with the pressure at mid-step predicted along the isentrope (second order in the
-    # crank step; the explicit p dV would leave the end of compression about 2 % too cold)
+    # p dV with the pressure at mid-step predicted along the isentrope. That alone is second
+    # order (motored compression work 0.05 % off at 1 deg; the explicit p dV would leave the
+    # end of compression about 1.5 % too cold), but heat release and wall heat enter by explicit
+    # Euler, so with combustion the scheme is first order in the crank step: the closed-cycle
+    # work, inlet closing to exhaust opening at rated fuel, is -0.51 % off at 1 deg and
+    # -0.25 % at 0.5 deg against a converged integral
     gamma = 1.0 + r / (gas_cp(t, x) - r)
     work = p * (1.0 - 0.5 * gamma * dvol / vol) * dvol
     state[b + C_M] = m + (q_in - q_ex) * dt + dmf
@@ -461,6 +492,7 @@ def write_receiver_outputs(params, state, fuel, omega, out):
     fuel_rate = fuel * params[P_NCYL] * omega / (4.0 * math.pi)
     out[O_FUEL_RATE] = fuel_rate
     out[O_AFR] = mc / fuel_rate if fuel_rate > 0.0 else 0.0
+    # cycle model: trapped charge at inlet closing; mean-value model: delivered air (layout)
     out[O_LAMBDA] = state[S_LAMBDA]
     out[O_POWER] = out[O_TORQUE] * omega
     out[O_SFOC] = fuel_rate / out[O_POWER] * 3.6e9 if out[O_POWER] > 0.0 else 0.0

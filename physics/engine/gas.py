@@ -2,11 +2,21 @@
 
 The gas is an ideal-gas mixture of air and stoichiometric diesel combustion products; its
 composition is the burnt-gas mass fraction ``x = F (1 + AFR_st) / m`` (``F`` the mass of burnt
-fuel in the gas, clipped to 1). Specific heats are linear in temperature,
-``cp = a + b T``, fitted to JANAF/NASA data of air and of the products of C12H23 + air over
-300-2000 K (within about 3 %: air 1002/1111/1266 J/(kg K) at 300/1000/2000 K against the tables'
-1005/1142/1249). Linear ``cp`` keeps the inverse ``T(u)`` a closed form (one square root), which
-the crank-angle kernel evaluates at every step.
+fuel in the gas, clipped to 1). Specific heats are linear in temperature, ``cp = a + b T``, and
+mixed linearly in ``x``; linear ``cp`` keeps the inverse ``T(u)`` a closed form (one square
+root), which the crank-angle kernel evaluates at every step. Against JANAF data:
+
+- air, ``956 + 0.155 T``: within 3 % over 300-2000 K (1002/1111/1266 J/(kg K) at
+  300/1000/2000 K against the tables' 1005/1141/1249; largest deviation -2.6 % near 1000 K);
+- burnt gas, ``1010 + 0.19 T``: 4-6 % *low* between about 760 and 1500 K against the
+  stoichiometric products of C12H23 + air (CO2, H2O, N2): 1200 against 1272 J/(kg K) at
+  1000 K (-5.7 %), 1295 against 1370 at 1500 K (-5.5 %), about -6 % at worst near 1200 K;
+  within 3 % at 300 K and at 2000 K. The line is not a least-squares fit of the products.
+
+The coefficients are kept as they are: the engine is calibrated with them (combustion, heat
+transfer and the turbocharger scaling, against SFOC, charge-air and exhaust temperatures of the
+class), and that calibration absorbs the low burnt-gas cp; changing them would move every
+calibrated result.
 
 Sensible internal energy ``u(T) = integral of cv from T_REF_U to T`` and enthalpy ``h = u + R T``.
 Heat release adds ``LHV`` per kg of burnt fuel; the fuel itself enters with zero sensible energy,

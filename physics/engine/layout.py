@@ -36,7 +36,8 @@ P_C_FLOW_D = 16       # compressor design corrected flow [kg/s]
 P_C_HEAD_D = 17       # compressor design isentropic head PR_d^k - 1 [-]
 P_C_SPEED_D = 18      # compressor design corrected speed [rad/s]
 P_C_ETA_MAX = 19      # compressor peak efficiency [-]
-P_C_SURGE_K = 20      # surge line head_n = K flow_n^2 in normalised map coordinates [-]
+P_C_SURGE_K = 20      # surge line head_n = K flow_n^SURGE_EXP (normalised map) [-]; no kernel
+                      # reads it: the surge flow per speed line is tabulated in T_C_SURGE
 P_T_FLOW_D = 21       # turbine design corrected flow [kg/s]
 P_T_SPEED_D = 22      # turbine design corrected speed [rad/s]
 P_T_ETA_MAX = 23      # turbine peak efficiency [-]
@@ -45,9 +46,10 @@ P_FMEP_B = 25         # friction mep linear in mean piston speed [Pa s/m]
 P_FMEP_C = 26         # friction mep quadratic [Pa s^2/m^2]
 P_WOSCHNI = 27        # Woschni multiplier [-]
 P_T_WALL = 28         # wall temperature [K]
-P_SOC = 29            # start of combustion at rated fuel [deg]
-P_SOC_RETARD = 30     # start retard per unit relative fuel [deg]
-P_BETA_P = 31         # premixed fraction [-]
+P_SOC = 29            # start of combustion at zero fuel [deg]
+P_SOC_RETARD = 30     # start retard per unit relative fuel [deg] (start at rated fuel:
+                      # P_SOC + P_SOC_RETARD)
+P_BETA_P = 31         # premixed fraction, constant over load [-]
 P_DUR_P = 32          # premixed duration [deg]
 P_DUR_D = 33          # diffusion duration at rated fuel [deg]
 P_DUR_EXP = 34        # diffusion duration fuel exponent [-]
@@ -69,8 +71,10 @@ P_MV_P0 = 49          # ... first intake pressure [Pa]
 P_MV_DP = 50          # ... intake pressure step [Pa]
 P_MV_R0 = 51          # ... first exhaust/intake pressure ratio [-]
 P_MV_DR = 52          # ... pressure ratio step [-]
-P_T_RADIUS = 53       # turbine wheel radius for the blade speed ratio [m]
+P_T_RADIUS = 53       # turbine wheel radius implied by the design blade speed ratio [m]
 P_T_BSR_OPT = 54      # blade speed ratio of peak efficiency [-]
+# (P_T_RADIUS and P_T_BSR_OPT are stored for reference only: no kernel reads them, the
+# turbine map uses the blade speed ratio relative to its optimum, see turbomaps)
 P_MV_SUBSTEP = 55     # mean-value sub-step [s]
 P_EXH_FILTER_TAU = 56  # time constant of the exhaust thermocouple filter [s]
 P_MV_FUEL_DELAY = 57  # mean-value model: fuel delay, inlet closing to mid-combustion [deg]
@@ -184,7 +188,12 @@ O_C_PR = 13           # compressor pressure ratio [-]
 O_C_ETA = 14          # compressor isentropic efficiency [-]
 O_SURGE_MARGIN = 15   # surge margin along the speed line, 1 - m_surge(N) / m [-]
 O_AFR = 16            # air-fuel ratio, air delivered / fuel [-]
-O_LAMBDA = 17         # excess air ratio of the trapped charge [-]
+O_LAMBDA = 17         # excess air ratio [-] of the last charge; the two variants differ:
+                      # cycle model: air trapped at inlet closing (fresh air and the unburnt
+                      # air of the residual gas, scavenging air not counted); mean-value
+                      # model: air delivered through the inlet valves per cycle, scavenging
+                      # air included (eta_v). On the default engine they agree to about 1 %
+                      # (cycle 2.65, mean value 2.62 at MCR; 2.24 and 2.23 at half load)
 O_T_FLOW = 18         # turbine mass flow [kg/s]
 O_T_ETA = 19          # turbine isentropic efficiency [-]
 O_IND_TORQUE = 20     # indicated torque [N m]

@@ -15,6 +15,12 @@ Mass and energy flows between cylinders and receivers are those averaged over a 
 to the walls is what closes the cylinders' energy balance. The fuel command reaches the maps
 through a first-order lag whose time constant is the mean delay of the crank-angle model (half
 a firing interval to the next inlet closing, then inlet closing to about 40 deg after TDC).
+
+The excess air ratio output ``O_LAMBDA`` of this model is the air *delivered* through the inlet
+valves per cycle (``eta_v``, scavenging air included) over ``m_f AFR_st``; the crank-angle model
+reports the air *trapped* at inlet closing (fresh air plus the unburnt air of the residual gas,
+the scavenging air that blows through to the exhaust not counted). The two agree to about 1 % on
+the default engine (2.62 against 2.65 at MCR), but they are not the same quantity.
 """
 
 from __future__ import annotations
@@ -92,7 +98,7 @@ __all__ = ["engine_mv_advance", "mv_maps_at"]
 @njit
 def _frac(v, v0, dv, n):
     f = (v - v0) / dv
-    if f < 0.0:
+    if not f >= 0.0:  # also NaN: stay inside the table
         f = 0.0
     if f > n - 1.000001:
         f = n - 1.000001
@@ -170,8 +176,9 @@ def _mv_substep(params, state, h, omega, fuel):
     state[acc + A_CYL_OUT_ENTH] += m_ex * h_ex * h
     state[acc + A_TIME] += h
     turbocharger_step(params, state, h, p_im, t_im, p_em, t_em, x_em, fr_em)
-    air_trapped = m_air / cyc if cyc > 0.0 else 0.0
-    state[S_LAMBDA] = air_trapped / (fuel * afr) if fuel > 0.0 else 10.0
+    # delivered air (scavenging included), not the trapped air of the cycle model: see above
+    air_per_cycle = m_air / cyc if cyc > 0.0 else 0.0
+    state[S_LAMBDA] = air_per_cycle / (fuel * afr) if fuel > 0.0 else 10.0
     return imep, texh
 
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from physics.config.engine import EngineConfig
+from physics.config.engine import FIRING_CYLINDER_COUNTS, EngineConfig
 from physics.engine import layout as L
 from physics.engine import tables, turbomaps
 
@@ -48,10 +48,10 @@ def load_mv_maps(path):
 
 
 def _check_cylinders(n):
-    if 720 % n != 0:
+    if n not in FIRING_CYLINDER_COUNTS:
         raise ValueError(f"geometry.n_cylinders = {n} [-]: the firing interval 720/n must be a "
-                         "whole number of degrees (allowed 1, 2, 3, 4, 5, 6, 8, 9, 10, 12, 16, "
-                         "18, 20, 24)")
+                         "whole number of degrees (allowed "
+                         + ", ".join(str(k) for k in FIRING_CYLINDER_COUNTS) + ")")
 
 
 def _fill_cycle_tables(p, cfg):
@@ -92,7 +92,7 @@ def _fill_turbocharger(p, cfg, base_dir):
         flow, eta, surge_k = turbomaps.generic_compressor_map()
     p[L.T_C_FLOW:L.T_C_FLOW + L.N_CN * L.N_CH] = flow.ravel()
     p[L.T_C_ETA:L.T_C_ETA + L.N_CN * L.N_CH] = eta.ravel()
-    p[L.P_C_SURGE_K] = surge_k
+    p[L.P_C_SURGE_K] = surge_k  # for reference: the kernels read the tabulated T_C_SURGE
     p[L.T_C_SURGE:L.T_C_SURGE + L.N_CN] = turbomaps.surge_flows(flow, surge_k)
     p[L.P_C_FLOW_D] = comp.design_corrected_flow
     p[L.P_C_HEAD_D] = comp.design_pressure_ratio ** turbomaps.K_COMP - 1.0
@@ -108,6 +108,8 @@ def _fill_turbocharger(p, cfg, base_dir):
                        / (p_in_d / turbomaps.P_STD))
     p[L.P_T_SPEED_D] = omega_d / math.sqrt(t_d / turbomaps.T_STD)
     p[L.P_T_ETA_MAX] = turb.peak_efficiency
+    # for reference only, read by no kernel: the efficiency map is in the blade speed ratio
+    # relative to its optimum, which needs only the design expansion ratio (turbomaps)
     p[L.P_T_BSR_OPT] = turb.design_blade_speed_ratio
     c_s = math.sqrt(2.0 * turbomaps.CP_TURB * t_d
                     * (1.0 - turb.design_pressure_ratio ** -turbomaps.KG_TURB))

@@ -82,9 +82,13 @@ def balance_of(engine: Engine, s0: np.ndarray, s1: np.ndarray) -> Balance:
     Fuel energy (LHV of fuel injected) against brake work + net exhaust enthalpy (gas leaving the
     turbine minus air drawn in, both sensible enthalpies referred to 298.15 K) + heat losses
     (walls, charge-air cooler, friction, turbocharger bearings) + chemical energy of unburnt fuel.
-    The residual is given without and with the change of stored energy; at a steady state the
-    storage change is small, and the kernels are built to conserve energy, so it closes the
-    balance to round-off.
+
+    ``energy_residual`` is that balance of the boundary fluxes alone, relative to the fuel
+    energy; the change of stored energy (control volumes and turbocharger rotor) is returned
+    separately as ``storage_change`` [J] and is not included in the residual. At a steady state
+    the storage change is small; in a transient ``energy_residual - storage_change /
+    fuel_energy`` closes to round-off, since the kernels conserve energy. The mass balance is
+    the same: ``mass_residual`` from the boundary flows, ``mass_storage_change`` apart.
     """
     d = s1[L.S_ACC:L.S_ACC + L.N_ACC] - s0[L.S_ACC:L.S_ACC + L.N_ACC]
     fuel = d[L.A_FUEL_ENERGY]

@@ -1,5 +1,10 @@
 """Compressor and turbine steady maps: generic non-dimensional shapes scaled to a design point.
 
+The "design point" of the config is the *map scaling point*: the values the normalised point
+(speed 1, head or expansion ratio 1, flow 1) is scaled to. It is not a consistent match point of
+compressor, turbine and engine; the default engine at MCR settles at compressor pressure ratio
+4.04 (scaling point 4.6) and turbine expansion ratio 3.53 (3.8).
+
 Compressor. In normalised coordinates, head ``psi_n = (PR^k - 1) / (PR_d^k - 1)`` (k = 0.2857)
 and corrected flow ``phi_n = m_corr / m_corr_d`` at normalised corrected speed
 ``N_n = (omega / sqrt(T_in / 288.15)) / omega_d``, each speed line is
@@ -11,7 +16,8 @@ is a paraboloid about a peak at 0.95 N_n flow and N_n = 0.9.
 
 Turbine. Corrected flow follows Stodola's ellipse law ``phi ~ sqrt(1 - PR^-2)`` (a few per cent
 more flow at low speed), efficiency the classic parabola in blade speed ratio,
-``eta / eta_max = 2 b - b^2`` with ``b = (u / c_s) / (u / c_s)_opt``.
+``eta / eta_max = 2 b - b^2`` with ``b = (u / c_s) / (u / c_s)_opt``: only the ratio to the
+optimum enters, so the config's ``design_blade_speed_ratio`` cancels and is not used.
 
 Both are tabulated on fixed uniform grids (:mod:`physics.engine.layout`) and read by bilinear
 interpolation in the kernels. A user compressor map (.npz, normalised) is resampled onto the
@@ -165,8 +171,9 @@ def generic_turbine_map(design_pressure_ratio):
     """Generic turbine map on the fixed grid: normalised corrected flow and relative efficiency.
 
     The blade speed ratio relative to its design value is ``b = N_n sqrt((1 - PR_d^-k) /
-    (1 - PR^-k))`` (the wheel radius is fixed by the design blade speed ratio), so the map
-    needs only the design expansion ratio.
+    (1 - PR^-k))`` (the wheel radius is the one that puts the optimum blade speed ratio at the
+    scaling point, so the optimum's value cancels), and the map needs only the design expansion
+    ratio.
 
     Parameters
     ----------
@@ -187,11 +194,13 @@ def generic_turbine_map(design_pressure_ratio):
 def _bilinear(params, off, ni, nj, x0, x1, y0, y1, x, y):
     fx = (x - x0) / (x1 - x0) * (ni - 1)
     fy = (y - y0) / (y1 - y0) * (nj - 1)
-    if fx < 0.0:
+    # clamped to the table (constant beyond its edges); "not >=" also catches NaN, so a
+    # non-physical state never reads outside the table (numba does no bounds check)
+    if not fx >= 0.0:
         fx = 0.0
     if fx > ni - 1.000001:
         fx = ni - 1.000001
-    if fy < 0.0:
+    if not fy >= 0.0:
         fy = 0.0
     if fy > nj - 1.000001:
         fy = nj - 1.000001
@@ -239,7 +248,9 @@ def compressor_point(params, p_in, t_in, p_out, omega):
     head = head_n * params[L.P_C_HEAD_D]
     t_out = t_in * (1.0 + head / eta)
     fx = (n_n - L.CN_0) / (L.CN_1 - L.CN_0) * (L.N_CN - 1)
-    fx = min(max(fx, 0.0), L.N_CN - 1.000001)
+    if not fx >= 0.0:  # also NaN: stay inside the table
+        fx = 0.0
+    fx = min(fx, L.N_CN - 1.000001)
     i = int(fx)
     w = fx - i
     phi_s = (1.0 - w) * params[L.T_C_SURGE + i] + w * params[L.T_C_SURGE + i + 1]

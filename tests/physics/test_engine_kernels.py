@@ -12,8 +12,16 @@ from scipy.interpolate import RegularGridInterpolator
 
 from physics.engine import layout as L
 from physics.engine import turbomaps
-from physics.engine.cycle_kernels import _crank_step, engine_cycle_advance, orifice_flow
-from physics.engine.gas import T_REF_U, gas_h, gas_r, gas_t_from_h, gas_t_from_u, gas_u
+from physics.engine.cycle_kernels import (
+    _burn,
+    _crank_step,
+    _latch,
+    _wiebe,
+    engine_cycle_advance,
+    orifice_flow,
+    turbocharger_step,
+)
+from physics.engine.gas import T_REF_U, gas_cp, gas_h, gas_r, gas_t_from_h, gas_t_from_u, gas_u
 from physics.engine.meanvalue_kernels import mv_maps_at
 from physics.engine.model import Engine, load_engine_config
 from physics.engine.tables import PSI_GAMMA
@@ -48,10 +56,38 @@ def test_gas_energy_is_integral_of_cv(t, x):
     assert gas_t_from_h(u_ref + r * t, x) == pytest.approx(t, rel=1e-10)
 
 
-def test_gas_cp_within_three_percent_of_tables():
-    # JANAF air cp [J/(kg K)] at 300, 1000, 2000 K: 1005, 1142, 1249
-    for t, cp in ((300.0, 1005.0), (1000.0, 1142.0), (2000.0, 1249.0)):
-        assert abs(_cp_ref(t, 0.0) / cp - 1.0) < 0.03
+@pytest.mark.parametrize("x", [0.0, 0.3, 1.0])
+def test_gas_cp_kernel_is_the_documented_fit(x):
+    # the fit the energy integral above is checked against is the kernel's own cp
+    for t in (300.0, 1000.0, 2000.0):
+        assert gas_cp(t, x) == pytest.approx(_cp_ref(t, x), rel=1e-14)
+
+
+# standard dry-air cp [J/(kg K)]; the kernel (956 + 0.155 T) is measured at -0.25, +0.39,
+# +0.34, -0.19, -1.73 and -2.63 % of these: within the documented 3 %
+AIR_CP_TABLE = ((300.0, 1005.0), (400.0, 1014.0), (500.0, 1030.0), (600.0, 1051.0),
+                (800.0, 1099.0), (1000.0, 1141.0))
+
+
+@pytest.mark.parametrize("t, cp", AIR_CP_TABLE)
+def test_gas_cp_of_air_against_tables(t, cp):
+    assert abs(gas_cp(t, 0.0) / cp - 1.0) < 0.03
+
+
+# stoichiometric diesel products (CO2, H2O, N2 of C12H23 + air), JANAF [J/(kg K)]; the kernel
+# (1010 + 0.19 T) is measured at -5.66 % (1000 K) and -5.47 % (1500 K): the documented 6 %
+# (physics.engine.gas), which the engine's calibration absorbs
+BURNT_CP_TABLE = ((1000.0, 1272.0), (1500.0, 1370.0))
+
+
+@pytest.mark.parametrize("t, cp", BURNT_CP_TABLE)
+def test_gas_cp_of_burnt_gas_against_products(t, cp):
+    dev = gas_cp(t, 1.0) / cp - 1.0
+    assert abs(dev) < 0.06
+    assert dev < 0.0  # low, as documented
+    # a mixture is the mass-weighted mean of the two
+    assert gas_cp(t, 0.25) == pytest.approx(0.75 * gas_cp(t, 0.0) + 0.25 * gas_cp(t, 1.0),
+                                            rel=1e-14)
 
 
 # ------------------------------------------------------------------ orifice flow
@@ -109,6 +145,98 @@ def test_turbine_point_against_scipy_interpolation(engine):
         assert drop == pytest.approx(1 - pr ** -turbomaps.KG_TURB, rel=1e-12)
 
 
+def _h_ref(t, x):
+    """Sensible enthalpy [J/kg]: integral of cv from T_REF_U (quadrature) plus R T."""
+    r = 287.05 * (1 - x) + 288.3 * x
+    return quad(lambda tt: _cp_ref(tt, x) - r, T_REF_U, t, epsabs=0.0, epsrel=1e-13)[0] + r * t
+
+
+def _reference_turbocharger_step(p, omega, dt, p_im, t_im, p_em, t_em, x_em, fr_em):
+    """NumPy/SciPy turbocharger step: map points, cooler, powers, shaft; returns the changes."""
+    p_amb, t_amb = p[L.P_P_AMB], p[L.P_T_AMB]
+    n, h = turbomaps.compressor_grid()
+    cflow = RegularGridInterpolator(
+        (n, h), p[L.T_C_FLOW:L.T_C_FLOW + L.N_CN * L.N_CH].reshape(L.N_CN, L.N_CH))
+    ceta = RegularGridInterpolator(
+        (n, h), p[L.T_C_ETA:L.T_C_ETA + L.N_CN * L.N_CH].reshape(L.N_CN, L.N_CH))
+    theta = math.sqrt(t_amb / 288.15)
+    head = (p_im / p_amb) ** (0.4 / 1.4) - 1.0
+    pt_c = [[omega / theta / p[L.P_C_SPEED_D], head / p[L.P_C_HEAD_D]]]
+    mc = float(cflow(pt_c)[0]) * p[L.P_C_FLOW_D] * (p_amb / 101325.0) / theta
+    t2 = t_amb * (1.0 + head / (float(ceta(pt_c)[0]) * p[L.P_C_ETA_MAX]))
+    t_ic = t2 - p[L.P_IC_EFF] * (t2 - p[L.P_T_COOL])
+    nt, prs = turbomaps.turbine_grid()
+    tflow = RegularGridInterpolator(
+        (nt, prs), p[L.T_T_FLOW:L.T_T_FLOW + L.N_TN * L.N_TP].reshape(L.N_TN, L.N_TP))
+    teta = RegularGridInterpolator(
+        (nt, prs), p[L.T_T_ETA:L.T_T_ETA + L.N_TN * L.N_TP].reshape(L.N_TN, L.N_TP))
+    p_out = p_amb + p[L.P_P_BACK]
+    pr_t = p_em / p_out
+    theta_t = math.sqrt(t_em / 288.15)
+    pt_t = [[omega / theta_t / p[L.P_T_SPEED_D], pr_t]]
+    mt = float(tflow(pt_t)[0]) * p[L.P_T_FLOW_D] * (p_em / 101325.0) / theta_t
+    eta_t = float(teta(pt_t)[0]) * p[L.P_T_ETA_MAX]
+    t_out = t_em * (1.0 - eta_t * (1.0 - pr_t ** (-0.333 / 1.333)))
+    h1, h2, h_ic = _h_ref(t_amb, 0.0), _h_ref(t2, 0.0), _h_ref(t_ic, 0.0)
+    h_em, h_out = _h_ref(t_em, x_em), _h_ref(t_out, x_em)
+    pc = mc * (h2 - h1)
+    pt = mt * (h_em - h_out)
+    eta_m = p[L.P_ETA_TC_MECH]
+    # J omega domega/dt = eta_m P_t - P_c, integrated as kinetic energy over dt
+    w2 = omega**2 + 2.0 * (eta_m * pt - pc) * dt / p[L.P_J_TC]
+    d = {L.S_IM_M: mc * dt, L.S_IM_U: mc * h_ic * dt, L.S_EM_M: -mt * dt,
+         L.S_EM_U: -mt * h_em * dt, L.S_EM_F: -mt * fr_em * dt,
+         L.S_TC_OMEGA: math.sqrt(w2) if w2 > 1.0 else 1.0}
+    a = L.S_ACC
+    d.update({a + L.A_AIR_MASS: mc * dt, a + L.A_AIR_ENTH: mc * h1 * dt,
+              a + L.A_IC_HEAT: mc * (h2 - h_ic) * dt, a + L.A_COMP_WORK: pc * dt,
+              a + L.A_TURB_WORK: pt * dt, a + L.A_TC_LOSS: (1.0 - eta_m) * pt * dt,
+              a + L.A_EXH_MASS: mt * dt, a + L.A_EXH_ENTH: mt * h_out * dt})
+    return d, mc, mt, pc, pt
+
+
+@pytest.mark.parametrize("rpm, p_im, t_im, p_em, t_em, x_em, dt", [
+    (15000.0, 4.0e5, 318.0, 3.6e5, 760.0, 0.38, 1.0e-3),   # near MCR
+    (9000.0, 1.8e5, 310.0, 1.6e5, 690.0, 0.45, 5.0e-3),    # part load
+    (12000.0, 3.0e5, 315.0, 3.3e5, 820.0, 0.60, 2.0e-3),   # turbine power > compressor's
+    (16500.0, 1.2e5, 305.0, 2.0e5, 650.0, 0.30, 1.0e-2),   # over-speed, low delivery head
+])
+def test_turbocharger_step_against_numpy_reference(engine, rpm, p_im, t_im, p_em, t_em, x_em,
+                                                   dt):
+    """Compressor and turbine powers, cooler, receiver fluxes and the shaft update."""
+    p = engine.params
+    omega = rpm * math.pi / 30.0
+    fr_em = x_em / (1.0 + p[L.P_AFR_ST])
+    state = np.zeros(engine.n_states)  # the step adds to the receivers: zero shows the change
+    state[L.S_TC_OMEGA] = omega
+    mc, mt = turbocharger_step(p, state, dt, p_im, t_im, p_em, t_em, x_em, fr_em)
+    ref, mc_ref, mt_ref, pc, pt = _reference_turbocharger_step(p, omega, dt, p_im, t_im, p_em,
+                                                               t_em, x_em, fr_em)
+    assert mc > 0.0 and mt > 0.0 and pc > 0.0 and pt > 0.0
+    assert mc == pytest.approx(mc_ref, rel=1e-12)
+    assert mt == pytest.approx(mt_ref, rel=1e-12)
+    for i, v in ref.items():
+        assert state[i] == pytest.approx(v, rel=1e-12), i
+    # the shaft really moved, and by the net power
+    assert abs(state[L.S_TC_OMEGA] - omega) > 1e-9 * omega
+    assert (state[L.S_TC_OMEGA] > omega) == (p[L.P_ETA_TC_MECH] * pt > pc)
+    untouched = np.ones(state.size, dtype=bool)
+    untouched[list(ref)] = False
+    assert not state[untouched].any()
+
+
+def test_turbocharger_step_without_turbine_flow_keeps_the_speed_floor(engine):
+    """Exhaust below the turbine outlet pressure: no turbine flow, and the rotor, braked by the
+    compressor alone, stops at the 1 rad/s floor instead of a negative kinetic energy."""
+    p = engine.params
+    state = np.zeros(engine.n_states)
+    state[L.S_TC_OMEGA] = 2.0
+    mc, mt = turbocharger_step(p, state, 1.0, 1.05e5, 315.0, 0.9e5, 700.0, 0.4, 0.02)
+    assert mt == 0.0 and state[L.S_EM_M] == 0.0 and state[L.S_ACC + L.A_TURB_WORK] == 0.0
+    assert mc > 0.0 and state[L.S_ACC + L.A_COMP_WORK] > 0.5 * p[L.P_J_TC] * 2.0**2
+    assert state[L.S_TC_OMEGA] == 1.0
+
+
 def test_generic_compressor_map_passes_design_point():
     flow, _, k = turbomaps.generic_compressor_map()
     n, h = turbomaps.compressor_grid()
@@ -136,6 +264,47 @@ def test_mv_maps_against_scipy_interpolation(engine):
         got = mv_maps_at(p, *pt)
         for g, tab in zip(got, tabs, strict=True):
             assert g == pytest.approx(float(tab([pt])[0]), rel=1e-10, abs=1e-9)
+
+
+# ------------------------------------------------------------------ table reads stay in bounds
+@pytest.mark.parametrize("f_rel", [0.0, 0.4, 1.0, 1.6, 95.0, 400.0, -150.0])
+def test_start_of_combustion_wraps_into_one_cycle(engine, f_rel):
+    """The latched start lies in 0..720 deg for any fuel, and the burn reads only the tables.
+
+    The first four are valid loads (unchanged: +720 when negative, else as is); 95 and 400 x
+    rated fuel put the raw start beyond 720 deg, -150 x below -720 deg.
+    """
+    p = engine.params
+    b = L.S_CYL
+    state = np.zeros(engine.n_states)
+    fuel = f_rel * p[L.P_MF_RATED]
+    _latch(p, state, b, 1.0, 0.0, 3.0e5, 400.0, fuel)
+    raw = p[L.P_SOC] + p[L.P_SOC_RETARD] * f_rel
+    soc = state[b + L.C_SOC]
+    assert 0.0 <= soc <= 720.0
+    assert soc == pytest.approx(raw % 720.0, abs=1e-9)
+    if abs(raw) < 720.0:
+        assert soc == (raw + 720.0 if raw < 0.0 else raw)  # bit for bit the old rule
+    burnt = [_burn(p, state, b, idx) for idx in range(720)]
+    assert all(math.isfinite(d) and d >= 0.0 for d in burnt)
+    assert sum(burnt) <= max(fuel, 0.0) * (1.0 + 1e-12)
+    if 0.0 < f_rel <= 1.6:
+        # the whole charge burns, less the share of the fraction of a degree between a start
+        # that falls between crank steps and the next whole degree (see _burn): 0.4 % at most
+        frac = math.ceil(soc) - soc
+        beta, dur = p[L.P_BETA_P], state[b + L.C_DUR]
+        lost = (beta * _wiebe(p, L.T_WIEBE_P, 0.0, frac, p[L.P_DUR_P])
+                + (1.0 - beta) * _wiebe(p, L.T_WIEBE_D, 0.0, frac, dur))
+        assert lost < 5e-3
+        assert sum(burnt) == pytest.approx(fuel * (1.0 - lost), rel=1e-12)
+
+
+def test_wiebe_share_of_a_negative_or_nan_angle_reads_inside_the_table(engine):
+    p = engine.params
+    assert _wiebe(p, L.T_WIEBE_D, -30.0, -29.0, 60.0) == 0.0
+    assert _wiebe(p, L.T_WIEBE_D, -0.5, 0.5, 60.0) == _wiebe(p, L.T_WIEBE_D, 0.0, 0.5, 60.0)
+    assert math.isfinite(_wiebe(p, L.T_WIEBE_D, math.nan, math.nan, 60.0))
+    assert math.isfinite(orifice_flow(p, 0.01, 3.0e5, 700.0, 287.0, math.nan))
 
 
 # ------------------------------------------------------------------ closed-cylinder physics

@@ -125,6 +125,25 @@ def test_limiter_tables_are_checked():
                                       "torque_max_rack": [0.5]})
 
 
+@pytest.mark.parametrize("key, value, message", [
+    ("smoke_charge_air_bar", [1.0e5, 2.0e5, 3.0e5, 4.0e5, 5.0e5, 6.0e5],
+     r"'governor\.smoke_charge_air_bar\[0\]': out of range: got 100000\.0 \[bar\]; allowed: "
+     r"0 < value <= 12 \[bar\]"),
+    ("setpoint_max_rpm", 5400.0,
+     r"'governor\.setpoint_max_rpm': out of range: got 5400\.0 \[rpm\]; allowed: 0 < value "
+     r"<= 4000 \[rpm\]"),
+    ("torque_speed_rpm", [1500.0, 3000.0, 4000.0, 4500.0, 5140.0, 5600.0],
+     r"'governor\.torque_speed_rpm\[3\]': out of range: got 4500\.0 \[rpm\]"),
+])
+def test_unit_slips_in_the_governor_are_refused(key, value, message):
+    """Pa for bar and x10 speeds are out of range on their own; rad/s speeds are caught
+    against the rated speed in the engine config (tests/physics/test_engine_inputs.py)."""
+    with pytest.raises(ConfigError, match=message):
+        from_mapping(GovernorConfig, {"kp": 1.0, "ki": 1.0, key: value}, key="governor")
+    # the defaults pass
+    from_mapping(GovernorConfig, {"kp": 1.0, "ki": 1.0}, key="governor")
+
+
 # ------------------------------------------------------------------ the seed's tests
 @pytest.fixture(scope="module")
 def cycle():
