@@ -2,12 +2,12 @@
 # medium-speed engines (12 cylinders x 1,000 kW, 514 rpm) through reduction gears to two
 # fixed-pitch Wageningen B4-70 screws; a 1.8 MW PTO/PTI machine on each gearbox; one battery.
 #
-# Design point (checked in tests/physics/test_propeller_config.py): at 24 kn, w = 0.12,
-# Va = 10.87 m/s; at MCR the screw turns 514 / 3.5 = 146.9 rpm, J = 0.837, and with
-# P/D = 1.10 (Reynolds-corrected at Re_0.75R = 5.2e7) it absorbs 11.8 MW per shaft, i.e. the
-# 12 MW MCR less 1.5 % gear and ~0.5 % shaft losses; eta0 = 0.73. The thrust then is
-# 2 x 794 kN, and with t = 0.18 the resistance it balances is 2 T (1 - t) = 1.30 MN, in line
-# with the estimate 2 x 12 MW x 0.65 (propulsive efficiency) / 12.35 m/s = 1.26 MN.
+# Design point (tests/physics/test_propeller_forces.py::test_design_point_absorbs_mcr): 24 kn,
+# w = 0.12, Va = 10.87 m/s; at MCR 514 / 3.5 = 146.9 rpm, J = 0.837; with P/D = 1.10 (Reynolds-
+# corrected at Re_0.75R = 5.2e7) the screw absorbs 11.81 MW, the 12 MW MCR less the 1.5 % gear
+# loss; eta0 = 0.73. The shaft friction adds 99 kW (0.83 % of MCR), so holding the rated rpm at
+# 24 kn takes ~12.09 MW at the engine (100.8 % MCR). Thrust 2 x 794 kN; with t = 0.18 it balances
+# 2 T (1 - t) = 1.30 MN, in line with 2 x 12 MW x 0.65 (propulsive eff.) / 12.35 m/s = 1.26 MN.
 #
 # Geometry: shaft axis 4.0 m below the calm waterline at T = 6.6 m (h/R = 1.51 in calm water;
 # the blade tips reach the baseline), 84.5 m aft of the CG, 5.4 m either side of the centreline.

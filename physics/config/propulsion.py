@@ -41,7 +41,8 @@ class PropellerConfig:
     diameter: float = param(unit="m", gt=0.0, le=15.0, doc="propeller diameter D")
     blades: int = param(unit="-", ge=2, le=7, doc="number of blades Z")
     area_ratio: float = param(unit="-", ge=0.30, le=1.05,
-                              doc="expanded blade area ratio AE/A0 (B-series range)")
+                              doc="expanded blade area ratio AE/A0 (B-series envelope; also "
+                                  "within the tested span of the blade number, see _validate)")
     pitch_ratio: float = param(unit="-", ge=0.5, le=1.4, doc="pitch ratio P/D (B-series range)")
     wake_fraction: float = param(unit="-", ge=0.0, lt=0.6, doc="Taylor wake fraction w")
     thrust_deduction: float = param(unit="-", ge=0.0, lt=0.6, doc="thrust deduction fraction t")
@@ -52,7 +53,9 @@ class PropellerConfig:
     design_speed_kn: float = param(unit="kn", gt=0.0, le=60.0,
                                    doc="ship speed of the design point (Reynolds number)")
     reynolds_correction: bool = param(True, doc="apply the Oosterveld & van Oossanen Reynolds "
-                                                "correction at the design point's Re")
+                                                "correction at the design point's Re (which "
+                                                "must lie in 2e6..2e9: set false for a small "
+                                                "or slow screw)")
     water_density: float = param(1025.0, unit="kg/m^3", ge=990.0, le=1050.0, doc="sea water")
     kinematic_viscosity: float = param(1.19e-6, unit="m^2/s", gt=0.0, le=2.0e-6,
                                        doc="sea water at 15 degC (ITTC 7.5-02-01-03)")
@@ -67,6 +70,16 @@ class PropellerConfig:
         if len(self.position) != 3:
             raise ValueError(f"position = {list(self.position)!r} [m] must hold 3 values "
                              "(x, y, z relative to the CG)")
+        # the B-series was tested on a blade-number x area-ratio matrix, not the full rectangle
+        # (imported here: physics.propeller imports this module)
+        from physics.propeller.wageningen_data import SERIES_AREA_RATIO_BY_BLADES
+
+        lo, hi = SERIES_AREA_RATIO_BY_BLADES[self.blades]
+        if not lo <= self.area_ratio <= hi:
+            raise ValueError(
+                f"area_ratio = {self.area_ratio!r} [-] is outside the tested Wageningen "
+                f"B{self.blades}-series for blades = {self.blades}: allowed {lo:g} <= "
+                f"area_ratio <= {hi:g} [-]")
 
     @property
     def design_speed(self) -> float:

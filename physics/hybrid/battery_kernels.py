@@ -6,8 +6,12 @@ V_oc(s) = V_0 + (V_1 - V_0) s, in series with an internal resistance R. For a te
 
     I = 2 P / (V_oc + sqrt(V_oc^2 - 4 R P)),      ds/dt = -I / Q_cap,
 
-with the loss R I^2 (round-trip losses grow with power, as in a real pack). The chemical energy
-stored above s = 0 is E(s) = Q_cap (V_0 s + (V_1 - V_0) s^2 / 2), so that exactly
+with the loss R I^2 (round-trip losses grow with power, as in a real pack). The circuit can
+deliver at most P_max = V_oc^2 / (4 R), at I = V_oc / (2 R); a request above it is clamped there
+(the current to V_oc / (2 R), the delivered terminal power to P_max, reported as the applied
+power). The reference plant never gets there: the discharge limit below keeps P <= 0.9 P_max.
+The chemical energy stored above s = 0 is E(s) = Q_cap (V_0 s + (V_1 - V_0) s^2 / 2), so that
+exactly
 
     -dE/dt = V_oc I = P + R I^2        (energy out of the terminals + losses).
 
@@ -128,8 +132,10 @@ def battery_derivatives(params, state, p_terminal, dstate, out):
         Battery state (``S_*``).
     p_terminal : float
         Terminal power P [W], discharge positive; the caller keeps it inside
-        :func:`discharge_limit` / :func:`charge_limit` (above V_oc^2 / (4 R) the current is
-        taken at that maximum).
+        :func:`discharge_limit` / :func:`charge_limit`. Above the circuit's maximum
+        V_oc^2 / (4 R) the current is taken at that maximum, I = V_oc / (2 R), and the terminal
+        power actually delivered (``O_TERMINAL_POWER``, ``d S_TERMINAL_ENERGY / dt``) is
+        V_oc^2 / (4 R), less than requested.
     dstate : float64[N_STATES]
         d(state)/dt, written [1/s, W, W].
     out : float64[N_OUTPUTS]
@@ -140,8 +146,10 @@ def battery_derivatives(params, state, p_terminal, dstate, out):
     v = open_circuit_voltage(params, soc)
     disc = v * v - 4.0 * r * p_terminal
     if disc < 0.0:
-        disc = 0.0
-    current = 2.0 * p_terminal / (v + math.sqrt(disc))
+        # above the circuit's maximum power V^2 / (4 R): clamp to it, I = V / (2 R)
+        current = v / (2.0 * r)
+    else:
+        current = 2.0 * p_terminal / (v + math.sqrt(disc))
     loss = r * current * current
     dstate[S_SOC] = -current / params[P_CHARGE_CAPACITY]
     dstate[S_TERMINAL_ENERGY] = v * current - loss

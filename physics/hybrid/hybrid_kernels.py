@@ -3,8 +3,10 @@
 Per call (one evaluation of the coupled step):
 
 1. Each side's torque request is the agent's command plus, with the hotel load supplied through
-   the PTOs, a generator torque -P_hotel / (2 eta_gen w_m) (split equally; none below the
-   machine's minimum speed).
+   the PTOs, a generator torque -P_hotel / (2 eta_gen w_m) (split equally). A side at or below
+   its machine's minimum speed (where it can give no torque) gets no hotel share in its request:
+   its half of the hotel load is then carried by the battery (the other side's share is not
+   raised), and the side reports it with ``FLAG_HOTEL_TO_BATTERY``.
 2. The request is clipped to the machine's torque / power / speed limits
    (:mod:`physics.hybrid.machine_kernels`).
 3. The bus balance gives the battery terminal power P = P_e,port + P_e,stbd + P_hotel.
@@ -14,7 +16,9 @@ Per call (one evaluation of the coupled step):
    the charge limit (rating, or the SOC ramp near s_max), the generating (PTO) torques are scaled
    down together.
 5. Every curtailment is reported: delivered vs requested torque and a bit-flag per side
-   (``FLAG_*`` of the machine kernel, plus the battery ones here), never silently.
+   (``FLAG_*`` of the machine kernel, plus the battery and hotel ones here), never silently.
+
+Bus balance (exact up to round-off): P_e,port + P_e,stbd + P_hotel - P_unserved = P_battery.
 """
 
 from __future__ import annotations
@@ -24,7 +28,8 @@ from physics.hybrid import battery_kernels as bk
 from physics.hybrid import machine_kernels as mk
 
 __all__ = ["hybrid_derivatives", "N_PARAMS", "N_OUTPUTS",
-           "FLAG_DISCHARGE_POWER", "FLAG_SOC_LOW", "FLAG_CHARGE_POWER", "FLAG_SOC_HIGH"]
+           "FLAG_DISCHARGE_POWER", "FLAG_SOC_LOW", "FLAG_CHARGE_POWER", "FLAG_SOC_HIGH",
+           "FLAG_HOTEL_TO_BATTERY"]
 
 H_MACHINE = 0
 """start of the machine block (``machine_kernels.P_*``, shared by both sides)"""
@@ -44,6 +49,9 @@ FLAG_CHARGE_POWER = 32.0
 """PTO curtailed by the battery's charge power rating"""
 FLAG_SOC_HIGH = 64.0
 """PTO curtailed because the SOC is at (or within the band of) its upper limit"""
+FLAG_HOTEL_TO_BATTERY = 128.0
+"""hotel load through the PTOs, but this machine is at or below its minimum speed: its half of
+the hotel load is not generated here and falls on the battery (not on the other side)"""
 
 # outputs: per side (index + side, side 0 = port, 1 = starboard)
 O_TORQUE_REQUEST = 0
@@ -78,6 +86,35 @@ def _flag_bit(flags, bit):
 
 
 @njit
+def _side_torque(mp, w, command, p_hotel, through_pto):
+    """One side's request (command + hotel share), its machine-limited torque and flags.
+
+    Returns ``(q_req, q, flags)``: the requested torque [N m], the torque clipped to the
+    machine's limits [N m] and the flags [-] (the limit's ``FLAG_*`` when clipped, plus
+    ``FLAG_HOTEL_TO_BATTERY`` when this side's hotel share falls on the battery).
+    """
+    q_req = command
+    hotel_to_battery = False
+    if through_pto and p_hotel > 0.0:
+        if abs(w) > mp[mk.P_MIN_SPEED]:
+            q_req -= 0.5 * p_hotel / (mp[mk.P_EFF_GENERATOR] * w)
+        else:
+            hotel_to_battery = True
+    q_lim, lim_flag = mk.machine_torque_limit(mp, w)
+    flags = 0.0
+    q = q_req
+    if q > q_lim:
+        q = q_lim
+        flags = lim_flag
+    elif q < -q_lim:
+        q = -q_lim
+        flags = lim_flag
+    if hotel_to_battery:
+        flags += FLAG_HOTEL_TO_BATTERY
+    return q_req, q, flags
+
+
+@njit
 def hybrid_derivatives(params, battery_state, machine_speed, torque_command, torque_out,
                        dstate, out):
     """Delivered machine torques, battery derivatives and the hybrid system's outputs.
@@ -108,18 +145,7 @@ def hybrid_derivatives(params, battery_state, machine_speed, torque_command, tor
     p_gen = 0.0
     for s in range(2):
         w = machine_speed[s]
-        q_req = torque_command[s]
-        if through_pto and p_hotel > 0.0 and abs(w) > mp[mk.P_MIN_SPEED]:
-            q_req -= 0.5 * p_hotel / (mp[mk.P_EFF_GENERATOR] * w)
-        q_lim, lim_flag = mk.machine_torque_limit(mp, w)
-        flags = 0.0
-        q = q_req
-        if q > q_lim:
-            q = q_lim
-            flags = lim_flag
-        elif q < -q_lim:
-            q = -q_lim
-            flags = lim_flag
+        q_req, q, flags = _side_torque(mp, w, torque_command[s], p_hotel, through_pto)
         torque_out[s] = q
         pe = mk.machine_electric_power(mp, q, w)
         out[O_TORQUE_REQUEST + s] = q_req

@@ -10,15 +10,18 @@ factors), :func:`build_propeller_params` (kernel parameters from a config) and t
 """
 
 from physics.propeller.openwater import (
+    OpenWaterCurveError,
+    check_open_water_curves,
     check_series_range,
     open_water_efficiency,
     reynolds_number,
     thrust_zero_advance_ratio,
     wageningen_kt_kq,
 )
-from physics.propeller.params import build_propeller_params, design_reynolds
+from physics.propeller.params import build_propeller_params, correction_reynolds, design_reynolds
 
 __all__ = [
-    "wageningen_kt_kq", "open_water_efficiency", "check_series_range", "reynolds_number",
-    "thrust_zero_advance_ratio", "build_propeller_params", "design_reynolds",
+    "wageningen_kt_kq", "open_water_efficiency", "check_series_range", "check_open_water_curves",
+    "OpenWaterCurveError", "reynolds_number", "thrust_zero_advance_ratio",
+    "build_propeller_params", "design_reynolds", "correction_reynolds",
 ]

@@ -42,7 +42,8 @@ def plot_open_water(path: str | Path, area_ratio: float, blades: int,
     pitch_ratios : sequence of float
         P/D values [-] of the curves.
     reynolds : float, optional
-        Reynolds number at 0.75 R [-] (None: Re = 2e6).
+        Reynolds number at 0.75 R [-] (None: the uncorrected table, fitted at Re = 2e6; not
+        identical to ``reynolds=2e6``, whose correction has a small offset there).
     design : (float, float), optional
         (P/D [-], J [-]) of a design point to mark.
     """
@@ -64,7 +65,7 @@ def plot_open_water(path: str | Path, area_ratio: float, blades: int,
         kt, kq = wageningen_kt_kq(jd, pd, area_ratio, blades, reynolds)
         ax.plot([jd, jd, jd], [kt, 10 * kq, open_water_efficiency(jd, kt, kq)], "kx",
                 label=f"design point P/D={pd:g}, J={jd:.3f}")
-    re = "Re = 2e6" if reynolds is None else f"Re = {reynolds:.2g}"
+    re = "uncorrected, Re = 2e6 table" if reynolds is None else f"Re = {reynolds:.2g}"
     ax.set_title(f"Wageningen B{blades}-{round(100 * area_ratio)} open water ({re})")
     ax.set_xlabel("J = Va / (n D) [-]")
     ax.set_ylabel("KT, 10 KQ, eta0 [-]")

@@ -8,8 +8,9 @@ from physics.config.propulsion import PropellerConfig, ShaftLineConfig
 from physics.propeller import propeller_kernels as k
 from physics.propeller.openwater import extended_blocks, reynolds_number
 from physics.propeller.openwater_kernels import N_EXT
+from physics.propeller.wageningen_data import SERIES_RANGE
 
-__all__ = ["design_reynolds", "build_propeller_params"]
+__all__ = ["design_reynolds", "correction_reynolds", "build_propeller_params"]
 
 
 def design_reynolds(propeller: PropellerConfig, shaft: ShaftLineConfig) -> float:
@@ -23,6 +24,35 @@ def design_reynolds(propeller: PropellerConfig, shaft: ShaftLineConfig) -> float
     n = shaft.propeller_rated_rpm / 60.0
     return reynolds_number(va, n, propeller.diameter, propeller.area_ratio, propeller.blades,
                            propeller.kinematic_viscosity)
+
+
+def correction_reynolds(propeller: PropellerConfig, shaft: ShaftLineConfig) -> float | None:
+    """Reynolds number at which the open-water curves are built: None without the correction.
+
+    With ``propeller.reynolds_correction`` on, the design-point Reynolds number
+    (:func:`design_reynolds`), checked against the range of the Oosterveld & van Oossanen
+    correction (2e6 <= Re <= 2e9). It is not silently skipped: a screw whose design point lies
+    outside that range (a small or slow one, e.g. D = 0.4 m at 514 rpm: Re ~ 1.6e6) is refused,
+    and the message says to switch the correction off.
+
+    Raises
+    ------
+    ValueError
+        Naming ``propeller.reynolds_correction``, the computed Re, the allowed range and the fix.
+    """
+    if not propeller.reynolds_correction:
+        return None
+    re = design_reynolds(propeller, shaft)
+    lo, hi = SERIES_RANGE["reynolds"]
+    if not lo <= re <= hi:
+        raise ValueError(
+            f"propeller.reynolds_correction = true, but the design-point Reynolds number "
+            f"Re_0.75R = {re:.4g} [-] (D = {propeller.diameter:g} m, "
+            f"{shaft.propeller_rated_rpm:.4g} rpm at MCR, {propeller.design_speed_kn:g} kn) is "
+            f"outside the range of the Oosterveld & van Oossanen correction, "
+            f"{lo:g} <= Re <= {hi:g} [-]; set propeller.reynolds_correction: false to use the "
+            f"uncorrected (Re = 2e6) polynomials")
+    return re
 
 
 def build_propeller_params(propeller: PropellerConfig, shaft: ShaftLineConfig,
@@ -41,13 +71,15 @@ def build_propeller_params(propeller: PropellerConfig, shaft: ShaftLineConfig,
     Raises
     ------
     ValueError
-        For a side other than port / starboard, or a propeller outside the B-series.
+        For a side other than port / starboard, a propeller outside the B-series, non-physical
+        open-water curves, or (with ``propeller.reynolds_correction`` on) a design-point
+        Reynolds number outside the correction's range (:func:`correction_reynolds`).
     """
     if side not in ("port", "starboard"):
         raise ValueError(f"side = {side!r} must be 'port' or 'starboard'")
     if not propeller.diameter > 0.0:
         raise ValueError(f"diameter = {propeller.diameter!r} [m] must be > 0")
-    re = design_reynolds(propeller, shaft) if propeller.reynolds_correction else None
+    re = correction_reynolds(propeller, shaft)
     et, eq = extended_blocks(propeller.pitch_ratio, propeller.area_ratio, propeller.blades, re)
     pos = propeller.position if side == "port" else propeller.position_starboard
     p = np.zeros(k.N_PARAMS)

@@ -67,10 +67,34 @@ def fully_ventilated_ratio(depth, advance_speed, rev_per_s, diameter: float, are
     kt : array_like
         Open-water KT at the operating point [-].
     gravity : float
-        g [m/s^2].
+        g [m/s^2], > 0.
+
+    Raises
+    ------
+    ValueError
+        For a non-finite or non-positive ``diameter``, ``area_ratio`` or ``gravity``, or
+        non-finite array values (naming the quantity, value, unit and allowed range).
     """
-    h, va, n, kt = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64)
-                                         for a in (depth, advance_speed, rev_per_s, kt)))
+    for name, value, unit in (("diameter", diameter, "m"), ("area_ratio", area_ratio, "-"),
+                              ("gravity", gravity, "m/s^2")):
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer,
+                                                             np.floating)):
+            raise ValueError(f"{name} = {value!r} [{unit}] must be a finite number; allowed: "
+                             f"0 < {name} < inf [{unit}]")
+        if not (math.isfinite(value) and value > 0.0):
+            raise ValueError(f"{name} = {value!r} [{unit}] is outside the allowed range "
+                             f"0 < {name} < inf [{unit}]")
+    arrays = []
+    for name, value, unit in (("depth", depth, "m"), ("advance_speed", advance_speed, "m/s"),
+                              ("rev_per_s", rev_per_s, "rev/s"), ("kt", kt, "-")):
+        try:
+            a = np.asarray(value, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name} = {value!r} [{unit}] must be finite numbers") from None
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{name} [{unit}] must be finite; got non-finite values")
+        arrays.append(a)
+    h, va, n, kt = np.broadcast_arrays(*arrays)
     out = np.empty(h.shape)
     flat = out.reshape(-1)
     for i, (hi, vai, ni, kti) in enumerate(zip(h.ravel(), va.ravel(), n.ravel(), kt.ravel(),

@@ -11,7 +11,7 @@ B-series propellers", Univ. of Michigan report 237):
 Each row below is (C, s, t, u, v). The rows were transcribed from the published table (as in the MSS
 toolbox file ``WageningData.txt``) and are checked in the tests against an independent loop.
 
-Reynolds-number correction for Re > 2e6 (Oosterveld & van Oossanen 1975, Table 6; also
+Reynolds-number correction for 2e6 <= Re <= 2e9 (Oosterveld & van Oossanen 1975, Table 6; also
 Bernitsas et al. 1981):
 
     dKT = sum_i C_i J^s_i (P/D)^t_i (AE/A0)^u_i Z^v_i (log10 Re - 0.301)^w_i     (9 terms)
@@ -19,13 +19,26 @@ Bernitsas et al. 1981):
 
 Each correction row is (C, s, t, u, v, w). The correction coefficients were cross-checked between
 several independent public transcriptions of Table 6, which agree on every digit used here.
+
+The published correction is *not* exactly zero at its base Re = 2e6 (log10 Re - 0.301 = 6, and
+the rows with w = 0 are constants): e.g. dKT(J = 0) = +0.000353485 for every propeller, and for
+the B4-70 at P/D = 1.0 dKQ(J = 0) = +1.9e-5. Over the series the offset at Re = 2e6 is at most
+about 1.3e-3 in KT and 1.4e-4 in KQ, well inside the scatter of the fit, but a corrected
+evaluation at Re = 2e6 differs from the uncorrected table by that much.
+
+Extent of the series: the polynomials were fitted to the open-water tests of the B-screws of
+van Lammeren, van Manen & Oosterveld (1969), a blade-number / blade-area-ratio matrix (Carlton,
+*Marine Propellers and Propulsion*, Table 6.4; Kuiper 1992, *The Wageningen Propeller Series*),
+not to the full rectangle Z = 2..7 x AE/A0 = 0.30..1.05: ``SERIES_AREA_RATIO_BY_BLADES`` holds
+the tested area-ratio span of each blade number.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["KT_TERMS", "KQ_TERMS", "DKT_TERMS", "DKQ_TERMS", "SERIES_RANGE"]
+__all__ = ["KT_TERMS", "KQ_TERMS", "DKT_TERMS", "DKQ_TERMS", "SERIES_RANGE",
+           "SERIES_AREA_RATIO_BY_BLADES"]
 
 #: KT rows (C, s, t, u, v), Re = 2e6.
 KT_TERMS = np.array([
@@ -157,5 +170,24 @@ SERIES_RANGE = {
     "pitch_ratio": (0.50, 1.40),
     "reynolds": (2.0e6, 2.0e9),
 }
-"""Range of the series the polynomials were fitted to (Bernitsas et al. 1981): Z = 2..7 blades,
-0.30 <= AE/A0 <= 1.05, 0.5 <= P/D <= 1.4; the Reynolds correction for 2e6 <= Re <= 2e9."""
+"""Envelope of the series the polynomials were fitted to (Bernitsas et al. 1981): Z = 2..7 blades,
+0.30 <= AE/A0 <= 1.05, 0.5 <= P/D <= 1.4; the Reynolds correction for 2e6 <= Re <= 2e9. Inside the
+envelope the area ratio is further limited per blade number (``SERIES_AREA_RATIO_BY_BLADES``)."""
+
+SERIES_AREA_RATIO_BY_BLADES = {
+    2: (0.30, 0.38),
+    3: (0.35, 0.80),
+    4: (0.40, 1.00),
+    5: (0.45, 1.05),
+    6: (0.50, 0.80),
+    7: (0.55, 0.85),
+}
+"""Tested area-ratio span AE/A0 [-] of each blade number Z of the B-series (smallest and largest
+model of that blade number). Z = 3..7: the end points of Carlton's Table 6.4 (after van Lammeren
+et al. 1969): B3-35..B3-80, B4-40..B4-100, B5-45..B5-105, B6-50..B6-80, B7-55..B7-85. Z = 2:
+Carlton's table lists only the B2-30; the upper end 0.38 (B2-38, Kuiper 1992) is taken from the
+review of this module and was not checked against a primary source here. Outside these spans the
+polynomials extrapolate: e.g. the (untested) B7-30 and B6-30 at P/D >= 1.3 give a KT that rises
+with J near J = 0. Even inside them the Reynolds correction can break the curves at the top of
+its range (the B2-30 at Re = 2e9 and P/D ~ 1 gives eta0 > 1 with KQ -> 0), hence the sanity check
+of the built curves in :func:`physics.propeller.openwater.check_open_water_curves`."""

@@ -14,6 +14,7 @@ from physics.config.propulsion import BatteryConfig, HotelLoadConfig, Propulsion
 from physics.hybrid import battery_kernels as bk
 from physics.hybrid import build_battery_params, build_hybrid_params
 from physics.hybrid import hybrid_kernels as hk
+from physics.hybrid import machine_kernels as mk
 
 RPM = math.pi / 30
 
@@ -57,31 +58,72 @@ def _rk4_battery(params, st, speeds, cmds, dt):
 
 
 def test_energy_bookkeeping_closes_over_random_ten_minutes(cfg):
-    """Energy out of the terminals + losses = stored energy lost, within 0.1 % of throughput."""
+    """Energy out of the terminals + losses = stored energy lost, to round-off (1e-9 of the
+    throughput), and the terminal-energy state is the time integral of the battery power."""
     params = build_hybrid_params(cfg.machine, cfg.battery, cfg.hotel)
     bp = params[hk.H_BATTERY:hk.H_BATTERY + bk.N_PARAMS]
     rng = np.random.default_rng(42)
     dt = 0.1
     st = np.array([0.55, 0.0, 0.0])
     throughput = 0.0
+    energy = 0.0  # integral of the reported battery power P dt
     q_lim = cfg.machine.rated_torque
     out = np.zeros(hk.N_OUTPUTS)
     q = np.zeros(2)
     d = np.zeros(bk.N_STATES)
+    b = cfg.battery
     for _ in range(120):  # 120 segments of 5 s = 10 min
         cmds = rng.uniform(-1.3 * q_lim, 1.3 * q_lim, 2)
         speeds = rng.uniform(1300, 1550, 2) * RPM
         for _ in range(50):
             hk.hybrid_derivatives(params, st, speeds, cmds, q, d, out)
-            throughput += abs(out[hk.O_BATTERY_POWER]) * dt
+            p_now = out[hk.O_BATTERY_POWER]
+            # the power is the bus balance of the machines (no hotel load on this bus)
+            assert p_now == pytest.approx(out[hk.O_ELECTRIC_POWER] + out[hk.O_ELECTRIC_POWER + 1]
+                                          + cfg.hotel.power, rel=1e-12, abs=1e-6)
+            # away from the SOC bands nothing depends on the SOC within a segment, so P is
+            # constant over the step and P dt is its exact integral
+            assert b.soc_min + b.soc_band < st[bk.S_SOC] < b.soc_max - b.soc_band
+            throughput += abs(p_now) * dt
+            energy += p_now * dt
             st = _rk4_battery(params, st, speeds, cmds, dt)
     e0 = bk.stored_energy(bp, 0.55)
     e1 = bk.stored_energy(bp, st[bk.S_SOC])
     residual = (e0 - e1) - (st[bk.S_TERMINAL_ENERGY] + st[bk.S_LOSS_ENERGY])
     assert throughput > 0.5e9  # the profile really moves energy (> 140 kWh)
     assert st[bk.S_LOSS_ENERGY] > 0
-    assert abs(residual) < 1e-3 * throughput
+    assert abs(residual) < 1e-9 * throughput
+    assert abs(st[bk.S_TERMINAL_ENERGY] - energy) < 1e-9 * throughput
     assert cfg.battery.soc_min <= st[bk.S_SOC] <= cfg.battery.soc_max
+
+
+def test_power_above_the_circuit_maximum_is_clamped(cfg):
+    """Above V_oc^2 / (4 R) the current is held at V_oc / (2 R) and the delivered power at
+    V_oc^2 / (4 R), as documented (the plant never asks for it: its limit is 0.9 of that)."""
+    p = build_battery_params(cfg.battery)
+    r = cfg.battery.internal_resistance
+    ds = np.zeros(bk.N_STATES)
+    out = np.zeros(bk.N_OUTPUTS)
+    for soc in (0.2, 0.6, 0.9):
+        st = np.array([soc, 0.0, 0.0])
+        v = bk.open_circuit_voltage(p, soc)
+        p_max = v * v / (4 * r)
+        i_max = v / (2 * r)
+        for factor in (1.0 + 1e-9, 1.5, 10.0, 1e6):
+            bk.battery_derivatives(p, st, factor * p_max, ds, out)
+            assert out[bk.O_CURRENT] == pytest.approx(i_max, rel=1e-12)
+            assert out[bk.O_CURRENT] <= i_max * (1 + 1e-12)
+            assert out[bk.O_TERMINAL_POWER] == pytest.approx(p_max, rel=1e-12)
+            assert ds[bk.S_TERMINAL_ENERGY] == pytest.approx(p_max, rel=1e-12)
+            assert ds[bk.S_LOSS_ENERGY] == pytest.approx(r * i_max ** 2, rel=1e-12)
+            assert out[bk.O_TERMINAL_VOLTAGE] == pytest.approx(0.5 * v, rel=1e-12)
+            assert ds[bk.S_SOC] == pytest.approx(-i_max / p[bk.P_CHARGE_CAPACITY], rel=1e-12)
+        # continuous at the maximum: just below it the exact root tends to the same current
+        bk.battery_derivatives(p, st, (1.0 - 1e-12) * p_max, ds, out)
+        assert out[bk.O_CURRENT] == pytest.approx(i_max, rel=1e-5)
+        # the discharge limit keeps the plant at or below 0.9 of the maximum
+        lim, _ = bk.discharge_limit(p, soc)
+        assert lim <= 0.9 * p_max * (1 + 1e-12)
 
 
 def _run(params, soc0, speeds, cmds, seconds, dt=0.5):
@@ -124,31 +166,44 @@ def test_soc_upper_limit_is_respected_and_reported(cfg):
         assert int(out[hk.O_FLAGS + s]) & int(hk.FLAG_SOC_HIGH)
 
 
-def test_discharge_power_limit(cfg):
-    c = dataclasses.replace(cfg, hotel=HotelLoadConfig(power=0.0))
-    params = build_hybrid_params(c.machine, c.battery, c.hotel)
+def _full_machines(params, cmd):
     q = np.zeros(2)
     d = np.zeros(bk.N_STATES)
     out = np.zeros(hk.N_OUTPUTS)
     speeds = np.array([1500.0, 1500.0]) * RPM
-    hk.hybrid_derivatives(params, np.array([0.6, 0, 0]), speeds, np.array([2e4, 2e4]), q, d, out)
+    hk.hybrid_derivatives(params, np.array([0.6, 0, 0]), speeds, np.array([cmd, cmd]), q, d, out)
+    return q, out
+
+
+def test_shipped_battery_never_limits_the_machines(cfg):
+    """The reference battery (4 MW either way) takes both machines at full rating: 2 x 1.8 MW /
+    0.95 = 3.79 MW of discharge, 2 x 1.8 MW x 0.95 = 3.42 MW of charge, with no curtailment."""
+    params = build_hybrid_params(cfg.machine, cfg.battery, HotelLoadConfig(power=0.0))
+    for cmd, p_bus in ((2e4, 2 * 1.8e6 / 0.95), (-2e4, -2 * 1.8e6 * 0.95)):
+        q, out = _full_machines(params, cmd)
+        assert out[hk.O_BATTERY_POWER] == pytest.approx(p_bus, rel=1e-9)
+        assert np.all(out[hk.O_FLAGS:hk.O_FLAGS + 2] == mk.FLAG_POWER)  # the machines' own
+
+
+def test_discharge_power_limit(cfg):
+    # a smaller battery than the shipped one, so that its discharge rating binds
+    b = dataclasses.replace(cfg.battery, max_discharge_power=3.0e6)
+    params = build_hybrid_params(cfg.machine, b, HotelLoadConfig(power=0.0))
+    q, out = _full_machines(params, 2e4)
     # 2 x 1.8 MW / 0.95 = 3.79 MW requested > 3.0 MW allowed
-    assert out[hk.O_BATTERY_POWER] == pytest.approx(cfg.battery.max_discharge_power, rel=1e-9)
+    assert out[hk.O_BATTERY_POWER] == pytest.approx(3.0e6, rel=1e-9)
     assert np.all(q < 11459) and q[0] == pytest.approx(q[1])
     assert all(int(out[hk.O_FLAGS + s]) & int(hk.FLAG_DISCHARGE_POWER) for s in range(2))
 
 
 def test_charge_power_limit(cfg):
-    c = dataclasses.replace(cfg, hotel=HotelLoadConfig(power=0.0))
-    params = build_hybrid_params(c.machine, c.battery, c.hotel)
-    q = np.zeros(2)
-    d = np.zeros(bk.N_STATES)
-    out = np.zeros(hk.N_OUTPUTS)
-    speeds = np.array([1500.0, 1500.0]) * RPM
-    hk.hybrid_derivatives(params, np.array([0.6, 0, 0]), speeds, np.array([-2e4, -2e4]), q, d,
-                          out)
+    # a smaller battery than the shipped one, so that its charge rating binds
+    b = dataclasses.replace(cfg.battery, max_charge_power=2.25e6)
+    params = build_hybrid_params(cfg.machine, b, HotelLoadConfig(power=0.0))
+    q, out = _full_machines(params, -2e4)
     # 2 x 1.8 MW x 0.95 = 3.42 MW offered > 2.25 MW accepted
-    assert out[hk.O_BATTERY_POWER] == pytest.approx(-cfg.battery.max_charge_power, rel=1e-9)
+    assert out[hk.O_BATTERY_POWER] == pytest.approx(-2.25e6, rel=1e-9)
+    assert np.all(q > -11459) and q[0] == pytest.approx(q[1])
     assert all(int(out[hk.O_FLAGS + s]) & int(hk.FLAG_CHARGE_POWER) for s in range(2))
 
 

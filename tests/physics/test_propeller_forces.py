@@ -3,6 +3,7 @@ independent port and starboard screws, the reference plant's design point and th
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -13,7 +14,11 @@ from physics.config import load
 from physics.config.propulsion import PropulsionConfig
 from physics.propeller import propeller_kernels as pk
 from physics.propeller.openwater import wageningen_kt_kq
-from physics.propeller.params import build_propeller_params, design_reynolds
+from physics.propeller.params import (
+    build_propeller_params,
+    correction_reynolds,
+    design_reynolds,
+)
 
 
 @pytest.fixture(scope="module")
@@ -118,6 +123,27 @@ def test_design_point_absorbs_mcr(cfg, params):
     assert 1.2e6 < 2 * out[pk.O_HULL_THRUST] < 1.35e6
     assert 130 < sl.propeller_rated_rpm < 150
     assert cfg.machine.rated_power <= 0.15 * sl.engine_rated_power
+
+
+def test_small_screw_with_reynolds_correction_is_refused_by_name(cfg):
+    """D = 0.4 m at 514 rpm: Re_0.75R = 1.65e6 is below the correction's range; the error names
+    the config field, the computed Re, the range and the fix (not a bare 'reynolds' error)."""
+    small = dataclasses.replace(cfg.propeller, diameter=0.4, inertia=1.0)
+    direct = dataclasses.replace(cfg.shaft_line, gear_ratio=1.0)  # the screw at 514 rpm
+    assert design_reynolds(small, direct) == pytest.approx(1.65e6, rel=0.01)
+    with pytest.raises(ValueError, match=r"propeller\.reynolds_correction = true.*"
+                                         r"Re_0\.75R = 1\.65\d*e\+06.*"
+                                         r"2e\+06 <= Re <= 2e\+09.*"
+                                         r"set propeller\.reynolds_correction: false"):
+        build_propeller_params(small, direct)
+    # the documented fix: the uncorrected polynomials
+    off = dataclasses.replace(small, reynolds_correction=False)
+    assert correction_reynolds(off, direct) is None
+    p = build_propeller_params(off, direct)
+    assert np.all(np.isfinite(p))
+    # the reference plant: the Re it is built at is the design Re, unchanged
+    assert correction_reynolds(cfg.propeller, cfg.shaft_line) == design_reynolds(
+        cfg.propeller, cfg.shaft_line)
 
 
 def test_cli_writes_both_figures(tmp_path, capsys):

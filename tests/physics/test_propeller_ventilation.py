@@ -144,6 +144,23 @@ def test_public_wrappers_match_kernel_and_refuse_bad_input():
         thrust_loss_factor(x, 1.5)
 
 
+@pytest.mark.parametrize("kwargs,match", [
+    ({"diameter": -5.3}, "diameter.*-5.3.*\\[m\\].*0 < diameter"),
+    ({"diameter": float("nan")}, "diameter.*nan"),
+    ({"area_ratio": 0.0}, "area_ratio.*0.0.*0 < area_ratio"),
+    ({"area_ratio": None}, "area_ratio.*None.*finite number"),
+    ({"gravity": -9.81}, "gravity.*-9.81.*m/s\\^2"),
+    ({"depth": [1.0, float("nan")]}, "depth.*\\[m\\].*finite"),
+    ({"kt": [0.1, float("inf")]}, "kt.*finite"),
+    ({"rev_per_s": "fast"}, "rev_per_s.*'fast'.*finite"),
+])
+def test_fully_ventilated_ratio_refuses_bad_input(kwargs, match):
+    args = {"depth": [0.0, 2.0], "advance_speed": 10.0, "rev_per_s": 2.4, "diameter": 5.3,
+            "area_ratio": 0.7, "kt": 0.16, "gravity": 9.81} | kwargs
+    with pytest.raises(ValueError, match=match):
+        fully_ventilated_ratio(**args)
+
+
 def test_heavier_loading_loses_more_when_ventilated(params):
     # at the same shaft speed, lower ship speed = heavier loading = lower beta_V
     out = np.zeros(pk.N_OUTPUTS)

@@ -60,17 +60,38 @@ def test_kernel_matches_reference(cfg):
         sk.shaft_derivatives(p, np.array([w]), q_e, q_m, q_p, ds, out)
         assert ds[0] == pytest.approx(reference_derivative(cfg, w, q_e, q_m, q_p), rel=1e-12,
                                       abs=1e-12)
-        # power balance of the line: engine + machine = gear loss + friction + propeller + d(KE)
-        kinetic = p[sk.P_INERTIA] * w * ds[0]
-        total = out[sk.O_GEAR_LOSS] + out[sk.O_FRICTION_LOSS] + out[sk.O_PROPELLER_POWER] + kinetic
-        assert out[sk.O_ENGINE_POWER] + out[sk.O_MACHINE_POWER] == pytest.approx(
-            total, rel=1e-9, abs=1e-3)
+        # the losses computed independently from the inputs (not from the kernel's outputs):
+        # gear loss = (1 - eta_g) x |power transmitted into the gear| x tanh(|w| / w_s)
+        s = cfg.shaft_line
+        w_e = s.gear_ratio * w
+        p_engine = q_e * w_e
+        p_machine = q_m * cfg.machine.speed_ratio * w_e
+        gear_loss = ((1 - s.gear_efficiency) * abs(p_engine + p_machine)
+                     * math.tanh(abs(w) / s.friction_smoothing_speed))
+        friction_loss = (s.friction_coulomb * math.tanh(w / s.friction_smoothing_speed)
+                         + s.friction_viscous * w) * w
+        scale = abs(p_engine) + abs(p_machine) + abs(q_p * w) + 1.0
+        assert out[sk.O_ENGINE_POWER] == pytest.approx(p_engine, rel=1e-12, abs=1e-6)
+        assert out[sk.O_MACHINE_POWER] == pytest.approx(p_machine, rel=1e-12, abs=1e-6)
+        assert out[sk.O_GEAR_LOSS] == pytest.approx(gear_loss, rel=1e-9, abs=1e-9 * scale)
+        assert out[sk.O_FRICTION_LOSS] == pytest.approx(friction_loss, rel=1e-12, abs=1e-9)
+        assert out[sk.O_PROPELLER_POWER] == pytest.approx(q_p * w, rel=1e-12, abs=1e-9)
+        # power balance from the independent pieces and the reference derivative:
+        # engine + machine = gear loss + friction + propeller + d(KE)/dt
+        kinetic = reference_inertia(cfg) * w * reference_derivative(cfg, w, q_e, q_m, q_p)
+        assert p_engine + p_machine == pytest.approx(
+            gear_loss + friction_loss + q_p * w + kinetic, rel=1e-9, abs=1e-9 * scale)
         assert out[sk.O_ENGINE_SPEED] == pytest.approx(3.5 * w)
         assert out[sk.O_GEAR_LOSS] >= -1e-6  # the gear never creates power
         assert out[sk.O_FRICTION_LOSS] >= 0.0
-    # ahead power flow well above the smoothing speed: exactly i eta_g Q_in
+    # ahead power flow well above the smoothing speed: exactly i eta_g Q_in, and the gear loss
+    # is (1 - eta_g) times the transmitted power
     sk.shaft_derivatives(p, np.array([15.0]), 1e5, 0.0, 0.0, ds, out)
     assert out[sk.O_GEAR_TORQUE] == pytest.approx(3.5 * 0.985 * 1e5, rel=1e-12)
+    assert out[sk.O_GEAR_LOSS] == pytest.approx(0.015 * 1e5 * 3.5 * 15.0, rel=1e-9)
+    # the same with the power flowing back from the propeller (windmilling): still a loss
+    sk.shaft_derivatives(p, np.array([15.0]), -1e5, 0.0, 0.0, ds, out)
+    assert out[sk.O_GEAR_LOSS] == pytest.approx(0.015 * 1e5 * 3.5 * 15.0, rel=1e-9)
 
 
 def test_step_in_engine_torque_gives_predicted_time_constant(cfg):
