@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -22,7 +23,7 @@ from physics.config.loader import load
 from physics.config.scenario import ScenarioConfig
 from physics.plant import layout as L
 from ship_env import kernels as K
-from ship_env.config import EnvConfig
+from ship_env.config import TRAINING_FIDELITY, EnvConfig
 from ship_env.plant import settled_plant
 from ship_env.spaces import WAVE_SCALE, action_names, action_scale, observation_arrays
 
@@ -43,6 +44,12 @@ def resolve_config(scenario: str | Path | ScenarioConfig | None = None,
         For an unknown keyword, a wrong type or a value out of its range.
     """
     data = {k: v for k, v in kwargs.items() if v is not None}
+    fid = data.get("fidelity")
+    if isinstance(fid, Mapping):
+        # a mapping changes only the fields it names, on top of the training fidelity
+        base = {f.name: getattr(TRAINING_FIDELITY, f.name)
+                for f in dataclasses.fields(TRAINING_FIDELITY)}
+        data["fidelity"] = {**base, **fid}
     if scenario is not None and not isinstance(scenario, ScenarioConfig):
         data["scenario"] = str(scenario)
     cfg = from_mapping(EnvConfig, data)
@@ -52,6 +59,12 @@ def resolve_config(scenario: str | Path | ScenarioConfig | None = None,
     else:
         sc = load(ScenarioConfig, cfg.scenario)
     sc = dataclasses.replace(sc, fidelity=cfg.fidelity)
+    bat = sc.propulsion.battery
+    if cfg.soc_limits is not None and not (bat.soc_min <= cfg.soc_limits[0]
+                                           and cfg.soc_limits[1] <= bat.soc_max):
+        raise ValueError(f"soc_limits = {cfg.soc_limits} [-] is outside the battery's own SOC "
+                         f"limits; allowed: within [{bat.soc_min}, {bat.soc_max}] "
+                         "(propulsion.battery.soc_min, soc_max)")
     if cfg.hs_range is not None and not sc.sea_state.hs > 0:
         raise ValueError(f"hs_range = {cfg.hs_range} m needs a scenario sea with Hs > 0; "
                          f"'{sc.name}' has Hs = {sc.sea_state.hs} m")
@@ -216,6 +229,8 @@ class ShipBatch:
         ValueError
             For a wrong shape, or a NaN or infinite entry (naming the ship and component).
         """
+        if np.iscomplexobj(actions):
+            raise ValueError(f"action {actions!r} is complex; expected real numbers in [-1, 1]")
         try:
             a = np.asarray(actions, dtype=np.float64)
         except (TypeError, ValueError) as exc:

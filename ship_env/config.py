@@ -9,10 +9,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from physics.config.base import param
 from physics.config.scenario import FidelityConfig
 
-__all__ = ["ACTION_MODES", "TRAINING_FIDELITY", "RewardConfig", "EnvConfig"]
+__all__ = ["ACTION_MODES", "TRAINING_FIDELITY", "RewardConfig", "EnvConfig", "as_tuple"]
 
 ACTION_MODES = ("pto_pti", "setpoint", "both")
 """``pto_pti``: torque of each shaft machine; ``setpoint``: governor setpoint offsets; both."""
@@ -93,7 +95,25 @@ class EnvConfig:
                            doc="time window shown by the renderer")
 
     def _validate(self) -> None:
+        if self.observations is not None:
+            seen = set()
+            for name in self.observations:
+                if name in seen:
+                    raise ValueError(f"observations: {name!r} is named twice; each observation "
+                                     "may appear once")
+                seen.add(name)
         if self.hs_range is not None and not self.hs_range[0] <= self.hs_range[1]:
             raise ValueError(f"hs_range = {self.hs_range} m: low must be <= high")
         if self.soc_limits is not None and not self.soc_limits[0] < self.soc_limits[1]:
             raise ValueError(f"soc_limits = {self.soc_limits}: low must be < high")
+
+
+def as_tuple(value):
+    """A list, tuple or array argument as a tuple; anything else unchanged.
+
+    None stays None, and a scalar or a string reaches the config check, which refuses it with
+    a clear error.
+    """
+    if isinstance(value, list | tuple | np.ndarray):
+        return tuple(value.tolist() if isinstance(value, np.ndarray) else value)
+    return value

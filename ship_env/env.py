@@ -12,7 +12,7 @@ from physics.config.scenario import FidelityConfig, ScenarioConfig
 from physics.plant import layout as L
 from physics.seakeeping import layout as SL
 from ship_env.batch import REWARD_PARTS, ShipBatch, resolve_config
-from ship_env.config import RewardConfig
+from ship_env.config import RewardConfig, as_tuple
 from ship_env.render import Dashboard
 
 __all__ = ["ShipPropulsionEnv"]
@@ -133,7 +133,8 @@ class ShipPropulsionEnv(gym.Env):
     - ``episode_length`` (float | None, s);
     - ``fidelity`` (FidelityConfig | mapping: ``mesh_scale``, ``n_components``,
       ``engine_model`` "cycle" | "mean_value", ``motion_dt`` (s), ``propulsion_substeps``;
-      default ``ship_env.config.TRAINING_FIDELITY``: 0.5, 40, "mean_value", 0.5 s, 5);
+      default ``ship_env.config.TRAINING_FIDELITY``: 0.5, 40, "mean_value", 0.5 s, 5; a
+      mapping changes only the fields it names, the others keep the training fidelity's);
     - ``reward`` (RewardConfig | mapping): weights and scales above;
     - ``observations`` (sequence of names | None), ``wave_preview`` (distances, m);
     - ``hs_range`` ((low, high) m | None); ``max_setpoint_offset`` (-, of rated speed, 0.03);
@@ -164,12 +165,12 @@ class ShipPropulsionEnv(gym.Env):
         cfg, sc = resolve_config(
             scenario, action_mode=action_mode, control_interval=control_interval,
             episode_length=episode_length, fidelity=fidelity, reward=reward,
-            observations=None if observations is None else tuple(observations),
-            wave_preview=None if wave_preview is None else tuple(wave_preview),
-            hs_range=None if hs_range is None else tuple(hs_range),
+            observations=as_tuple(observations),
+            wave_preview=as_tuple(wave_preview),
+            hs_range=as_tuple(hs_range),
             max_setpoint_offset=max_setpoint_offset, max_machine_torque=max_machine_torque,
             terminate_on_soc=terminate_on_soc,
-            soc_limits=None if soc_limits is None else tuple(soc_limits), settle=settle,
+            soc_limits=as_tuple(soc_limits), settle=settle,
             obs_clip=obs_clip,
             history=history)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:

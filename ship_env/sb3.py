@@ -73,6 +73,10 @@ class SB3VecEnv(_vec_env_base()):
                  if not k.startswith("_") and k not in ("final_obs", "final_info")
                  and info.get(f"_{k}", np.ones(self.num_envs, bool))[i]}
             if dones[i]:
+                # the ended episode's last info (reward parts, status), not the new one's
+                fin = info["final_info"]
+                d.update({k: v[i] for k, v in fin.items()
+                          if not k.startswith("_") and fin[f"_{k}"][i]})
                 d["terminal_observation"] = info["final_obs"][i]
                 d["TimeLimit.truncated"] = bool(trunc[i] and not term[i])
             infos.append(d)

@@ -12,7 +12,7 @@ from gymnasium.vector.utils import batch_space
 
 from physics.config.scenario import FidelityConfig, ScenarioConfig
 from ship_env.batch import ShipBatch, resolve_config
-from ship_env.config import RewardConfig
+from ship_env.config import RewardConfig, as_tuple
 from ship_env.env import ShipPropulsionEnv
 
 __all__ = ["ShipPropulsionVectorEnv"]
@@ -59,7 +59,7 @@ class ShipPropulsionVectorEnv(VectorEnv):
                  max_machine_torque: float | None = None, terminate_on_soc: bool | None = None,
                  soc_limits: tuple[float, float] | list[float] | None = None,
                  settle: float | None = None, obs_clip: float | None = None,
-                 render_mode: str | None = None):
+                 history: float | None = None, render_mode: str | None = None):
         if isinstance(num_envs, bool) or not isinstance(num_envs, int | np.integer) \
                 or num_envs < 1:
             raise ValueError(f"num_envs = {num_envs!r}; allowed: an integer >= 1")
@@ -77,13 +77,13 @@ class ShipPropulsionVectorEnv(VectorEnv):
         cfg, sc = resolve_config(
             scenario, action_mode=action_mode, control_interval=control_interval,
             episode_length=episode_length, fidelity=fidelity, reward=reward,
-            observations=None if observations is None else tuple(observations),
-            wave_preview=None if wave_preview is None else tuple(wave_preview),
-            hs_range=None if hs_range is None else tuple(hs_range),
+            observations=as_tuple(observations),
+            wave_preview=as_tuple(wave_preview),
+            hs_range=as_tuple(hs_range),
             max_setpoint_offset=max_setpoint_offset, max_machine_torque=max_machine_torque,
             terminate_on_soc=terminate_on_soc,
-            soc_limits=None if soc_limits is None else tuple(soc_limits), settle=settle,
-            obs_clip=obs_clip)
+            soc_limits=as_tuple(soc_limits), settle=settle,
+            obs_clip=obs_clip, history=history)
         self.config = cfg
         self.num_envs = int(num_envs)
         self.max_episode_steps = max_episode_steps
@@ -181,11 +181,14 @@ class ShipPropulsionVectorEnv(VectorEnv):
             obs[i] = b.obs[i]
         infos = self._infos(rows)
         if done.any():
+            # as Gymnasium's SyncVectorEnv: final_obs an object array, final_info a dict of
+            # arrays with ``_key`` masks (the ended ships' last infos)
             fo = np.empty(n, dtype=object)
-            fi = np.empty(n, dtype=object)
             for i in range(n):
-                fo[i], fi[i] = final_obs[i], final_info[i]
-            infos.update(final_obs=fo, _final_obs=done.copy(), final_info=fi,
+                fo[i] = final_obs[i]
+            infos.update(final_obs=fo, _final_obs=done.copy(),
+                         final_info=self._infos([r if r is not None else {}
+                                                 for r in final_info]),
                          _final_info=done.copy())
         return obs, rewards, terminated, truncated, infos
 

@@ -132,6 +132,11 @@ def test_step_before_reset_raises():
     ({"reward": {"load": -1.0}}, "reward.load"),
     ({"fidelity": {"engine_model": "fast"}}, "engine_model"),
     ({"colour": 1}, "unexpected keyword"),
+    ({"hs_range": 3.0}, "hs_range.*expected a list"),
+    ({"wave_preview": 60.0}, "wave_preview.*expected a list"),
+    ({"observations": "soc"}, "observations.*expected a list"),
+    ({"observations": ("soc", "soc")}, "named twice"),
+    ({"soc_limits": (0.05, 0.99)}, "soc_limits.*battery"),
 ])
 def test_bad_arguments_raise_clear_errors(kw, match):
     with pytest.raises((ConfigError, ValueError, TypeError), match=match):
@@ -195,3 +200,20 @@ def test_render_rgb_array():
     assert img.dtype == np.uint8 and img.ndim == 3 and img.shape[2] == 3
     assert img.std() > 0
     env.close()
+
+
+def test_partial_fidelity_mapping_keeps_the_training_fidelity():
+    """A fidelity mapping changes only the fields it names (the rest: TRAINING_FIDELITY)."""
+    env = ship_env.ShipPropulsionEnv(fidelity={"n_components": 20}, settle=10.0)
+    fid = env._batch.scenario.fidelity
+    t = ship_env.TRAINING_FIDELITY
+    assert fid.n_components == 20
+    assert (fid.mesh_scale, fid.engine_model, fid.motion_dt, fid.propulsion_substeps) == (
+        t.mesh_scale, t.engine_model, t.motion_dt, t.propulsion_substeps)
+
+
+def test_complex_action_is_refused():
+    env = make()
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="complex"):
+        env.step(np.array([0.1 + 0.2j, 0.0]))

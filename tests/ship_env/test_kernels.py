@@ -133,8 +133,12 @@ def test_observation_clip_and_nonfinite():
 
 
 def test_fuel_equivalence_factor_is_the_calm_water_specific_fuel():
-    """R_FUEL_EQ = calm-water fuel per joule of brake energy / generator efficiency."""
-    env = ship_env.ShipPropulsionEnv(**FAST)
+    """R_FUEL_EQ = calm-water fuel per joule of brake energy / generator efficiency.
+
+    At the single-rate 0.1 s step, where the settled state is steady to round-off (after the
+    multi-rate settling the engine's fuel rate and power differ from its SFOC by 2e-4)."""
+    env = ship_env.ShipPropulsionEnv(**{**FAST, "fidelity": {
+        **FAST["fidelity"], "motion_dt": 0.1, "propulsion_substeps": 1}})
     b = env.unwrapped._batch
     out = b.plant.out
     fuel_rate = sum(out[L.O_SIDE + s * L.N_SIDE + L.S_FUEL_RATE] for s in range(2))  # kg/s

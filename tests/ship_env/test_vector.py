@@ -85,8 +85,29 @@ def test_same_step_autoreset_returns_final_obs():
     obs, r, te, tr, info = venv.step(np.zeros((2, 2)))
     assert tr.all() and info["_final_obs"].all()
     assert (info["time"] == 0).all()
-    assert info["final_info"][0]["time"] == pytest.approx(1.0)
+    # Gymnasium's format: final_info is a dict of arrays with ``_key`` masks
+    assert info["final_info"]["time"][0] == pytest.approx(1.0)
+    assert info["final_info"]["_time"].all()
     assert not np.array_equal(info["final_obs"][0], obs[0])
+
+
+def test_same_step_final_info_has_the_sync_vector_env_format():
+    """final_obs / final_info as Gymnasium's SyncVectorEnv gives them in SameStep mode."""
+    kw = dict(max_episode_steps=2, **FAST)
+    native = ship_env.ShipPropulsionVectorEnv(2, autoreset_mode="SameStep", **kw)
+    sync = gym.make_vec("ShipPropulsion-v0", num_envs=2, vectorization_mode="sync",
+                        vector_kwargs={"autoreset_mode": AutoresetMode.SAME_STEP}, **kw)
+    results = []
+    for venv in (native, sync):
+        venv.reset(seed=1)
+        venv.step(np.zeros((2, 2)))
+        results.append(venv.step(np.zeros((2, 2)))[4])
+    a, b = results
+    assert a["final_obs"].dtype == object and b["final_obs"].dtype == object
+    assert isinstance(a["final_info"], dict) and isinstance(b["final_info"], dict)
+    for key in ("time", "reward_load", "soc", "status"):
+        np.testing.assert_allclose(a["final_info"][key], b["final_info"][key], rtol=1e-12)
+        assert a["final_info"][f"_{key}"].all() and b["final_info"][f"_{key}"].all()
 
 
 def test_vector_bad_actions():
@@ -102,7 +123,6 @@ def test_vector_bad_actions():
 
 def test_sb3_adapter_trains_without_subprocvecenv():
     from stable_baselines3 import PPO
-    from stable_baselines3.common.env_checker import check_env  # noqa: F401
     from stable_baselines3.common.vec_env import VecEnv
 
     from ship_env.sb3 import make_sb3_vec_env
@@ -117,6 +137,9 @@ def test_sb3_adapter_trains_without_subprocvecenv():
         if dones.any():
             dones_seen = True
             assert infos[0]["TimeLimit.truncated"] and "terminal_observation" in infos[0]
+            # the ended episode's last info, not the new episode's reset info
+            assert infos[0]["time"] == pytest.approx(8 * 0.5)
+            assert "reward_load" in infos[0]
     assert dones_seen
     model = PPO("MlpPolicy", venv, n_steps=8, batch_size=16, n_epochs=1, seed=0, device="cpu")
     model.learn(16)
