@@ -83,7 +83,10 @@ class TrainConfig:
 
     name: str = param(doc="label of the run (output folder name)")
     algorithm: str = param("ppo", choices=ALGORITHMS, doc="SB3 algorithm")
-    env_id: str = param("ShipPropulsion-v0", doc="registered environment id")
+    env_id: str = param("ShipPropulsion-v0",
+                        doc="registered environment id, recorded with the policy; a "
+                            "scenario-named id (e.g. ShipPropulsionParamRoll-v0) must match "
+                            "env.scenario, ShipPropulsion-v0 takes any env.scenario")
     env: EnvConfig = param(EnvConfig(), doc="environment settings (ship_env.EnvConfig)")
     episode_steps: int = param(600, unit="-", ge=2, le=10_000_000,
                                doc="control intervals per training episode (time limit)")
@@ -116,6 +119,16 @@ class TrainConfig:
         return self.ppo.gamma if self.algorithm == "ppo" else self.sac.gamma
 
     def _validate(self) -> None:
+        from ship_env import ENV_IDS
+
+        if self.env_id not in ENV_IDS:
+            raise ValueError(f"env_id = {self.env_id!r} is not a registered id; allowed: "
+                             + ", ".join(ENV_IDS))
+        if self.env_id != "ShipPropulsion-v0" and ENV_IDS[self.env_id] != self.env.scenario:
+            raise ValueError(f"env_id = {self.env_id!r} is the scenario "
+                             f"{ENV_IDS[self.env_id]!r}, but env.scenario = "
+                             f"{self.env.scenario!r}; set env.scenario to match, or use "
+                             "env_id ShipPropulsion-v0 with any env.scenario")
         n_groups = 1 + len(self.extra_scenarios)
         if self.n_envs % n_groups:
             raise ValueError(f"n_envs = {self.n_envs} does not split evenly over the {n_groups} "

@@ -12,11 +12,14 @@ power_std_port / _stbd      MW     standard deviation of the engine brake power
 power_mean_port / _stbd     MW     mean brake power
 fuel                        kg     fuel burnt by both engines
 fuel_equivalent             kg     fuel + battery energy drawn x calm-water SFOC / eta_gen
+                                   - energy stored x calm-water SFOC x eta_motor (as the
+                                   reward's fuel part)
 rpm_std_port / _stbd        rpm    standard deviation of the engine speed
 soc_min / soc_max           -      extremes of the battery state of charge
 soc_range                   -      soc_max - soc_min
 above_mcr                   %      share of the control instants with an engine above MCR
-violations                  -      control instants with an engine above its overload
+violations                  -      control instants of the whole episode (warm-up
+                                   included) with an engine above its overload
                                    limit (110 % MCR, ISO 3046-1), machine torque curtailed
                                    (> 1 % of its rating), the SOC outside its limits, or a
                                    terminating plant failure
@@ -37,9 +40,11 @@ full rating), and the evaluation's fidelity and settling (default: the env defau
 ``ship_env.TRAINING_FIDELITY``). A trained policy runs with the observations, action mode
 and control interval it was trained with (from its ``policy.yaml``).
 
-The engines of the reference plant run near MCR at the 24 kn setting and, in Hs 6.5 m head
-seas, above it part of the time for every policy (the added resistance); ``above_mcr`` reports
-that, while ``violations`` counts the overload limit.
+The engines of the reference plant run at 98.3 % MCR in calm water at the 24 kn setting
+(11.80 MW) and, in Hs 6.5 m head seas, above MCR most of the time for every policy (the added
+resistance loads the screws at constant rpm); ``above_mcr`` reports that, while
+``violations`` counts the ISO 3046-1 overload limit of 110 % MCR (overload time budgets are
+not modelled).
 """
 
 from __future__ import annotations
@@ -70,14 +75,14 @@ METRICS = {  # name: (unit, description)
     "power_mean_port": ("MW", "mean brake power, port"),
     "power_mean_stbd": ("MW", "mean brake power, starboard"),
     "fuel": ("kg", "fuel burnt, both engines"),
-    "fuel_equivalent": ("kg", "fuel + fuel equivalent of battery energy drawn"),
+    "fuel_equivalent": ("kg", "fuel + fuel equivalent of battery energy drawn or stored"),
     "rpm_std_port": ("rpm", "std of engine speed, port"),
     "rpm_std_stbd": ("rpm", "std of engine speed, starboard"),
     "soc_min": ("-", "lowest SOC"),
     "soc_max": ("-", "highest SOC"),
     "soc_range": ("-", "SOC range"),
     "above_mcr": ("%", "share of time with an engine above MCR"),
-    "violations": ("-", "control instants with a limit violated"),
+    "violations": ("-", "control instants with a limit violated (whole episode)"),
     "over_limit": ("-", "of which an engine above 110 % MCR"),
     "curtailed": ("-", "of which machine torque curtailed"),
     "soc_out": ("-", "of which SOC outside its limits"),
@@ -158,7 +163,8 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
                                                                      env.items()
                                                                      if v is not None})
     batch = venv._batch
-    k_eq = float(batch.rp[K.R_FUEL_EQ])   # kg of fuel per J of battery energy
+    k_eq = float(batch.rp[K.R_FUEL_EQ])          # kg of fuel per J of battery energy drawn
+    k_eq_chg = float(batch.rp[K.R_FUEL_EQ_CHG])  # kg of fuel per J stored (as the reward)
     col_stored = L.O_BATTERY + L.B_STORED
     p_limit = 1.1 * float(batch.rp[K.R_P_MCR])   # overload limit, ISO 3046-1 [W]
     p_mcr = float(batch.rp[K.R_P_MCR])
@@ -193,7 +199,9 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
         h["fuel"][k] = np.where(alive, info["fuel_kg"], 0.0)
         stored = batch.outs[:, col_stored].copy()
         if batt_prev is not None:
-            h["fuel_eq"][k] = h["fuel"][k] + np.where(alive, (batt_prev - stored) * k_eq, 0.0)
+            drawn = batt_prev - stored      # J: > 0 drawn from the battery, < 0 stored
+            h["fuel_eq"][k] = h["fuel"][k] + np.where(
+                alive, drawn * np.where(drawn > 0.0, k_eq, k_eq_chg), 0.0)
         else:
             h["fuel_eq"][k] = h["fuel"][k]
         batt_prev = stored

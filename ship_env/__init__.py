@@ -9,9 +9,19 @@ id                      scenario                                          episod
 ShipPropulsion-v0       head seas Hs 6.5 m, Tz 12.5 s at 24 kn           1,200 steps (600 s)
 ShipPropulsionHeadHs6.5-v0  the same scenario, named                      1,200 steps
 ShipPropulsionParamRoll-v0  head seas Hs 4.5 m, Tz 9.0 s at the 18 kn       1,200 steps
-                        setting (about 15 kn in the waves), 0.5 deg initial
+                        setting (about 16 kn in the waves), 0.5 deg initial
                         roll: ``configs/scenarios/parametric_roll.yaml``
 ======================  ===============================================  ===================
+
+At the environments' training fidelity (``TRAINING_FIDELITY``: half mesh, 40 wave
+components) the roll does not build up in the parametric-roll sea: measured at zero action
+over 1,200 s (seeds 0 and 1), the 0.5 deg initial roll decays (largest roll 0.6 / 0.5 deg);
+with the full mesh and 100 components (``fidelity={"mesh_scale": 1.0, "n_components": 100}``,
+the multi-rate step kept) it grows to 17.8 / 17.9 deg, and the simulator's default fidelity
+gives roll of the order of 20 deg (``tests/physics/test_plant_findings.py``). Either change
+alone is not enough (half mesh with 100 components: 1.3 / 1.6 deg; full mesh with 40: 0.6 /
+0.5 deg). At the training fidelity the env id is the second, lighter operating point (18 kn
+setting, Hs 4.5 m, Tz 9.0 s) for training and evaluation, not a parametric-roll case.
 """
 
 from __future__ import annotations

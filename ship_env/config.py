@@ -34,7 +34,10 @@ brake-power standard deviation +3.4 % (+1.8 % to +5.3 % over the seeds; 0.1 s is
 
 @dataclass(frozen=True)
 class RewardConfig:
-    """Weights and scales of the reward parts (each part is <= 0; see the env docstring)."""
+    """Weights and scales of the reward parts (see the env docstring).
+
+    Each part is <= 0 except the fuel part, positive below the calm-water specific fuel.
+    """
 
     load: float = param(1.0, unit="-", ge=0.0, le=1e6,
                         doc="weight of the engine load fluctuation part")

@@ -38,9 +38,12 @@ class ShipPropulsionEnv(gym.Env):
     ===  ===========================  =============================================  ========
     mode ``pto_pti`` (n = 2)           torque of the port / starboard shaft machine   N m
          action 1 = ``max_machine_torque`` x rated torque (11,500 N m); > 0 PTI (motor),
-         < 0 PTO (generator). The machine and battery limits may curtail it (see info).
+         < 0 PTO (generator); action 0 = no machine torque. The machine's power and speed
+         limits may curtail it (see info).
     mode ``setpoint`` (n = 2)          offset of the port / starboard governor speed  rad/s
-         setpoint; action 1 = ``max_setpoint_offset`` x engine rated speed.
+         setpoint; action 1 = ``max_setpoint_offset`` x engine rated speed. The offset
+         passes the governor's setpoint-rate limiter (0.75 rpm/s in the reference engine):
+         a step of action 1 (15.4 rpm) is reached after about 20 s, not at once.
     mode ``both`` (n = 4)              [torque port, torque stbd, offset port, offset stbd]
     ===  ===========================  =============================================  ========
 
@@ -88,7 +91,8 @@ class ShipPropulsionEnv(gym.Env):
     ## Rewards
     The reward of a control interval is the sum of four parts, each returned in ``info`` as
     ``reward_<part>`` and added in this order (they add up exactly to the reward), all <= 0
-    except the fuel part, which is positive when less fuel than in calm water is burnt:
+    except the fuel part, which is positive when the interval's specific fuel is below the
+    calm-water one:
 
     - ``load``: - w_load x mean over plant steps and both engines of
       ((P_b - P_mean) / (load_scale x MCR))^2, where P_mean is a moving mean (time constant
@@ -100,12 +104,20 @@ class ShipPropulsionEnv(gym.Env):
       PTO), energy stored at the SFOC times the motor efficiency (the fuel it saves through the
       PTI), so draining the battery does not pay and a charge-discharge cycle costs its
       losses; per propeller energy, because energy taken off the propeller (a slower ship) is
-      no saving;
+      no saving. Per 0.5 s interval the ratio swings with the waves (the propeller energy
+      follows the wave load at once, the fuel with the governor's lag: from -9 to +4 per
+      step in Hs 6.5 m at zero action) and its episode mean is not zero in waves (-0.09 per
+      step in Hs 6.5 m, +0.39 in the parametric-roll case, where the waves move the engine to
+      a lower specific consumption); it is the difference between policies it rewards;
     - ``soc``: - w_soc x ((SOC - target) / half the allowed SOC range)^2 at the interval end
       (target: the initial SOC 0.6);
     - ``limits``: - w_limits x (engine overload above MCR + machine torque curtailment / rated
       torque + 1 if the SOC is outside [soc_min, soc_max]) - ``termination`` on a terminating
-      step.
+      step. The overload is the mean over plant steps of max(P_b / MCR - 1, 0) summed over the
+      engines: at the 24 kn setting the engines run at 98.3 % MCR in calm water (11.80 MW,
+      no overload) and above MCR most of the time in Hs 6.5 m head seas. The
+      curtailment counts every torque the machine could not deliver, its own power limit
+      above its base speed (1,495 rpm, i.e. 512 engine rpm) included.
 
     The defaults (``RewardConfig``: load 1, fuel 10, soc 1, limits 1, termination 100) reward
     smoothing the engine load without burning more fuel or draining the battery.

@@ -23,11 +23,11 @@ def run(args: argparse.Namespace) -> int:
     from physics.config import load
     from physics.config.propulsion import PropulsionConfig
     from physics.propeller.figures import plot_loss_factor, plot_open_water
-    from physics.propeller.params import build_propeller_params, design_reynolds
+    from physics.propeller.params import build_propeller_params, correction_reynolds
 
     cfg = load(PropulsionConfig, args.config)
     prop = cfg.propeller
-    re = design_reynolds(prop, cfg.shaft_line) if prop.reynolds_correction else None
+    re = correction_reynolds(prop, cfg.shaft_line)
     n = cfg.shaft_line.propeller_rated_rpm / 60.0
     j_design = (1.0 - prop.wake_fraction) * prop.design_speed / (n * prop.diameter)
     pds = sorted({0.8, 1.0, 1.2, prop.pitch_ratio})

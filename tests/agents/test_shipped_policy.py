@@ -35,11 +35,17 @@ def test_shipped_policy_files_and_configs(name):
 
 @pytest.mark.parametrize("name", SHIPPED)
 def test_shipped_policy_acts_within_bounds(name):
+    """The deterministic action is the network's mean on the normalised observation, clipped
+    to the action space (SB3's predict), at the settling the policy was trained with."""
     pol = TrainedPolicy(name)
-    venv = ShipPropulsionVectorEnv(2, **{**env_kwargs(pol.env_config), "settle": 10.0})
+    venv = ShipPropulsionVectorEnv(2, **env_kwargs(pol.env_config))
     obs, _ = venv.reset(seed=[1, 2])
+    policy = pol.model.policy
     for _ in range(5):
         a, _ = pol.predict(obs)
         assert a.shape == venv.action_space.shape
-        assert np.all(np.isfinite(a)) and np.all(np.abs(a) <= 1.0)
+        obs_t = policy.obs_to_tensor(pol.normalize(obs))[0]
+        mean = policy.get_distribution(obs_t).distribution.mean.detach().cpu().numpy()
+        assert np.all(np.isfinite(mean))
+        np.testing.assert_allclose(a, np.clip(mean, -1.0, 1.0), rtol=1e-6, atol=1e-7)
         obs, *_ = venv.step(a)

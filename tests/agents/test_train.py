@@ -29,6 +29,12 @@ def test_bad_training_config_names_the_key():
                                                                       "batch_size": 64}})
     with pytest.raises(ConfigError, match="action_mode"):
         from_mapping(TrainConfig, {"name": "x", "env": {"action_mode": "rudder"}})
+    with pytest.raises(ConfigError, match="env_id.*not a registered id"):
+        from_mapping(TrainConfig, {"name": "x", "env_id": "CartPole-v1"})
+    with pytest.raises(ConfigError, match="env_id.*parametric_roll.*env.scenario"):
+        from_mapping(TrainConfig, {"name": "x", "env_id": "ShipPropulsionParamRoll-v0"})
+    from_mapping(TrainConfig, {"name": "x", "env_id": "ShipPropulsionParamRoll-v0",
+                               "env": {"scenario": "scenarios/parametric_roll.yaml"}})
 
 
 def test_shipped_training_configs_load():
