@@ -13,12 +13,13 @@ the baseline's load record is what the machine has to fight (the bound is static
 that the machine's own torque changes the shaft speed, the governor's response and the
 battery's charge-power limit, all of which make the real task harder).
 
-For the reference plant (``configs/propulsion/ropax_twin_screw.yaml``) the hotel load is not
-on the shafts (auxiliary gensets), so a 1.8 MW machine has its full rating either way,
-``pto = pti = 1.8 MW``, and the battery (4 MW either way) never limits the two machines
-together. With ``hotel.through_pto`` each machine carries half the hotel load at zero command:
-with 1 MW, ``pto = 1.3 MW`` and ``pti = 2.3 MW``. :func:`machine_capacities` computes these
-from the configs.
+For the reference plant (``configs/propulsion/ropax_twin_screw.yaml``) the shaft generators
+carry the 1 MW hotel load (0.5 MW each) at zero command, so a 1.8 MW machine has
+``pto = 1.3 MW`` of generator capacity left to fill a dip and ``pti = 2.3 MW`` of swing
+towards motoring (without the hotel load on the shafts: 1.8 MW either way);
+:func:`machine_capacities` computes these from the configs. The bound ignores the battery's
+power ratings (2.25 MW of charge in the reference plant, less than the 2 x 1.3 MW x 0.95 the
+two machines could put into it together).
 """
 
 from __future__ import annotations

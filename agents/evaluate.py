@@ -40,8 +40,9 @@ full rating), and the evaluation's fidelity and settling (default: the env defau
 ``ship_env.TRAINING_FIDELITY``). A trained policy runs with the observations, action mode
 and control interval it was trained with (from its ``policy.yaml``).
 
-The engines of the reference plant run at 98.3 % MCR in calm water at the 24 kn setting
-(11.80 MW) and, in Hs 6.5 m head seas, above MCR most of the time for every policy (the added
+The engines of the reference plant run at 102.7 % MCR in calm water at the 24 kn setting
+(12.33 MW, with the 0.5 MW hotel share each shaft generator carries) and, in Hs 6.5 m head
+seas, above MCR most of the time for every policy (the added
 resistance loads the screws at constant rpm); ``above_mcr`` reports that, while
 ``violations`` counts the ISO 3046-1 overload limit of 110 % MCR (overload time budgets are
 not modelled).

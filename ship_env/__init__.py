@@ -19,7 +19,7 @@ over 1,200 s (seeds 0 and 1), the 0.5 deg initial roll decays (largest roll 0.6 
 with the full mesh and 100 components (``fidelity={"mesh_scale": 1.0, "n_components": 100}``,
 the multi-rate step kept) it grows to 17.8 / 17.9 deg, and the simulator's default fidelity
 gives roll of the order of 20 deg (``tests/physics/test_plant_findings.py``). Either change
-alone is not enough (half mesh with 100 components: 1.3 / 1.6 deg; full mesh with 40: 0.6 /
+alone is not enough (half mesh with 100 components: 1.3 / 1.5 deg; full mesh with 40: 0.6 /
 0.5 deg). At the training fidelity the env id is the second, lighter operating point (18 kn
 setting, Hs 4.5 m, Tz 9.0 s) for training and evaluation, not a parametric-roll case.
 """

@@ -38,12 +38,17 @@ class ShipPropulsionEnv(gym.Env):
     ===  ===========================  =============================================  ========
     mode ``pto_pti`` (n = 2)           torque of the port / starboard shaft machine   N m
          action 1 = ``max_machine_torque`` x rated torque (11,500 N m); > 0 PTI (motor),
-         < 0 PTO (generator); action 0 = no machine torque. The machine's power and speed
-         limits may curtail it (see info).
+         < 0 PTO (generator). With the hotel load through the PTOs (the reference plant:
+         1 MW, ``propulsion.hotel``) each machine adds its generator share at any action
+         (action 0: -3,370 N m at 1,500 rpm, i.e. 0.5 MW), so the usable range is offset:
+         about -0.71 already reaches the full generator rating, and +1 motors with 1.3 MW
+         net. The machine and battery limits may curtail it (see info).
     mode ``setpoint`` (n = 2)          offset of the port / starboard governor speed  rad/s
          setpoint; action 1 = ``max_setpoint_offset`` x engine rated speed. The offset
          passes the governor's setpoint-rate limiter (0.75 rpm/s in the reference engine):
-         a step of action 1 (15.4 rpm) is reached after about 20 s, not at once.
+         a step of action 1 (15.4 rpm) is reached by the setpoint after about 20 s, and
+         the engine follows as far as its torque limit allows (+8.8 rpm after 30 s at
+         the 24 kn setting, measured).
     mode ``both`` (n = 4)              [torque port, torque stbd, offset port, offset stbd]
     ===  ===========================  =============================================  ========
 
@@ -114,8 +119,9 @@ class ShipPropulsionEnv(gym.Env):
     - ``limits``: - w_limits x (engine overload above MCR + machine torque curtailment / rated
       torque + 1 if the SOC is outside [soc_min, soc_max]) - ``termination`` on a terminating
       step. The overload is the mean over plant steps of max(P_b / MCR - 1, 0) summed over the
-      engines: at the 24 kn setting the engines run at 98.3 % MCR in calm water (11.80 MW,
-      no overload) and above MCR most of the time in Hs 6.5 m head seas. The
+      engines: at the 24 kn setting the engines run at 102.7 % MCR in calm water (12.33 MW
+      with the 0.5 MW hotel share of each shaft; -0.054 per step at zero action) and above MCR
+      most of the time in Hs 6.5 m head seas. The
       curtailment counts every torque the machine could not deliver, its own power limit
       above its base speed (1,495 rpm, i.e. 512 engine rpm) included.
 

@@ -23,8 +23,9 @@ three 200 s head-sea (Hs 6.5 m) episodes (seeds 100, 105, 107) at the training f
 power term alone (share 1) lowered the brake-power standard deviation by ~4 % on average over
 10 seeds and raised it on 3 of them; with the speed term it falls on every seed (slow test).
 The gains were chosen before the radiation-memory fix and the multi-rate training fidelity of
-2026-12-13 and kept: with them peak shaving lowers the brake-power std by 25.8 % against the
-PI governor on the 20 held-out seeds of ``docs/agents``.
+2026-12-13 and kept: with them peak shaving lowers the brake-power std by 18.3 % against the
+PI governor on the 20 held-out seeds of ``docs/agents`` (Hs 6.5 m; 37.5 % in Hs 3.25 m, 27.5 %
+in the parametric-roll case).
 """
 
 from __future__ import annotations

@@ -58,23 +58,17 @@ machine:
   efficiency_generator: 0.95
 
 battery:
-  # Sized so that it never limits the machines: both at their full rating, generating or
-  # motoring, fit its power rating (2 x 1.8 MW x 0.95 = 3.42 MW of charge, 2 x 1.8 MW / 0.95 =
-  # 3.79 MW of discharge): 2 MWh at 2 C either way.
-  capacity_kwh: 2000.0
+  capacity_kwh: 1500.0
   voltage_empty: 900.0        # V open-circuit at SOC 0
   voltage_full: 1100.0        # V open-circuit at SOC 1
-  internal_resistance: 0.01125  # ohm: 4.5 % loss at 4 MW discharge (0.015 ohm per 1.5 MWh)
-  max_charge_power: 4.0e+6     # W (2 C)
-  max_discharge_power: 4.0e+6  # W (2 C)
+  internal_resistance: 0.015  # ohm: 4.5 % loss at 3 MW discharge
+  max_charge_power: 2.25e+6    # W (1.5 C)
+  max_discharge_power: 3.0e+6  # W (2 C)
   soc_min: 0.20
   soc_max: 0.90
   soc_band: 0.02
   initial_soc: 0.60
 
-# The hotel (service) load is carried by the auxiliary gensets, outside the model: the shaft
-# machines are free for the propulsion plant, with their full rating either way at zero command
-# (the bus can also carry a hotel load: power > 0, from the battery or through the PTOs).
 hotel:
-  power: 0.0                  # W on this bus
-  through_pto: false
+  power: 1.0e+6                # W
+  through_pto: true           # the shaft generators carry it (split equally)

@@ -41,7 +41,7 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
     engines burn 709.6 against 708.6 kg, a paired difference per seed of
     +1.0 +- 1.5 kg (95 %), i.e. not higher within the 95 % interval; with the energy the
     battery has gained (SOC up to 0.69 on average) valued at the fuel it saves through the PTI,
-    686.2 kg. SOC 0.46-0.74 over the seeds (limits 0.2-0.9); no engine above
+    689.5 kg. SOC 0.46-0.74 over the seeds (limits 0.2-0.9); no engine above
     110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
@@ -94,7 +94,7 @@ def test_halving_is_beyond_even_a_clairvoyant_machine():
     assert ratio > 0.5
 
 
-@pytest.mark.xfail(strict=True, reason="machine torque is curtailed in about 219 of the 1,080 "
+@pytest.mark.xfail(strict=True, reason="machine torque is curtailed in about 219 of the 1,200 "
                    "control intervals (at the battery's charge-power limit: the policy charges "
                    "the battery, SOC 0.60 -> 0.69 on average), peak shaving in 98")
 def test_shipped_policy_has_no_limit_violation(hs65):

@@ -28,9 +28,9 @@ def test_residual_of_a_sine_beyond_the_capacity():
 def test_reference_plant_capacities():
     prop = load(PropulsionConfig, "propulsion/ropax_twin_screw.yaml")
     pto, pti = machine_capacities(prop.machine, prop.hotel)
-    assert (pto, pti) == (1.8e6, 1.8e6)          # the hotel load is not on the shafts
-    hotel = dataclasses.replace(prop.hotel, power=1.0e6, through_pto=True)
-    assert machine_capacities(prop.machine, hotel) == (1.3e6, 2.3e6)
+    assert (pto, pti) == (1.3e6, 2.3e6)          # 0.5 MW of hotel load on each machine
+    hotel = dataclasses.replace(prop.hotel, through_pto=False)
+    assert machine_capacities(prop.machine, hotel) == (1.8e6, 1.8e6)
 
 
 def test_bad_input_is_refused():

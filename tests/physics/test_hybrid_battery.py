@@ -175,10 +175,11 @@ def _full_machines(params, cmd):
     return q, out
 
 
-def test_shipped_battery_never_limits_the_machines(cfg):
-    """The reference battery (4 MW either way) takes both machines at full rating: 2 x 1.8 MW /
-    0.95 = 3.79 MW of discharge, 2 x 1.8 MW x 0.95 = 3.42 MW of charge, with no curtailment."""
-    params = build_hybrid_params(cfg.machine, cfg.battery, HotelLoadConfig(power=0.0))
+def test_battery_rated_above_both_machines_never_limits_them(cfg):
+    """A battery rated 4 MW either way takes both machines at full rating: 2 x 1.8 MW / 0.95 =
+    3.79 MW of discharge, 2 x 1.8 MW x 0.95 = 3.42 MW of charge, with no curtailment."""
+    b = dataclasses.replace(cfg.battery, max_charge_power=4.0e6, max_discharge_power=4.0e6)
+    params = build_hybrid_params(cfg.machine, b, HotelLoadConfig(power=0.0))
     for cmd, p_bus in ((2e4, 2 * 1.8e6 / 0.95), (-2e4, -2 * 1.8e6 * 0.95)):
         q, out = _full_machines(params, cmd)
         assert out[hk.O_BATTERY_POWER] == pytest.approx(p_bus, rel=1e-9)
@@ -186,7 +187,7 @@ def test_shipped_battery_never_limits_the_machines(cfg):
 
 
 def test_discharge_power_limit(cfg):
-    # a smaller battery than the shipped one, so that its discharge rating binds
+    # a discharge rating of 3.0 MW (the shipped one) binds
     b = dataclasses.replace(cfg.battery, max_discharge_power=3.0e6)
     params = build_hybrid_params(cfg.machine, b, HotelLoadConfig(power=0.0))
     q, out = _full_machines(params, 2e4)
@@ -197,7 +198,7 @@ def test_discharge_power_limit(cfg):
 
 
 def test_charge_power_limit(cfg):
-    # a smaller battery than the shipped one, so that its charge rating binds
+    # a charge rating of 2.25 MW (the shipped one) binds
     b = dataclasses.replace(cfg.battery, max_charge_power=2.25e6)
     params = build_hybrid_params(cfg.machine, b, HotelLoadConfig(power=0.0))
     q, out = _full_machines(params, -2e4)

@@ -185,16 +185,17 @@ def test_hotel_share_below_min_speed_falls_on_the_battery_and_is_reported(cfg):
     assert np.all(out[hk.O_FLAGS:hk.O_FLAGS + 2] == 0.0)
 
 
-def test_shipped_plant_never_sets_the_hotel_flag(cfg):
-    """The reference plant has no hotel load on this bus (0 W), so its behaviour is unchanged."""
-    assert cfg.hotel.power == 0.0
+def test_shipped_plant_sets_the_hotel_flag_only_below_the_minimum_speed(cfg):
+    """The reference plant carries its 1 MW hotel load through the PTOs: at the machine
+    speeds of sailing (above 450 rpm) the flag is never set; below, on that side only."""
+    assert cfg.hotel.through_pto and cfg.hotel.power > 0.0
     params = build_hybrid_params(cfg.machine, cfg.battery, cfg.hotel)
     q = np.zeros(2)
     ds = np.zeros(bk.N_STATES)
     out = np.zeros(hk.N_OUTPUTS)
-    for rpm in (0.0, 200.0, 450.0, 1500.0):
-        w = np.array([rpm, -rpm]) * RPM
+    for rpm, flagged in ((0.0, True), (200.0, True), (460.0, False), (1500.0, False)):
+        w = np.array([rpm, 1500.0]) * RPM
         hk.hybrid_derivatives(params, np.array([0.6, 0.0, 0.0]), w, np.array([5e3, -5e3]), q, ds,
                               out)
-        for s in range(2):
-            assert not int(out[hk.O_FLAGS + s]) & int(hk.FLAG_HOTEL_TO_BATTERY)
+        assert bool(int(out[hk.O_FLAGS]) & int(hk.FLAG_HOTEL_TO_BATTERY)) == flagged
+        assert not int(out[hk.O_FLAGS + 1]) & int(hk.FLAG_HOTEL_TO_BATTERY)

@@ -64,15 +64,15 @@ def test_power_fluctuates_more_in_heavy_seas_not_in_proportion(runs):
     # not proportional to Hs: the ratio of the propeller torque fluctuations (emergence
     # clips the torque) differs from 2 by more than 20 %
     ratio = port(s6, "propeller_torque").std() / port(s3, "propeller_torque").std()
-    # measured: engine power std ratio 3.30, propeller torque std ratio 3.83
+    # measured: engine power std ratio 2.88, propeller torque std ratio 3.56
     print(f"engine power std ratio {std6 / std3:.2f}, propeller torque std ratio {ratio:.2f}")
     assert abs(ratio - 2.0) > 0.4
 
 
 @pytest.mark.slow
 def test_mean_sfoc_is_higher_in_heavy_seas(runs):
-    """Measured: 189.598 against 188.703 g/kWh (the engines run above MCR more of the time in
-    Hs 6.5 m, where the SFOC rises again)."""
+    """Measured: 189.382 against 189.375 g/kWh, a small margin (189.598 against 188.703 with
+    the hotel load off the shafts, where the engines run above MCR more of the time)."""
     sfoc6 = port(runs["head_hs6.5"], "sfoc").mean()
     sfoc3 = port(runs["head_hs3.25"], "sfoc").mean()
     print(f"mean SFOC {sfoc6:.3f} g/kWh in Hs 6.5 m, {sfoc3:.3f} g/kWh in Hs 3.25 m")
@@ -88,9 +88,9 @@ def test_compressor_points_scatter_more_in_heavy_seas(runs):
 
 @pytest.mark.slow
 def test_speed_drop_of_about_two_knots(runs):
-    """At the 24 kn governor setting Hs 6.5 m costs 1.81 kn (the seed: about 2 kn; 1.99 kn while
-    the shaft machines carried the 1 MW hotel load, 3.9 kn while the radiation and diffraction
-    forces did not turn with the hull)."""
+    """At the 24 kn governor setting Hs 6.5 m costs 1.99 kn (the seed: about 2 kn; 1.81 kn with
+    the hotel load off the shafts, 3.9 kn while the radiation and diffraction forces did not
+    turn with the hull)."""
     drop = float(runs["still_water_24kn"]["speed"].mean() - runs["head_hs6.5"]["speed"].mean())
     print(f"speed drop {drop:.2f} kn")
     assert 1.0 <= drop <= 3.5
