@@ -117,6 +117,10 @@ class ShipBatch:
             cfg.action_mode, cfg.max_machine_torque * machine.rated_torque,
             cfg.max_setpoint_offset * b.engine.rated_speed)
         self.n_act = len(self.act_names)
+        # machine_action "available": the torque columns are rescaled at every step to the
+        # command range the machine and battery give (physics.hybrid.hybrid_kernels)
+        self._available = cfg.machine_action == "available" and cfg.action_mode != "setpoint"
+        self._machine_ratio = float(machine.speed_ratio)
         rc = cfg.reward
         out0 = plant.out
         fuel_ref = (out0[L.O_SIDE + L.S_FUEL_USED] + out0[L.O_SIDE + L.N_SIDE + L.S_FUEL_USED])
@@ -247,6 +251,29 @@ class ShipBatch:
             where = f"[{j}]" if single else f"[{i}, {j}]"
             raise ValueError(f"action{where} ({self.act_names[j]}) = {a[i, j]!r} is not "
                              "finite; allowed: -1 <= value <= 1 (larger values are clipped)")
+        if self._available:
+            self._to_available_torque(mask)
+
+    def _to_available_torque(self, mask: np.ndarray) -> None:
+        """machine_action "available": rescale the torque controls to the command range.
+
+        Torque control = action x max_machine_torque x the command range at the machine's
+        speed and the SOC at the interval start (``hybrid_kernels.command_range``).
+        """
+        from physics.hybrid.hybrid_kernels import command_range
+
+        params = self.plant.builder.model.hybrid
+        frac = self.cfg.max_machine_torque
+        per_action = float(self.act_scale[0])          # N m of action 1 ("rated")
+        for i in np.flatnonzero(mask):
+            soc = float(self.outs[i, L.O_BATTERY + L.B_SOC])
+            for s in range(2):
+                col = L.C_MACHINE + s
+                v = self.controls[i, col] / per_action      # the clipped action
+                w = float(self.outs[i, L.O_SIDE + s * L.N_SIDE + L.S_ENGINE_SPEED]) \
+                    * self._machine_ratio
+                low, high = command_range(params, w, soc)
+                self.controls[i, col] = v * frac * (high if v > 0.0 else -low)
 
     def step(self, mask: np.ndarray) -> None:
         """Advance the ships of ``mask`` by one control interval."""

@@ -85,6 +85,13 @@ class EnvConfig:
                                        doc="setpoint offset of action 1, fraction of rated speed")
     max_machine_torque: float = param(1.0, unit="-", gt=0.0, le=1.0,
                                       doc="machine torque of action 1, fraction of its rating")
+    machine_action: str = param(
+        "rated", choices=("rated", "available"),
+        doc="what a machine action of 1 means: 'rated', max_machine_torque x the rated torque "
+            "(the machine's and the battery's limits and the hotel share act on it); "
+            "'available', max_machine_torque x the torque the machine can add at its speed and "
+            "the SOC at the start of the interval, both machines alike, hotel share included "
+            "(physics.hybrid.hybrid_kernels.command_range; -1 the same towards generating)")
     terminate_on_soc: bool = param(False, doc="terminate when the SOC leaves soc_limits")
     soc_limits: tuple[float, float] | None = param(
         None, unit="-", ge=0.0, le=1.0,

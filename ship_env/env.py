@@ -156,7 +156,11 @@ class ShipPropulsionEnv(gym.Env):
     - ``reward`` (RewardConfig | mapping): weights and scales above;
     - ``observations`` (sequence of names | None), ``wave_preview`` (distances, m);
     - ``hs_range`` ((low, high) m | None); ``max_setpoint_offset`` (-, of rated speed, 0.03);
-      ``max_machine_torque`` (-, of rated torque, 1.0); ``terminate_on_soc`` (bool);
+      ``max_machine_torque`` (-, of rated torque, 1.0); ``machine_action`` ("rated" |
+      "available": action 1 = the torque the machine can add at its speed and the SOC at the
+      interval start with both machines alike, hotel share included, so that neither the
+      machine's nor the battery's limits curtail it there; default "rated");
+      ``terminate_on_soc`` (bool);
       ``soc_limits`` ((low, high) | None: the battery's soc_min, soc_max 0.2, 0.9);
       ``settle`` (s, 120); ``obs_clip`` (10); ``history`` (s shown by the renderer, 300);
     - ``render_mode`` ("rgb_array" | "human" | None).
@@ -176,7 +180,8 @@ class ShipPropulsionEnv(gym.Env):
                  wave_preview: tuple[float, ...] | list[float] | None = None,
                  hs_range: tuple[float, float] | list[float] | None = None,
                  max_setpoint_offset: float | None = None,
-                 max_machine_torque: float | None = None, terminate_on_soc: bool | None = None,
+                 max_machine_torque: float | None = None, machine_action: str | None = None,
+                 terminate_on_soc: bool | None = None,
                  soc_limits: tuple[float, float] | list[float] | None = None,
                  settle: float | None = None, obs_clip: float | None = None,
                  history: float | None = None, render_mode: str | None = None):
@@ -187,6 +192,7 @@ class ShipPropulsionEnv(gym.Env):
             wave_preview=as_tuple(wave_preview),
             hs_range=as_tuple(hs_range),
             max_setpoint_offset=max_setpoint_offset, max_machine_torque=max_machine_torque,
+            machine_action=machine_action,
             terminate_on_soc=terminate_on_soc,
             soc_limits=as_tuple(soc_limits), settle=settle,
             obs_clip=obs_clip,

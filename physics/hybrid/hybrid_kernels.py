@@ -27,7 +27,7 @@ from physics._jit import njit
 from physics.hybrid import battery_kernels as bk
 from physics.hybrid import machine_kernels as mk
 
-__all__ = ["hybrid_derivatives", "N_PARAMS", "N_OUTPUTS",
+__all__ = ["hybrid_derivatives", "command_range", "N_PARAMS", "N_OUTPUTS",
            "FLAG_DISCHARGE_POWER", "FLAG_SOC_LOW", "FLAG_CHARGE_POWER", "FLAG_SOC_HIGH",
            "FLAG_HOTEL_TO_BATTERY"]
 
@@ -112,6 +112,40 @@ def _side_torque(mp, w, command, p_hotel, through_pto):
     if hotel_to_battery:
         flags += FLAG_HOTEL_TO_BATTERY
     return q_req, q, flags
+
+
+@njit
+def command_range(params, w, soc):
+    """(low, high) [N m]: the range of torque commands one machine delivers uncurtailed.
+
+    At speed ``w`` [rad/s] and state of charge ``soc`` [-], with both machines run alike.
+    The net machine torque (command plus its hotel share through the PTOs) stays within the
+    machine's own limits (torque, power, speed) and within half of what the battery can give
+    (motoring: discharge limit less the hotel load on the bus) or take (generating: charge
+    limit plus the hotel load), so that both machines at the bound fit the bus balance of
+    :func:`hybrid_derivatives` at that speed and SOC. ``low <= 0 <= high``; ``params`` are the
+    hybrid parameters (``H_*``).
+    """
+    mp = params[H_MACHINE:H_MACHINE + mk.N_PARAMS]
+    bp = params[H_BATTERY:H_BATTERY + bk.N_PARAMS]
+    aw = abs(w)
+    p_hotel = params[H_HOTEL_POWER]
+    share = 0.0        # generator torque of the hotel share [N m]
+    if params[H_HOTEL_THROUGH_PTO] > 0.5 and p_hotel > 0.0 and aw > mp[mk.P_MIN_SPEED]:
+        share = 0.5 * p_hotel / (mp[mk.P_EFF_GENERATOR] * aw)
+    q_lim, _ = mk.machine_torque_limit(mp, w)
+    q_mot = q_lim
+    q_gen = q_lim
+    if aw > 0.0:
+        p_dis, _ = bk.discharge_limit(bp, soc)
+        p_ch, _ = bk.charge_limit(bp, soc)
+        room_mot = 0.5 * (p_dis - p_hotel) * mp[mk.P_EFF_MOTOR] / aw
+        room_gen = 0.5 * (p_ch + p_hotel) / (mp[mk.P_EFF_GENERATOR] * aw)
+        q_mot = min(q_mot, max(room_mot, 0.0))
+        q_gen = min(q_gen, max(room_gen, 0.0))
+    low = min(-q_gen + share, 0.0)
+    high = max(q_mot + share, 0.0)
+    return low, high
 
 
 @njit

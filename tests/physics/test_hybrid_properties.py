@@ -199,3 +199,37 @@ def test_shipped_plant_sets_the_hotel_flag_only_below_the_minimum_speed(cfg):
                               out)
         assert bool(int(out[hk.O_FLAGS]) & int(hk.FLAG_HOTEL_TO_BATTERY)) == flagged
         assert not int(out[hk.O_FLAGS + 1]) & int(hk.FLAG_HOTEL_TO_BATTERY)
+
+
+@pytest.mark.parametrize("through_pto", [True, False])
+def test_command_range_is_the_uncurtailed_range_of_both_machines(cfg, through_pto):
+    """``command_range``: both machines commanded alike at its bound are not curtailed (the
+    delivered torque is the request, no flag), 1 % beyond it they are, at random speeds above
+    the full-torque speed and random SOC, with the shipped and a small battery."""
+    rng = np.random.default_rng(5)
+    q = np.zeros(2)
+    ds = np.zeros(bk.N_STATES)
+    out = np.zeros(hk.N_OUTPUTS)
+    hotel = HotelLoadConfig(power=1.0e6, through_pto=through_pto)
+    for b in (cfg.battery, _batteries(cfg)["small rating"]):
+        params = build_hybrid_params(cfg.machine, b, hotel)
+        for _ in range(300):
+            w = rng.uniform(950.0, 1650.0) * RPM
+            soc = rng.uniform(0.25, 0.85)
+            low, high = hk.command_range(params, w, soc)
+            assert low <= 0.0 <= high
+            speeds = np.array([w, w])
+            state = np.array([soc, 0.0, 0.0])
+            for bound in (low, high):
+                if bound == 0.0:
+                    continue
+                inside = (1.0 - 1e-9) * bound          # the bound itself, less round-off
+                hk.hybrid_derivatives(params, state, speeds, np.array([inside, inside]), q, ds,
+                                      out)
+                assert np.all(out[hk.O_FLAGS:hk.O_FLAGS + 2] == 0.0)
+                np.testing.assert_allclose(q, out[hk.O_TORQUE_REQUEST:hk.O_TORQUE_REQUEST + 2],
+                                           rtol=1e-9)
+                beyond = 1.01 * bound
+                hk.hybrid_derivatives(params, state, speeds, np.array([beyond, beyond]), q, ds,
+                                      out)
+                assert np.all(np.abs(out[hk.O_CURTAILMENT:hk.O_CURTAILMENT + 2]) > 0.0)

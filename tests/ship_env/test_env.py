@@ -217,3 +217,32 @@ def test_complex_action_is_refused():
     env.reset(seed=0)
     with pytest.raises(ValueError, match="complex"):
         env.step(np.array([0.1 + 0.2j, 0.0]))
+
+
+def test_available_machine_action_is_never_curtailed_at_full_action():
+    """machine_action="available": a full action either way is within what the machines and
+    the battery give (no curtailment in calm water, where the speed hardly changes within an
+    interval), while "rated" +1 is curtailed by the battery's discharge rating (both machines
+    motoring plus the hotel load exceed 3 MW)."""
+    curt = {}
+    for mode in ("rated", "available"):
+        env = ship_env.ShipPropulsionEnv(scenario="scenarios/still_water_24kn.yaml",
+                                         machine_action=mode, **FAST)
+        env.reset(seed=0)
+        for a in (1.0, -1.0):
+            for _ in range(4):
+                _, _, _, _, info = env.step(np.array([a, a]))
+            curt[mode, a] = info["curtailment"]
+    assert curt["rated", 1.0] > 0.1
+    assert curt["available", 1.0] < 1e-3 and curt["available", -1.0] < 1e-2
+    with pytest.raises(ConfigError, match="machine_action"):
+        ship_env.ShipPropulsionEnv(machine_action="full", **FAST)
+
+
+def test_checkers_pass_with_the_available_machine_action():
+    from gymnasium.utils.env_checker import check_env as gym_check
+
+    env = make(machine_action="available")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        gym_check(env.unwrapped, skip_render_check=True)

@@ -1,0 +1,34 @@
+# Experiment: as ppo_pto_pti_head_hs6.5 (the shipped configuration) with
+# machine_action: available: action +-1 is the torque the machine can add at its speed and the
+# SOC at the interval start, both machines alike, its hotel share included, so that neither the
+# machine's own limits nor the battery's power ratings curtail a full action (the shipped
+# policy's commands are curtailed in 219 of 1,200 intervals in Hs 6.5 m, at the battery's
+# charge-power limit). Does the policy keep its smoothing without the curtailment?
+name: ppo_pto_pti_available_head_hs6.5
+algorithm: ppo
+env_id: ShipPropulsion-v0
+env:
+  scenario: scenarios/head_hs6.5.yaml
+  action_mode: pto_pti
+  control_interval: 0.5
+  hs_range: [3.0, 7.5]
+  machine_action: available
+extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml]
+episode_steps: 600            # 300 s episodes
+n_envs: 12                    # 4 ships per scenario
+total_timesteps: 1200000
+seed: 0
+ppo:
+  learning_rate: 3.0e-4
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.9                  # the load part is immediate: a short horizon learns faster
+  gae_lambda: 0.9
+  log_std_init: -1.0
+  net_arch: [64, 64]
+eval:
+  freq: 40000
+  n_episodes: 6
+  seed: 900000
+checkpoint_freq: 50000
