@@ -4,6 +4,14 @@
 # machine's own limits nor the battery's power ratings curtail a full action (the shipped
 # policy's commands are curtailed in 219 of 1,200 intervals in Hs 6.5 m, at the battery's
 # charge-power limit). Does the policy keep its smoothing without the curtailment?
+# Measured (2026-12-17; 1,201,152 steps in 1,504 s with the slow tests on the second core; held-
+# out seeds 10000-10019, 600 s): Hs 6.5 m brake-power std -48.2 % against the PI (best
+# checkpoint; final -44.5 %; the shipped policy -39.4 % by the ratio of the mean stds), fuel
+# 707.5 vs 708.6 kg, fuel equivalent 660.9 kg (it charges the battery, SOC up to 0.78), but
+# curtailed in 683 of 1,200 intervals (final 903): the policy saturates and the machine's
+# power limit binds when the engine speeds up within the 0.5 s interval (the range is taken at
+# its start). It does not generalise (10 seeds): parametric-roll case +18.8 % against the PI
+# (final -14.2 %), Hs 3.25 m -67.4 % (final +26.2 %). Not shipped.
 name: ppo_pto_pti_available_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0
