@@ -21,6 +21,7 @@ from numba import typed
 from physics.config.base import from_mapping
 from physics.config.loader import load
 from physics.config.scenario import ScenarioConfig
+from physics.hybrid.hybrid_kernels import command_range
 from physics.plant import layout as L
 from ship_env import kernels as K
 from ship_env.config import TRAINING_FIDELITY, EnvConfig
@@ -260,8 +261,6 @@ class ShipBatch:
         Torque control = action x max_machine_torque x the command range at the machine's
         speed and the SOC at the interval start (``hybrid_kernels.command_range``).
         """
-        from physics.hybrid.hybrid_kernels import command_range
-
         params = self.plant.builder.model.hybrid
         frac = self.cfg.max_machine_torque
         per_action = float(self.act_scale[0])          # N m of action 1 ("rated")
