@@ -26,6 +26,10 @@ class PPOConfig:
     """Hyper-parameters of :class:`stable_baselines3.PPO` (SB3's names and meanings)."""
 
     learning_rate: float = param(3e-4, unit="-", gt=0.0, le=1.0, doc="Adam step size")
+    learning_rate_final: float | None = param(
+        None, unit="-", gt=0.0, le=1.0,
+        doc="Adam step size at the end of training, reached linearly from learning_rate "
+            "(null: constant learning_rate)")
     n_steps: int = param(256, unit="-", ge=2, le=100_000,
                          doc="rollout length per env before each update")
     batch_size: int = param(256, unit="-", ge=2, le=1_000_000, doc="minibatch size")
@@ -47,6 +51,10 @@ class SACConfig:
     """Hyper-parameters of :class:`stable_baselines3.SAC` (SB3's names and meanings)."""
 
     learning_rate: float = param(3e-4, unit="-", gt=0.0, le=1.0, doc="Adam step size")
+    learning_rate_final: float | None = param(
+        None, unit="-", gt=0.0, le=1.0,
+        doc="Adam step size at the end of training, reached linearly from learning_rate "
+            "(null: constant learning_rate)")
     buffer_size: int = param(200_000, unit="-", ge=100, le=10_000_000, doc="replay size")
     learning_starts: int = param(2_000, unit="-", ge=0, le=1_000_000,
                                  doc="env steps before the first update")

@@ -107,20 +107,41 @@ def _algorithm(cfg: TrainConfig):
     return {"ppo": PPO, "sac": SAC}[cfg.algorithm]
 
 
+class LinearLearningRate:
+    """SB3 learning-rate schedule: ``start`` at the first update, ``end`` at the last.
+
+    SB3 calls it with the remaining progress (1 -> 0 over ``total_timesteps``); a class, not a
+    lambda, so that saved models load without this closure.
+    """
+
+    def __init__(self, start: float, end: float):
+        self.start, self.end = float(start), float(end)
+
+    def __call__(self, progress_remaining: float) -> float:
+        return self.end + (self.start - self.end) * progress_remaining
+
+
+def _learning_rate(h):
+    """The algorithm's learning rate: a constant, or a :class:`LinearLearningRate`."""
+    if h.learning_rate_final is None:
+        return h.learning_rate
+    return LinearLearningRate(h.learning_rate, h.learning_rate_final)
+
+
 def _new_model(cfg: TrainConfig, venv, tb: Path | None):
     algo = _algorithm(cfg)
     common = {"seed": cfg.seed, "device": "cpu", "verbose": 0,
               "tensorboard_log": None if tb is None else str(tb)}
     if cfg.algorithm == "ppo":
         h = cfg.ppo
-        return algo("MlpPolicy", venv, learning_rate=h.learning_rate, n_steps=h.n_steps,
+        return algo("MlpPolicy", venv, learning_rate=_learning_rate(h), n_steps=h.n_steps,
                     batch_size=h.batch_size, n_epochs=h.n_epochs, gamma=h.gamma,
                     gae_lambda=h.gae_lambda, clip_range=h.clip_range, ent_coef=h.ent_coef,
                     vf_coef=h.vf_coef, max_grad_norm=h.max_grad_norm,
                     policy_kwargs={"log_std_init": h.log_std_init,
                                    "net_arch": list(h.net_arch)}, **common)
     h = cfg.sac
-    return algo("MlpPolicy", venv, learning_rate=h.learning_rate, buffer_size=h.buffer_size,
+    return algo("MlpPolicy", venv, learning_rate=_learning_rate(h), buffer_size=h.buffer_size,
                 learning_starts=h.learning_starts, batch_size=h.batch_size, tau=h.tau,
                 gamma=h.gamma, train_freq=h.train_freq, gradient_steps=h.gradient_steps,
                 ent_coef="auto" if h.ent_coef is None else h.ent_coef,

@@ -259,10 +259,13 @@ class ShipBatch:
         """machine_action "available": rescale the torque controls to the command range.
 
         Torque control = action x max_machine_torque x the command range at the machine's
-        speed and the SOC at the interval start (``hybrid_kernels.command_range``).
+        speed and the SOC at the interval start (``hybrid_kernels.command_range``), the
+        narrowest of the ranges at that speed x (1 - m, 1, 1 + m) with m =
+        ``available_speed_margin``.
         """
         params = self.plant.builder.model.hybrid
         frac = self.cfg.max_machine_torque
+        margin = self.cfg.available_speed_margin
         per_action = float(self.act_scale[0])          # N m of action 1 ("rated")
         for i in np.flatnonzero(mask):
             soc = float(self.outs[i, L.O_BATTERY + L.B_SOC])
@@ -272,6 +275,10 @@ class ShipBatch:
                 w = float(self.outs[i, L.O_SIDE + s * L.N_SIDE + L.S_ENGINE_SPEED]) \
                     * self._machine_ratio
                 low, high = command_range(params, w, soc)
+                if margin > 0.0:
+                    for f in (1.0 - margin, 1.0 + margin):
+                        lo_f, hi_f = command_range(params, w * f, soc)
+                        low, high = max(low, lo_f), min(high, hi_f)
                 self.controls[i, col] = v * frac * (high if v > 0.0 else -low)
 
     def step(self, mask: np.ndarray) -> None:

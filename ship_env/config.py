@@ -92,6 +92,12 @@ class EnvConfig:
             "'available', max_machine_torque x the torque the machine can add at its speed and "
             "the SOC at the start of the interval, both machines alike, hotel share included "
             "(physics.hybrid.hybrid_kernels.command_range; -1 the same towards generating)")
+    available_speed_margin: float = param(
+        0.0, unit="-", ge=0.0, le=0.2,
+        doc="machine_action 'available': the range is the narrowest over machine speeds "
+            "within this fraction of the speed at the interval start, so that a full action "
+            "stays uncurtailed while the shaft speeds up or slows down by that much within "
+            "the interval (0: the range at the start speed)")
     terminate_on_soc: bool = param(False, doc="terminate when the SOC leaves soc_limits")
     soc_limits: tuple[float, float] | None = param(
         None, unit="-", ge=0.0, le=1.0,

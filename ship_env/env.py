@@ -160,6 +160,8 @@ class ShipPropulsionEnv(gym.Env):
       "available": action 1 = the torque the machine can add at its speed and the SOC at the
       interval start with both machines alike, hotel share included, so that neither the
       machine's nor the battery's limits curtail it there; default "rated");
+      ``available_speed_margin`` (-, 0: with "available", the range is the narrowest over
+      machine speeds within this fraction of the interval-start speed);
       ``terminate_on_soc`` (bool);
       ``soc_limits`` ((low, high) | None: the battery's soc_min, soc_max 0.2, 0.9);
       ``settle`` (s, 120); ``obs_clip`` (10); ``history`` (s shown by the renderer, 300);
@@ -181,6 +183,7 @@ class ShipPropulsionEnv(gym.Env):
                  hs_range: tuple[float, float] | list[float] | None = None,
                  max_setpoint_offset: float | None = None,
                  max_machine_torque: float | None = None, machine_action: str | None = None,
+                 available_speed_margin: float | None = None,
                  terminate_on_soc: bool | None = None,
                  soc_limits: tuple[float, float] | list[float] | None = None,
                  settle: float | None = None, obs_clip: float | None = None,
@@ -192,7 +195,7 @@ class ShipPropulsionEnv(gym.Env):
             wave_preview=as_tuple(wave_preview),
             hs_range=as_tuple(hs_range),
             max_setpoint_offset=max_setpoint_offset, max_machine_torque=max_machine_torque,
-            machine_action=machine_action,
+            machine_action=machine_action, available_speed_margin=available_speed_margin,
             terminate_on_soc=terminate_on_soc,
             soc_limits=as_tuple(soc_limits), settle=settle,
             obs_clip=obs_clip,

@@ -57,6 +57,7 @@ class ShipPropulsionVectorEnv(VectorEnv):
                  hs_range: tuple[float, float] | list[float] | None = None,
                  max_setpoint_offset: float | None = None,
                  max_machine_torque: float | None = None, machine_action: str | None = None,
+                 available_speed_margin: float | None = None,
                  terminate_on_soc: bool | None = None,
                  soc_limits: tuple[float, float] | list[float] | None = None,
                  settle: float | None = None, obs_clip: float | None = None,
@@ -82,7 +83,7 @@ class ShipPropulsionVectorEnv(VectorEnv):
             wave_preview=as_tuple(wave_preview),
             hs_range=as_tuple(hs_range),
             max_setpoint_offset=max_setpoint_offset, max_machine_torque=max_machine_torque,
-            machine_action=machine_action,
+            machine_action=machine_action, available_speed_margin=available_speed_margin,
             terminate_on_soc=terminate_on_soc,
             soc_limits=as_tuple(soc_limits), settle=settle,
             obs_clip=obs_clip, history=history)

@@ -171,3 +171,25 @@ def test_training_over_two_scenarios(tiny_config, tmp_path):
     with pytest.raises(ConfigError, match="n_envs = 3"):
         load_train_config(tiny_config(name="bad.yaml", n_envs=3,
                                       extra_scenarios=["scenarios/parametric_roll.yaml"]))
+
+
+def test_learning_rate_anneals_linearly(tiny_config, tmp_path):
+    """ppo.learning_rate_final: the Adam step size goes linearly from learning_rate to it over
+    total_timesteps (SB3 counts the progress over the whole run, resumed steps included); the
+    schedule is saved with the model."""
+    from agents.train import LinearLearningRate
+
+    sched = LinearLearningRate(3e-4, 3e-5)
+    assert sched(1.0) == pytest.approx(3e-4) and sched(0.0) == pytest.approx(3e-5)
+    assert sched(0.5) == pytest.approx(1.65e-4)
+    cfg = tiny_config(ppo={"learning_rate": 1e-3, "learning_rate_final": 1e-4})
+    out = tmp_path / "runs"
+    assert main(["train", str(cfg), "--total-timesteps", "128", "--out", str(out),
+                 "--no-progress"]) == 0
+    model = TrainedPolicy(out / "tiny" / "final").model
+    assert model.lr_schedule(1.0) == pytest.approx(1e-3)
+    assert model.lr_schedule(0.5) == pytest.approx(5.5e-4)
+    # the one update (after the one rollout of 2 x 64 steps) ran at the end: the final rate
+    assert model.policy.optimizer.param_groups[0]["lr"] == pytest.approx(1e-4)
+    with pytest.raises(ConfigError, match="learning_rate_final"):
+        from_mapping(TrainConfig, {"name": "x", "ppo": {"learning_rate_final": -1.0}})

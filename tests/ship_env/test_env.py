@@ -239,6 +239,29 @@ def test_available_machine_action_is_never_curtailed_at_full_action():
         ship_env.ShipPropulsionEnv(machine_action="full", **FAST)
 
 
+def test_available_speed_margin_keeps_full_actions_uncurtailed_in_waves():
+    """Saturated actions (+-1 held for 3 s, random signs) in Hs 6.5 m: with the range taken at
+    the interval-start speed the engine's speed-up within the interval curtails some of them
+    (the machine's power limit, P / w); with the range narrowest over +-3 % of that speed none.
+    Measured: 27 of 200 intervals above 1 % of the rated torque, then 0."""
+    counts = {}
+    for margin in (0.0, 0.03):
+        env = ship_env.ShipPropulsionEnv(scenario="scenarios/head_hs6.5.yaml",
+                                         machine_action="available",
+                                         available_speed_margin=margin, **FAST)
+        env.reset(seed=3)
+        rng = np.random.default_rng(0)
+        n = 0
+        for k in range(200):
+            if k % 6 == 0:
+                a = float(rng.choice([-1.0, 1.0]))
+            n += env.step(np.array([a, a]))[4]["curtailment"] > 0.01
+        counts[margin] = n
+    assert counts[0.0] >= 10 and counts[0.03] == 0
+    with pytest.raises(ConfigError, match="available_speed_margin"):
+        ship_env.ShipPropulsionEnv(available_speed_margin=0.5, **FAST)
+
+
 def test_checkers_pass_with_the_available_machine_action():
     from gymnasium.utils.env_checker import check_env as gym_check
 
