@@ -35,10 +35,12 @@ seed draws a 63-bit sea seed from its own generator, so the evaluation seas are 
 never trained on.
 
 All policies see the same plant and the same machine sizing: the scenario's machines (rated
-at 15 % of the engine MCR in the reference plant), ``max_machine_torque`` 1 (action 1 =
-full rating), and the evaluation's fidelity and settling (default: the env defaults,
-``ship_env.TRAINING_FIDELITY``). A trained policy runs with the observations, action mode
-and control interval it was trained with (from its ``policy.yaml``).
+at 15 % of the engine MCR in the reference plant), and the evaluation's fidelity and settling
+(default: the env defaults, ``ship_env.TRAINING_FIDELITY``). A trained policy runs with every
+other setting of the env it was trained with (from its ``policy.yaml``: observations, action
+mode, what an action of 1 means (``max_machine_torque``, ``machine_action``,
+``available_speed_margin``, ``max_setpoint_offset``), control interval, reward); the
+baselines with the env defaults.
 
 The engines of the reference plant run at 102.7 % MCR in calm water at the 24 kn setting
 (12.33 MW, with the 0.5 MW hotel share each shaft generator carries) and, in Hs 6.5 m head
@@ -51,6 +53,7 @@ not modelled).
 from __future__ import annotations
 
 import csv
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -97,6 +100,13 @@ _KN = 3600.0 / 1852.0
 _RPM = 60.0 / (2.0 * math.pi)
 
 
+EVALUATION_ENV_FIELDS = ("scenario", "episode_length", "fidelity", "hs_range",
+                         "terminate_on_soc", "settle", "history")
+"""Env settings the evaluation sets alike for every policy (the sea, the plant's fidelity and
+settling, the episode); a trained policy keeps every other setting of its training env (what
+its actions mean, what it observes, its reward)."""
+
+
 @dataclass
 class PolicySpec:
     """A policy to evaluate: its label, how to build it for a vector env, its env settings."""
@@ -120,11 +130,8 @@ def policy_spec(token: str) -> PolicySpec:
 
     pol = TrainedPolicy(token)
     e = pol.env_config
-    env = {"action_mode": e.action_mode, "observations": e.observations,
-           "wave_preview": e.wave_preview, "control_interval": e.control_interval,
-           "reward": e.reward, "max_setpoint_offset":
-           e.max_setpoint_offset, "max_machine_torque": e.max_machine_torque,
-           "soc_limits": e.soc_limits, "obs_clip": e.obs_clip}
+    env = {f.name: getattr(e, f.name) for f in dataclasses.fields(e)
+           if f.name not in EVALUATION_ENV_FIELDS}
     return PolicySpec(pol.name, lambda v: pol, env)
 
 
@@ -154,7 +161,6 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     env = dict(spec.env)
     env["fidelity"] = fidelity        # None: the env default, for every policy
     env["settle"] = settle
-    env["max_machine_torque"] = 1.0   # the same sizing for every policy: the full rating
     n_steps = int(round(duration / _interval(spec)))
     if n_steps < 2:
         raise ValueError(f"duration = {duration} s is shorter than two control intervals")

@@ -90,3 +90,30 @@ def test_cli_evaluate_rejects_bad_input(capsys):
     assert "--seeds" in capsys.readouterr().err
     assert main(["evaluate", "--policies", "no_such_policy", "--seeds", "1"]) == 2
     assert "no_such_policy" in capsys.readouterr().err
+
+
+def test_trained_policy_keeps_its_env_settings(tmp_path):
+    """A trained policy is evaluated with every setting of its training env (what its actions
+    mean, what it sees, its reward) except the ones the evaluation sets alike for every policy;
+    e.g. machine_action, which an earlier version dropped (an "available" policy then ran with
+    "rated" actions)."""
+    import dataclasses
+    import shutil
+
+    import yaml
+
+    from agents.evaluate import EVALUATION_ENV_FIELDS, policy_spec
+    from agents.policy import resolve_policy_path
+    from ship_env.config import EnvConfig
+
+    src = resolve_policy_path("ppo_pto_pti_head_hs6.5")
+    dst = tmp_path / "pol"
+    shutil.copytree(src, dst)
+    meta = yaml.safe_load((dst / "policy.yaml").read_text())
+    meta["env"].update(machine_action="available", available_speed_margin=0.03)
+    (dst / "policy.yaml").write_text(yaml.safe_dump(meta, sort_keys=False))
+    spec = policy_spec(str(dst))
+    names = {f.name for f in dataclasses.fields(EnvConfig)}
+    assert set(spec.env) == names - set(EVALUATION_ENV_FIELDS)
+    assert spec.env["machine_action"] == "available"
+    assert spec.env["available_speed_margin"] == 0.03
