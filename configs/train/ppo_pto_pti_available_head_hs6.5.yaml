@@ -4,14 +4,15 @@
 # machine's own limits nor the battery's power ratings curtail a full action (the shipped
 # policy's commands are curtailed in 219 of 1,200 intervals in Hs 6.5 m, at the battery's
 # charge-power limit). Does the policy keep its smoothing without the curtailment?
-# Measured (2026-12-17; 1,201,152 steps in 1,504 s with the slow tests on the second core; held-
-# out seeds 10000-10019, 600 s): Hs 6.5 m brake-power std -48.2 % against the PI (best
-# checkpoint; final -44.5 %; the shipped policy -39.4 % by the ratio of the mean stds), fuel
-# 707.5 vs 708.6 kg, fuel equivalent 660.9 kg (it charges the battery, SOC up to 0.78), but
-# curtailed in 683 of 1,200 intervals (final 903): the policy saturates and the machine's
-# power limit binds when the engine speeds up within the 0.5 s interval (the range is taken at
-# its start). It does not generalise (10 seeds): parametric-roll case +18.8 % against the PI
-# (final -14.2 %), Hs 3.25 m -67.4 % (final +26.2 %). Not shipped.
+# Measured (1,201,152 steps in 1,504 s with the slow tests on the second core; held-out seeds
+# 10000-10019, 600 s), re-evaluated 2026-12-17 after the evaluation was fixed to run a trained
+# policy with its own machine_action (it had run this policy with "rated" actions; the numbers
+# first recorded here, -48.2 % and 683 curtailed intervals, were of that mismatch): Hs 6.5 m
+# brake-power std -42.5 % against the PI (best checkpoint; final -40.8 %), fuel 710.1 vs
+# 708.6 kg, fuel equivalent 672.9 kg (it charges the battery, SOC up to 0.73), curtailed in
+# 14.8 of 1,200 intervals (final 22.4: the engine speeds up within the interval and the
+# machine's power limit binds on a saturated action; see available_speed_margin). 10 seeds:
+# Hs 3.25 m -64.0 % (final +7.9 %), parametric-roll case +24.5 % (final -7.9 %). Not shipped.
 name: ppo_pto_pti_available_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0

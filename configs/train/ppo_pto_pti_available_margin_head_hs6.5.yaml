@@ -3,6 +3,14 @@
 # that a saturated action is not curtailed when the engine speeds up within the interval, and
 # the learning rate annealed linearly to a tenth (that experiment's best and final checkpoints
 # differed by up to 90 points in the generalisation cases).
+# Measured (2026-12-17; seeds 0 and 1 side by side, 1,201,152 steps each in 1,886 / 1,879 s;
+# held-out seeds 10000-10019, 600 s; seed 0, best checkpoint, which was the last but one):
+# Hs 6.5 m brake-power std -45.8 % [-48.1, -43.5] against the PI (final -45.7 %), -33.5 %
+# against peak shaving, fuel 707.4 vs 708.6 kg, fuel equivalent 665.4 kg (SOC 0.60 -> 0.75),
+# curtailed in 0.75 of 1,200 intervals per seed; 10 seeds: parametric-roll case -10.3 %
+# (SOC -> 0.40), Hs 3.25 m +4.7 % (SOC -> 0.42: the policy motors there, fuel equivalent
+# 715.4 vs 713.3 kg), so it does not generalise to Hs 3.25 m. Seed 1's evaluation reward stayed
+# far below seed 0's (-284 against -236); not evaluated. Not shipped.
 name: ppo_pto_pti_available_margin_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0

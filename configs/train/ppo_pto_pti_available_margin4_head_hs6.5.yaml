@@ -1,0 +1,34 @@
+# Experiment: as ppo_pto_pti_available_margin_head_hs6.5 with a fourth group of 4 ships in
+# the Hs 3.25 m head sea (other seeds than the evaluation's), where that policy made the load
+# fluctuate more than the PI.
+name: ppo_pto_pti_available_margin4_head_hs6.5
+algorithm: ppo
+env_id: ShipPropulsion-v0
+env:
+  scenario: scenarios/head_hs6.5.yaml
+  action_mode: pto_pti
+  control_interval: 0.5
+  hs_range: [3.0, 7.5]
+  machine_action: available
+  available_speed_margin: 0.03   # range narrowest over +-3 % of the start speed
+extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml,
+                  scenarios/head_hs3.25.yaml]
+episode_steps: 600            # 300 s episodes
+n_envs: 16                    # 4 ships per scenario
+total_timesteps: 1200000
+seed: 0
+ppo:
+  learning_rate: 3.0e-4
+  learning_rate_final: 3.0e-5  # linear anneal: a stable final policy
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.9                  # the load part is immediate: a short horizon learns faster
+  gae_lambda: 0.9
+  log_std_init: -1.0
+  net_arch: [64, 64]
+eval:
+  freq: 40000
+  n_episodes: 8
+  seed: 900000
+checkpoint_freq: 50000
