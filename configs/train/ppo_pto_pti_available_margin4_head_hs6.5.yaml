@@ -1,6 +1,11 @@
 # Experiment: as ppo_pto_pti_available_margin_head_hs6.5 with a fourth group of 4 ships in
 # the Hs 3.25 m head sea (other seeds than the evaluation's), where that policy made the load
 # fluctuate more than the PI.
+# Measured (2026-12-17; seed 0, 1,200,128 steps in 1,615 s beside another training; held-out
+# seeds): Hs 6.5 m -31.4 % against the PI (best checkpoint, at 640,000 steps; final -27.4 %),
+# fuel 714.4 kg against 708.6 kg (final 709.7); 10 seeds: Hs 3.25 m -57.8 % (final -69.2 %),
+# parametric-roll case +31.0 % (final -44.9 %). The fourth group took the smoothing in Hs 6.5 m
+# down by a third. Not shipped.
 name: ppo_pto_pti_available_margin4_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0
