@@ -1,4 +1,4 @@
-"""What a rated shaft machine can take off the engine-load fluctuation at best (a static bound).
+"""What a rated shaft machine can take off the engine-load fluctuation: a static estimate.
 
 A PTO/PTI machine can hold its engine's brake power at the mean only while the fluctuation
 about that mean is within what the machine can add or take: at most ``pto`` [W] more generator
@@ -6,18 +6,19 @@ load (filling a dip of the engine's load, e.g. when the propeller emerges and un
 ``pti`` [W] more motor power (shaving a peak). A clairvoyant controller with no lag that used
 exactly that on the baseline's own record leaves the residual
 
-    r(t) = d(t) - clip(d(t), -pto, +pti),   d(t) = P(t) - mean(P),
+    r(t) = d(t) - clip(d(t), -pto, +pti),   d(t) = P(t) - mean(P).
 
-whose standard deviation bounds from below what any policy can reach with that machine, if
-the baseline's load record is what the machine has to fight (the bound is static: it ignores
-that the machine's own torque changes the shaft speed, the governor's response and the
-battery's charge-power limit, all of which make the real task harder).
+The estimate is static and not a strict bound: it takes the baseline's brake-power record as
+what the machine has to fight, while the machine's torque also changes the shaft speed and with
+it the governor's fuel response, which the estimate does not see, and it ignores the battery's
+charge-power limit. Policies of ``machine_action="available"`` have beaten it on the
+reference plant (-45.8 % against the estimate's -43.3 %, ``configs/train``, 2026-12-17).
 
 For the reference plant (``configs/propulsion/ropax_twin_screw.yaml``) the shaft generators
 carry the 1 MW hotel load (0.5 MW each) at zero command, so a 1.8 MW machine has
 ``pto = 1.3 MW`` of generator capacity left to fill a dip and ``pti = 2.3 MW`` of swing
 towards motoring (without the hotel load on the shafts: 1.8 MW either way);
-:func:`machine_capacities` computes these from the configs. The bound ignores the battery's
+:func:`machine_capacities` computes these from the configs. The estimate ignores the battery's
 power ratings (2.25 MW of charge in the reference plant, less than the 2 x 1.3 MW x 0.95 the
 two machines could put into it together).
 """
@@ -45,7 +46,7 @@ def machine_capacities(machine, hotel) -> tuple[float, float]:
 
 
 def clairvoyant_residual_std(power, pto: float, pti: float) -> np.ndarray:
-    """Standard deviation [W] of the fluctuation a clairvoyant machine cannot remove.
+    """Standard deviation [W] of the fluctuation a static clairvoyant machine leaves.
 
     ``power`` (n_samples, ...) [W] are baseline brake-power records along axis 0 (one per
     remaining index: seed, engine); ``pto``, ``pti`` [W] >= 0 (see the module docstring).

@@ -1,4 +1,4 @@
-# Experiment: as ppo_pto_pti_available_margin_head_hs6.5 with a fourth group of 4 ships in
+# Experiment: as ppo_pto_pti_head_hs6.5 (the shipped configuration, seed 0) with a fourth group of 4 ships in
 # the Hs 3.25 m head sea (other seeds than the evaluation's), where that policy made the load
 # fluctuate more than the PI.
 # Measured (2026-12-17; seed 0, 1,200,128 steps in 1,615 s beside another training; held-out

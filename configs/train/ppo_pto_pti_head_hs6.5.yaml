@@ -1,13 +1,25 @@
 # The shipped policy: PPO on the PTO/PTI torque of both shaft machines (rated at 15 % of the
-# engine MCR, configs/propulsion; action 1 is the full rating), trained on a mix of operating
-# points: a third of the ships in head seas Tz 12.5 s at the 24 kn setting with Hs drawn from
-# [3, 7.5] m, a third in Hs 6.5 m, and a third in the seed's parametric-roll case (Hs 4.5 m,
-# Tz 9.0 s at the 18 kn setting). Trained at the 24 kn head-sea point alone, the policy met at
-# 18 kn power levels it had never seen and made the power fluctuate more than the PI governor
-# there (+42 % to +167 % on the current physics, also with observations of the fluctuations
-# only: ppo_pto_pti_fluct_head_hs6.5.yaml). The seas of every training episode are new
-# realisations from the env's generator; the evaluation seeds (10000-10019) are held out.
+# engine MCR, configs/propulsion), machine_action "available": action +-1 is the torque the
+# machine and the battery give at the machine's speed and the SOC at the interval start, the
+# narrowest over +-3 % of that speed (available_speed_margin), so that a saturated action is
+# not curtailed when the shaft speeds up within the 0.5 s interval; the learning rate annealed
+# linearly to a tenth. Trained on a mix of operating points: a third of the ships in head seas
+# Tz 12.5 s at the 24 kn setting with Hs drawn from [3, 7.5] m, a third in Hs 6.5 m, a third in
+# the seed's parametric-roll case (Hs 4.5 m, Tz 9.0 s at the 18 kn setting); trained at the
+# 24 kn point alone, a policy made the power fluctuate more than the PI at 18 kn. The seas of
+# every training episode are new realisations; the evaluation seeds (10000-10019) are held out.
 # Evaluation during training: 6 ships on fixed seeds (900000 + i), 2 per scenario.
+# Seeds (2026-12-17, held-out seeds, 600 s; Hs 3.25 m and parametric roll on 10 seeds):
+#   seed 2 (shipped, best checkpoint = the last evaluation): Hs 6.5 m -43.3 %, curtailed in
+#     0.5 of 1,200 intervals per seed; Hs 3.25 m -38.2 %; parametric roll -14.0 %;
+#   seed 0: Hs 6.5 m -45.8 %, curtailed 0.75; Hs 3.25 m +4.7 % (it motors there: SOC -> 0.42);
+#     parametric roll -10.3 %;
+#   seed 1: evaluation reward -284 against seed 2's -229 (not evaluated further);
+#   seed 2 resumed to 2.4 M steps: best at 1.24 M steps -45.1 %, Hs 3.25 m -39.3 %,
+#     parametric roll -28.0 %; final (2.4 M) parametric roll +30.3 %;
+#   seed 2 with available_speed_margin 0.06: -43.0 %, no curtailment, parametric roll +38.9 %.
+# The residual curtailment of seed 2 (one interval in most seeds) is at the battery's charge-
+# power limit where the shaft speeds up by about 5 % within the interval.
 name: ppo_pto_pti_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0
@@ -16,14 +28,17 @@ env:
   action_mode: pto_pti
   control_interval: 0.5
   hs_range: [3.0, 7.5]
+  machine_action: available
+  available_speed_margin: 0.03   # range narrowest over +-3 % of the start speed
 extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml]
 episode_steps: 600            # 300 s episodes
 n_envs: 12                    # 4 ships per scenario
-total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,465 s (24 min,
+total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,626 s (27 min,
                               # with another training on the second core)
-seed: 0
+seed: 2                       # shipped: seed 2 (the other seeds in the header)
 ppo:
   learning_rate: 3.0e-4
+  learning_rate_final: 3.0e-5  # linear anneal: a stable final policy
   n_steps: 256
   batch_size: 256
   n_epochs: 10

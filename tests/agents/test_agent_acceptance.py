@@ -5,9 +5,9 @@ after 60 s) at the environments' training fidelity, the machines at their 1.8 MW
 rating for every policy. ``shipsim evaluate --seeds 20 --duration 600`` writes the same table.
 What holds is asserted; the issue's targets that the shipped policy does not reach are strict
 xfails that state the measured value (see the README's known limitations: propeller emergence
-drops the torque by more than a 15 % machine can supply, so even a clairvoyant machine of that
-rating cannot halve the fluctuation, and the policy charges the battery up to the charge-power
-limit of the machines).
+drops the torque by more than a 15 % machine can supply, and a static, clairvoyant estimate for
+a machine of that rating is -43.3 %; the policy's action range leaves a few intervals where the
+shaft speeds up by more than its 3 % speed margin and the battery's charge-power limit binds).
 """
 
 from __future__ import annotations
@@ -36,18 +36,17 @@ def hs65():
 
 
 def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
-    """Measured: -39.4 % against the PI (ratio of the mean stds; the table's mean per-seed change
-    is -39.7 % [-43.4, -35.9]), lower on every seed. Fuel: the
-    engines burn 709.6 against 708.6 kg, a paired difference per seed of
-    +1.0 +- 1.5 kg (95 %), i.e. not higher within the 95 % interval; with the energy the
-    battery has gained (SOC up to 0.69 on average) valued at the fuel it saves through the PTI,
-    689.5 kg. SOC 0.46-0.74 over the seeds (limits 0.2-0.9); no engine above
+    """Measured: -43.1 % against the PI (ratio of the mean stds; the table's mean per-seed change
+    is -43.3 % [-45.4, -41.3]), lower on every seed (ratios 0.50-0.65). Fuel: the engines burn
+    707.2 against 708.6 kg, a paired difference per seed of -1.5 +- 0.4 kg (95 %); with the
+    energy the battery has gained (SOC up to 0.72 on average) valued at the fuel it saves
+    through the PTI, 672.1 kg. SOC 0.57-0.80 over the seeds (limits 0.2-0.9); no engine above
     110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
     print(f"\n{policy}: brake-power std change vs PI: {change:.1f} %")
     assert np.all(_std(ppo) < _std(pi))                    # on every held-out seed
-    assert change < -35.0
+    assert change < -40.0
     d = ppo["fuel"] - pi["fuel"]                           # paired: the same seas
     half = 2.093 * d.std(ddof=1) / np.sqrt(d.size)         # t(0.975, 19)
     print(f"fuel {ppo['fuel'].mean():.1f} vs {pi['fuel'].mean():.1f} kg: difference "
@@ -59,26 +58,28 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
 
 
 def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy=POLICY):
-    """Measured: -25.9 % (0.566 vs 0.764 MW)."""
+    """Measured: -30.5 % (0.531 vs 0.764 MW)."""
     assert _std(hs65[policy]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
 
 
 @pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policy lowers "
-                   "the brake-power std by 39.7 % against the PI governor (target 50 %); a "
-                   "clairvoyant machine of the same rating reaches 43.3 % at best "
-                   "(test_halving_is_beyond_even_a_clairvoyant_machine)")
+                   "the brake-power std by 43.3 % against the PI governor (target 50 %); the "
+                   "static clairvoyant estimate for the same rating is 43.3 % "
+                   "(test_static_clairvoyant_estimate)")
 def test_shipped_policy_halves_the_fluctuation(hs65, policy=POLICY):
     pi, ppo = hs65["PI governor"], hs65[policy]
     assert _std(ppo).mean() <= 0.5 * _std(pi).mean()
 
 
-def test_halving_is_beyond_even_a_clairvoyant_machine():
-    """The -50 % target against the bound of :mod:`agents.bounds`: on the PI governor's own
-    records of the 20 held-out seeds, a lag-free, clairvoyant 1.8 MW machine (1.3 MW of
-    generator capacity left beside its hotel share to fill a dip, 2.3 MW of swing to shave a
-    peak) leaves 56.7 % of the brake-power standard deviation (a 43.3 % reduction at best;
-    the shipped policy reaches 39.7 %). The PI's fluctuation is 0.934 MW: the engines follow
-    the propeller load, whose dips at emergence are several MW."""
+def test_static_clairvoyant_estimate():
+    """The -50 % target against the static estimate of :mod:`agents.bounds`: on the PI
+    governor's own records of the 20 held-out seeds, a lag-free, clairvoyant 1.8 MW machine
+    (1.3 MW of generator capacity left beside its hotel share to fill a dip, 2.3 MW of swing to
+    shave a peak) leaves 56.7 % of the brake-power standard deviation (-43.3 %). It is not a
+    strict bound (the machine also changes the shaft speed and the governor's response): the
+    shipped policy reaches -43.3 %, a seed-0 policy of the same configuration -45.8 %. The PI's
+    fluctuation is 0.934 MW: the engines follow the propeller load, whose dips at emergence are
+    several MW."""
     from agents.bounds import clairvoyant_residual_std, machine_capacities
     from agents.evaluate import policy_spec, run_episodes
     from physics.config import load
@@ -94,9 +95,11 @@ def test_halving_is_beyond_even_a_clairvoyant_machine():
     assert ratio > 0.5
 
 
-@pytest.mark.xfail(strict=True, reason="machine torque is curtailed in about 219 of the 1,200 "
-                   "control intervals (at the battery's charge-power limit: the policy charges "
-                   "the battery, SOC 0.60 -> 0.69 on average), peak shaving in 98")
+@pytest.mark.xfail(strict=True, reason="machine torque is curtailed in 10 of the 24,000 "
+                   "control intervals of the 20 seeds (one in most seeds: the battery's "
+                   "charge-power limit where the shaft speeds up by about 5 % within the "
+                   "interval, beyond the 3 % speed margin of the action range), peak shaving "
+                   "in 98 per seed")
 def test_shipped_policy_has_no_limit_violation(hs65):
     assert hs65[POLICY]["violations"].sum() == 0
 
@@ -104,7 +107,7 @@ def test_shipped_policy_has_no_limit_violation(hs65):
 @pytest.mark.parametrize("scenario", ["head_hs3.25", "parametric_roll"])
 def test_shipped_policy_generalises(scenario):
     """Held-out Hs 3.25 m and the parametric-roll sea (10 seeds): not worse than the PI.
-    Measured on 20 seeds: -56.7 % and -47.9 % (trained at the 24 kn head-sea point alone, the
+    Measured on 10 seeds: -38.2 % and -14.0 % (trained at the 24 kn head-sea point alone, a
     policy had been +167 % worse than the PI in the parametric-roll case)."""
     res = evaluate_policies(["pi", POLICY], [scenario], SEEDS[:10], duration=600.0,
                             warmup=60.0, progress=False, keep_histories=False)

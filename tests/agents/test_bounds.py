@@ -1,4 +1,4 @@
-"""The clairvoyant-machine bound on load smoothing."""
+"""The static clairvoyant-machine estimate of load smoothing."""
 
 import dataclasses
 

@@ -56,9 +56,11 @@ env:
   - 7.5
   max_setpoint_offset: 0.03
   max_machine_torque: 1.0
+  machine_action: available
+  available_speed_margin: 0.03
   terminate_on_soc: false
   soc_limits: null
   settle: 120.0
   obs_clip: 10.0
   history: 300.0
-seed: 0
+seed: 2

@@ -28,6 +28,8 @@ env:
   - 7.5
   max_setpoint_offset: 0.03
   max_machine_torque: 1.0
+  machine_action: available
+  available_speed_margin: 0.03
   terminate_on_soc: false
   soc_limits: null
   settle: 120.0
@@ -40,13 +42,14 @@ extra_scenarios:
 - scenarios/parametric_roll.yaml
 parallel: false
 total_timesteps: 1200000
-seed: 0
+seed: 2
 torch_threads: 1
 normalize_observations: true
 normalize_reward: true
 clip_observations: 10.0
 ppo:
   learning_rate: 0.0003
+  learning_rate_final: 3.0e-05
   n_steps: 256
   batch_size: 256
   n_epochs: 10
@@ -62,6 +65,7 @@ ppo:
   - 64
 sac:
   learning_rate: 0.0003
+  learning_rate_final: null
   buffer_size: 200000
   learning_starts: 2000
   batch_size: 256
