@@ -253,27 +253,32 @@ def _latch(params, state, b, m, x, p, t, fuel):
 def _burn(params, state, b, idx):
     """Fuel mass [kg] that burns (is injected) during crank step ``idx`` -> ``idx + 1``.
 
-    Burning is counted from the first whole crank step at or after the start: for a start
-    between whole degrees (any load whose ``P_SOC + P_SOC_RETARD f_rel`` is not whole), the
-    Wiebe share between the start and the next whole degree is never injected, so slightly less
-    fuel than latched burns: 0.07-0.37 % of the charge at the steady states of the default
-    engine along the propeller law (25-100 % load), none at a whole-degree start. The fuel-rate
-    and SFOC outputs are those of the commanded fuel; the energy and mass accumulators count the
-    fuel that burns. Left as is: the engine's calibration and published results include it.
+    The Wiebe share burnt between the crank angles ``max(idx, soc)`` and ``idx + 1`` after the
+    latched start ``soc``: the step that holds a start between whole degrees burns the share
+    from the start to the next whole degree, so the whole latched charge burns over the cycle
+    (to round-off) for any start. Until 2026-12-17 that share was never injected (0.07-0.37 %
+    of the charge at the steady states of the default engine along the propeller law); the
+    packaged mean-value maps were regenerated with the correction. The fuel-rate and SFOC
+    outputs are those of the commanded fuel; the energy and mass accumulators count the fuel
+    that burns.
     """
     mf = state[b + C_MF]
     if mf <= 0.0:
         return 0.0
     a = idx - state[b + C_SOC]
-    if a < 0.0:
+    if a <= -1.0:
         a += N_CA
+    a0 = a
+    if a0 < 0.0:
+        # the step holds the start: burn from the start (angle 0) to the step's end, a + 1
+        a0 = 0.0
     dur = state[b + C_DUR]
     dur_p = params[P_DUR_P]
-    if a >= dur and a >= dur_p:
+    if a0 >= dur and a0 >= dur_p:
         return 0.0
     beta = params[P_BETA_P]
-    dx = (beta * _wiebe(params, T_WIEBE_P, a, a + 1.0, dur_p)
-          + (1.0 - beta) * _wiebe(params, T_WIEBE_D, a, a + 1.0, dur))
+    dx = (beta * _wiebe(params, T_WIEBE_P, a0, a + 1.0, dur_p)
+          + (1.0 - beta) * _wiebe(params, T_WIEBE_D, a0, a + 1.0, dur))
     return mf * dx
 
 

@@ -289,14 +289,15 @@ def test_start_of_combustion_wraps_into_one_cycle(engine, f_rel):
     assert all(math.isfinite(d) and d >= 0.0 for d in burnt)
     assert sum(burnt) <= max(fuel, 0.0) * (1.0 + 1e-12)
     if 0.0 < f_rel <= 1.6:
-        # the whole charge burns, less the share of the fraction of a degree between a start
-        # that falls between crank steps and the next whole degree (see _burn): 0.4 % at most
+        # the whole charge burns, the share between a start that falls between crank steps
+        # and the next whole degree included (up to 0.4 % of the charge before 2026-12-17)
+        assert sum(burnt) == pytest.approx(fuel, rel=1e-12)
         frac = math.ceil(soc) - soc
-        beta, dur = p[L.P_BETA_P], state[b + L.C_DUR]
-        lost = (beta * _wiebe(p, L.T_WIEBE_P, 0.0, frac, p[L.P_DUR_P])
-                + (1.0 - beta) * _wiebe(p, L.T_WIEBE_D, 0.0, frac, dur))
-        assert lost < 5e-3
-        assert sum(burnt) == pytest.approx(fuel * (1.0 - lost), rel=1e-12)
+        if frac > 0.0:
+            beta, dur = p[L.P_BETA_P], state[b + L.C_DUR]
+            first = (beta * _wiebe(p, L.T_WIEBE_P, 0.0, frac, p[L.P_DUR_P])
+                     + (1.0 - beta) * _wiebe(p, L.T_WIEBE_D, 0.0, frac, dur))
+            assert burnt[math.floor(soc) % 720] == pytest.approx(fuel * first, rel=1e-12)
 
 
 def test_wiebe_share_of_a_negative_or_nan_angle_reads_inside_the_table(engine):
