@@ -9,17 +9,23 @@
 # 24 kn point alone, a policy made the power fluctuate more than the PI at 18 kn. The seas of
 # every training episode are new realisations; the evaluation seeds (10000-10019) are held out.
 # Evaluation during training: 6 ships on fixed seeds (900000 + i), 2 per scenario.
-# Seeds (2026-12-17, held-out seeds, 600 s; Hs 3.25 m and parametric roll on 10 seeds):
-#   seed 2 (shipped, best checkpoint = the last evaluation): Hs 6.5 m -43.3 %, curtailed in
-#     0.5 of 1,200 intervals per seed; Hs 3.25 m -38.2 %; parametric roll -14.0 %;
-#   seed 0: Hs 6.5 m -45.8 %, curtailed 0.75; Hs 3.25 m +4.7 % (it motors there: SOC -> 0.42);
-#     parametric roll -10.3 %;
-#   seed 1: evaluation reward -284 against seed 2's -229 (not evaluated further);
-#   seed 2 resumed to 2.4 M steps: best at 1.24 M steps -45.1 %, Hs 3.25 m -39.3 %,
-#     parametric roll -28.0 %; final (2.4 M) parametric roll +30.3 %;
-#   seed 2 with available_speed_margin 0.06: -43.0 %, no curtailment, parametric roll +38.9 %.
-# The residual curtailment of seed 2 (one interval in most seeds) is at the battery's charge-
-# power limit where the shaft speeds up by about 5 % within the interval.
+# Seeds on the current physics (2026-12-17, after the cycle engine's burn correction and the
+# governor's re-tuning; held-out seeds 10000-10019, 600 s; Hs 3.25 m and parametric roll on
+# 10 seeds; brake-power std change against the PI, mean of the per-seed changes):
+#   seed 0 (shipped, best checkpoint at 1,159,884 steps; 1,201,152 steps in 1,486 s with another
+#     training and evaluations on the second core): Hs 6.5 m -44.9 %, curtailed in 0.3 of
+#     1,200 intervals per seed; Hs 3.25 m -19.7 %; parametric roll -15.4 %; final -44.8 %;
+#   seed 2: Hs 6.5 m -38.9 % (final -39.4 %), fuel +0.3 kg against the PI; Hs 3.25 m -51.2 %;
+#     parametric roll -8.3 %;
+#   SEED3
+#   the previous shipped policy (seed 2 on the physics before the correction, where it made
+#     -43.3 %) on the current physics: -39.5 %.
+# On the earlier physics: seed 0 -45.8 % but +4.7 % at Hs 3.25 m; seed 1 evaluation reward
+# -284 against seed 2's -229; seed 2 resumed to 2.4 M steps: best (1.24 M) -45.1 %, final
+# +30.3 % in the parametric-roll case; seed 2 with available_speed_margin 0.06: -43.0 %, no
+# curtailment, parametric roll +38.9 %.
+# The residual curtailment (a few intervals of the 20 seeds) is at the battery's charge-power
+# limit where the shaft speeds up by more than the 3 % margin within the interval.
 name: ppo_pto_pti_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0
@@ -33,9 +39,9 @@ env:
 extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml]
 episode_steps: 600            # 300 s episodes
 n_envs: 12                    # 4 ships per scenario
-total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,626 s (27 min,
+total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,486 s (25 min,
                               # with another training on the second core)
-seed: 2                       # shipped: seed 2 (the other seeds in the header)
+seed: 0                       # shipped: seed 0 (the other seeds in the header)
 ppo:
   learning_rate: 3.0e-4
   learning_rate_final: 3.0e-5  # linear anneal: a stable final policy

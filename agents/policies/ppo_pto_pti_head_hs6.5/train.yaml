@@ -42,7 +42,7 @@ extra_scenarios:
 - scenarios/parametric_roll.yaml
 parallel: false
 total_timesteps: 1200000
-seed: 2
+seed: 0
 torch_threads: 1
 normalize_observations: true
 normalize_reward: true

@@ -28,6 +28,8 @@ env:
   - 7.5
   max_setpoint_offset: 0.03
   max_machine_torque: 1.0
+  machine_action: rated
+  available_speed_margin: 0.0
   terminate_on_soc: false
   soc_limits: null
   settle: 120.0
@@ -45,6 +47,7 @@ normalize_reward: true
 clip_observations: 10.0
 ppo:
   learning_rate: 0.0003
+  learning_rate_final: null
   n_steps: 256
   batch_size: 256
   n_epochs: 10
@@ -60,6 +63,7 @@ ppo:
   - 64
 sac:
   learning_rate: 0.0003
+  learning_rate_final: null
   buffer_size: 200000
   learning_starts: 2000
   batch_size: 256
