@@ -21,8 +21,7 @@ env:
 extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml]
 episode_steps: 600            # 300 s episodes
 n_envs: 12                    # 4 ships per scenario
-total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,626 s (27 min,
-                              # with another training on the second core)
+total_timesteps: 1200000
 seed: 2
 ppo:
   learning_rate: 3.0e-4

@@ -6,7 +6,7 @@ rating for every policy. ``shipsim evaluate --seeds 20 --duration 600`` writes t
 What holds is asserted; the issue's targets that the shipped policy does not reach are strict
 xfails that state the measured value (see the README's known limitations: propeller emergence
 drops the torque by more than a 15 % machine can supply, and a static, clairvoyant estimate for
-a machine of that rating is -43.3 %; the policy's action range leaves a few intervals where the
+a machine of that rating is -42.0 %; the policy's action range leaves a few intervals where the
 shaft speeds up by more than its 3 % speed margin and the battery's charge-power limit binds).
 """
 
@@ -36,11 +36,11 @@ def hs65():
 
 
 def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
-    """Measured: -43.1 % against the PI (ratio of the mean stds; the table's mean per-seed change
-    is -43.3 % [-45.4, -41.3]), lower on every seed (ratios 0.50-0.65). Fuel: the engines burn
-    707.2 against 708.6 kg, a paired difference per seed of -1.5 +- 0.4 kg (95 %); with the
-    energy the battery has gained (SOC up to 0.72 on average) valued at the fuel it saves
-    through the PTI, 672.1 kg. SOC 0.57-0.80 over the seeds (limits 0.2-0.9); no engine above
+    """Measured: -44.7 % against the PI (ratio of the mean stds; the table's mean per-seed change
+    is -44.9 % [-47.1, -42.8]), lower on every seed (ratios 0.49-0.64). Fuel: the engines burn
+    707.5 against 708.4 kg, a paired difference per seed of -0.9 +- 0.6 kg (95 %); with the
+    energy the battery has gained (SOC up to 0.74 on average) valued at the fuel it saves
+    through the PTI, 666.6 kg. SOC 0.57-0.79 over the seeds (limits 0.2-0.9); no engine above
     110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
@@ -58,13 +58,13 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
 
 
 def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy=POLICY):
-    """Measured: -30.5 % (0.531 vs 0.764 MW)."""
+    """Measured: -32.4 % (0.534 vs 0.790 MW)."""
     assert _std(hs65[policy]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
 
 
 @pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policy lowers "
-                   "the brake-power std by 43.3 % against the PI governor (target 50 %); the "
-                   "static clairvoyant estimate for the same rating is 43.3 % "
+                   "the brake-power std by 44.7 % against the PI governor (target 50 %); the "
+                   "static clairvoyant estimate for the same rating is 42.0 % "
                    "(test_static_clairvoyant_estimate)")
 def test_shipped_policy_halves_the_fluctuation(hs65, policy=POLICY):
     pi, ppo = hs65["PI governor"], hs65[policy]
@@ -75,11 +75,10 @@ def test_static_clairvoyant_estimate():
     """The -50 % target against the static estimate of :mod:`agents.bounds`: on the PI
     governor's own records of the 20 held-out seeds, a lag-free, clairvoyant 1.8 MW machine
     (1.3 MW of generator capacity left beside its hotel share to fill a dip, 2.3 MW of swing to
-    shave a peak) leaves 56.7 % of the brake-power standard deviation (-43.3 %). It is not a
+    shave a peak) leaves 58.0 % of the brake-power standard deviation (-42.0 %). It is not a
     strict bound (the machine also changes the shaft speed and the governor's response): the
-    shipped policy reaches -43.3 %, a seed-0 policy of the same configuration -45.8 %. The PI's
-    fluctuation is 0.934 MW: the engines follow the propeller load, whose dips at emergence are
-    several MW."""
+    shipped policy leaves 55.3 % (-44.7 %). The PI's fluctuation is 0.965 MW: the engines
+    follow the propeller load, whose dips at emergence are several MW."""
     from agents.bounds import clairvoyant_residual_std, machine_capacities
     from agents.evaluate import policy_spec, run_episodes
     from physics.config import load
@@ -95,11 +94,10 @@ def test_static_clairvoyant_estimate():
     assert ratio > 0.5
 
 
-@pytest.mark.xfail(strict=True, reason="machine torque is curtailed in 10 of the 24,000 "
-                   "control intervals of the 20 seeds (one in most seeds: the battery's "
-                   "charge-power limit where the shaft speeds up by about 5 % within the "
-                   "interval, beyond the 3 % speed margin of the action range), peak shaving "
-                   "in 98 per seed")
+@pytest.mark.xfail(strict=True, reason="machine torque is curtailed in 6 of the 24,000 "
+                   "control intervals of the 20 seeds (the battery's charge-power limit "
+                   "where the shaft speeds up by more than the 3 % speed margin of the action "
+                   "range within the interval), peak shaving in 97 per seed")
 def test_shipped_policy_has_no_limit_violation(hs65):
     assert hs65[POLICY]["violations"].sum() == 0
 
@@ -107,8 +105,9 @@ def test_shipped_policy_has_no_limit_violation(hs65):
 @pytest.mark.parametrize("scenario", ["head_hs3.25", "parametric_roll"])
 def test_shipped_policy_generalises(scenario):
     """Held-out Hs 3.25 m and the parametric-roll sea (10 seeds): not worse than the PI.
-    Measured on 10 seeds: -38.2 % and -14.0 % (trained at the 24 kn head-sea point alone, a
-    policy had been +167 % worse than the PI in the parametric-roll case)."""
+    Measured on 10 seeds: -19.7 % and -15.4 % (20 seeds: -20.0 % and -16.0 %; trained at the
+    24 kn head-sea point alone, a policy had been +167 % worse than the PI in the parametric-roll
+    case)."""
     res = evaluate_policies(["pi", POLICY], [scenario], SEEDS[:10], duration=600.0,
                             warmup=60.0, progress=False, keep_histories=False)
     pi, ppo = res["per_seed"][(scenario, "PI governor")], res["per_seed"][(scenario, POLICY)]
