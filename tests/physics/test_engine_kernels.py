@@ -300,6 +300,22 @@ def test_start_of_combustion_wraps_into_one_cycle(engine, f_rel):
             assert burnt[math.floor(soc) % 720] == pytest.approx(fuel * first, rel=1e-12)
 
 
+def test_burnt_fuel_is_smooth_in_the_fuel_across_whole_degrees(engine):
+    """The charge that burns is the latched charge for any start, so the burnt fuel per unit of
+    latched fuel has no sawtooth as the start moves through a degree (8 deg per unit relative
+    fuel in the default engine: a whole degree every 0.125 of rated fuel). Before the
+    2026-12-17 correction it fell by up to 0.6 % within each such step of the fuel (measured)."""
+    p = engine.params
+    b = L.S_CYL
+    shares = []
+    for f_rel in np.linspace(0.30, 0.60, 61):       # starts across more than two degrees
+        state = np.zeros(engine.n_states)
+        fuel = f_rel * p[L.P_MF_RATED]
+        _latch(p, state, b, 1.0, 0.0, 3.0e5, 400.0, fuel)
+        shares.append(sum(_burn(p, state, b, idx) for idx in range(720)) / fuel)
+    np.testing.assert_allclose(shares, 1.0, rtol=1e-12)
+
+
 def test_wiebe_share_of_a_negative_or_nan_angle_reads_inside_the_table(engine):
     p = engine.params
     assert _wiebe(p, L.T_WIEBE_D, -30.0, -29.0, 60.0) == 0.0
