@@ -17,7 +17,8 @@
 #     1,200 intervals per seed; Hs 3.25 m -19.7 %; parametric roll -15.4 %; final -44.8 %;
 #   seed 2: Hs 6.5 m -38.9 % (final -39.4 %), fuel +0.3 kg against the PI; Hs 3.25 m -51.2 %;
 #     parametric roll -8.3 %;
-#   SEED3
+#   seed 3: Hs 6.5 m -39.4 %, Hs 3.25 m -65.8 %, parametric roll +53.1 % (best checkpoint);
+#     final -30.9 %, -68.5 %, -23.5 %;
 #   the previous shipped policy (seed 2 on the physics before the correction, where it made
 #     -43.3 %) on the current physics: -39.5 %.
 # On the earlier physics: seed 0 -45.8 % but +4.7 % at Hs 3.25 m; seed 1 evaluation reward
