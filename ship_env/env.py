@@ -47,8 +47,8 @@ class ShipPropulsionEnv(gym.Env):
          setpoint; action 1 = ``max_setpoint_offset`` x engine rated speed. The offset
          passes the governor's setpoint-rate limiter (0.75 rpm/s in the reference engine):
          a step of action 1 (15.4 rpm) is reached by the setpoint after about 20 s, and
-         the engine follows as far as its torque limit allows (+8.8 rpm after 30 s at
-         the 24 kn setting, measured).
+         the engine follows as far as its torque limit allows (+9.0 rpm after 30 s in
+         calm water at the 24 kn setting, measured 2026-12-17).
     mode ``both`` (n = 4)              [torque port, torque stbd, offset port, offset stbd]
     ===  ===========================  =============================================  ========
 
