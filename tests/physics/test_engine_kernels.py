@@ -290,7 +290,7 @@ def test_start_of_combustion_wraps_into_one_cycle(engine, f_rel):
     assert sum(burnt) <= max(fuel, 0.0) * (1.0 + 1e-12)
     if 0.0 < f_rel <= 1.6:
         # the whole charge burns, the share between a start that falls between crank steps
-        # and the next whole degree included (up to 0.4 % of the charge before 2026-12-17)
+        # and the next whole degree included (up to 0.6 % of the charge before 2026-12-17)
         assert sum(burnt) == pytest.approx(fuel, rel=1e-12)
         frac = math.ceil(soc) - soc
         if frac > 0.0:
