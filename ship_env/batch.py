@@ -21,6 +21,7 @@ from numba import typed
 from physics.config.base import from_mapping
 from physics.config.loader import load
 from physics.config.scenario import ScenarioConfig
+from physics.hybrid import hybrid_kernels as HK
 from physics.hybrid.hybrid_kernels import command_range
 from physics.plant import layout as L
 from ship_env import kernels as K
@@ -114,8 +115,18 @@ class ShipBatch:
         self.scale = np.concatenate([scale, np.full(m, WAVE_SCALE)])
         self.n_obs = len(self.obs_names)
         self.act_names = action_names(cfg.action_mode)
+        # machine_action "tracking": the plant reads the torque controls as fractions of the
+        # range the machine and the battery give at each evaluation (COMMAND_FRACTION); the
+        # plant's cached model is shared, so this batch steps a copy with that command mode
+        tracking = cfg.machine_action == "tracking" and cfg.action_mode != "setpoint"
+        self.model = b.model
+        if tracking:
+            hybrid = b.model.hybrid.copy()
+            hybrid[HK.H_COMMAND_MODE] = HK.COMMAND_FRACTION
+            self.model = b.model._replace(hybrid=hybrid)
         self.act_cols, self.act_scale = action_scale(
-            cfg.action_mode, cfg.max_machine_torque * machine.rated_torque,
+            cfg.action_mode,
+            cfg.max_machine_torque * (1.0 if tracking else machine.rated_torque),
             cfg.max_setpoint_offset * b.engine.rated_speed)
         self.n_act = len(self.act_names)
         # machine_action "available": the torque columns are rescaled at every step to the
@@ -177,7 +188,7 @@ class ShipBatch:
         if self.parallel:
             self._models = typed.List()
             for _ in range(n):
-                self._models.append(b.model)
+                self._models.append(self.model)
 
     # ------------------------------------------------------------------------------------------
     @property
@@ -219,7 +230,7 @@ class ShipBatch:
         self._observe(mask)
 
     def _observe(self, mask: np.ndarray) -> None:
-        K.batch_observe(self.plant.builder.model, self.ships, self.states, self.outs, self.aux,
+        K.batch_observe(self.model, self.ships, self.states, self.outs, self.aux,
                         mask, self.src, self.ref, self.mref, self.scale, self.cfg.obs_clip,
                         self.preview, *self.pv, self.obs)
 
@@ -289,7 +300,7 @@ class ShipBatch:
                 self.n_sub, self.rp, self.aux, self.outs, self.accs, self.src, self.ref,
                 self.mref, self.scale, self.cfg.obs_clip, self.preview, *self.pv, self.obs)
             return
-        K.batch_interval(self.plant.builder.model, self.ships, self.states, self.memories,
+        K.batch_interval(self.model, self.ships, self.states, self.memories,
                          self.controls, mask, self.n_sub, self.rp, self.aux, self.outs,
                          self.accs, self.src, self.ref, self.mref, self.scale,
                          self.cfg.obs_clip, self.preview, *self.pv, self.obs)

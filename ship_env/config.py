@@ -86,12 +86,15 @@ class EnvConfig:
     max_machine_torque: float = param(1.0, unit="-", gt=0.0, le=1.0,
                                       doc="machine torque of action 1, fraction of its rating")
     machine_action: str = param(
-        "rated", choices=("rated", "available"),
+        "rated", choices=("rated", "available", "tracking"),
         doc="what a machine action of 1 means: 'rated', max_machine_torque x the rated torque "
             "(the machine's and the battery's limits and the hotel share act on it); "
             "'available', max_machine_torque x the torque the machine can add at its speed and "
             "the SOC at the start of the interval, both machines alike, hotel share included "
-            "(physics.hybrid.hybrid_kernels.command_range; -1 the same towards generating)")
+            "(physics.hybrid.hybrid_kernels.command_range; -1 the same towards generating); "
+            "'tracking', max_machine_torque x that range at every evaluation within the "
+            "interval (the plant's COMMAND_FRACTION mode): the torque follows the range as the "
+            "shaft speed and the SOC change, so an action in [-1, 1] is never curtailed")
     available_speed_margin: float = param(
         0.0, unit="-", ge=0.0, le=0.2,
         doc="machine_action 'available': the range is the narrowest over machine speeds "

@@ -159,7 +159,9 @@ class ShipPropulsionEnv(gym.Env):
       ``max_machine_torque`` (-, of rated torque, 1.0); ``machine_action`` ("rated" |
       "available": action 1 = the torque the machine can add at its speed and the SOC at the
       interval start with both machines alike, hotel share included, so that neither the
-      machine's nor the battery's limits curtail it there; default "rated");
+      machine's nor the battery's limits curtail it there | "tracking": action 1 = that
+      torque at every plant evaluation within the interval, so that it follows the range as
+      the shaft speed and the SOC change and is never curtailed; default "rated");
       ``available_speed_margin`` (-, 0: with "available", the range is the narrowest over
       machine speeds within this fraction of the interval-start speed);
       ``terminate_on_soc`` (bool);

@@ -2,6 +2,13 @@
 
 Per call (one evaluation of the coupled step):
 
+0. With the command mode ``COMMAND_FRACTION`` (``H_COMMAND_MODE``), each side's command is a
+   fraction c in [-1, 1] of the range :func:`command_range` gives at this evaluation's machine
+   speed and SOC: command = c x high for c > 0 (motoring), c x (-low) for c < 0 (generating),
+   times (1 - 1e-9) so that round-off never reports a curtailment at c = +-1. The command then
+   follows the machine's and the battery's limits within a control interval, and a command
+   within [-1, 1] is never curtailed while both machines are commanded alike. With
+   ``COMMAND_TORQUE`` (the default) the command is a torque [N m].
 1. Each side's torque request is the agent's command plus, with the hotel load supplied through
    the PTOs, a generator torque -P_hotel / (2 eta_gen w_m) (split equally). A side at or below
    its machine's minimum speed (where it can give no torque) gets no hotel share in its request:
@@ -28,6 +35,7 @@ from physics.hybrid import battery_kernels as bk
 from physics.hybrid import machine_kernels as mk
 
 __all__ = ["hybrid_derivatives", "command_range", "N_PARAMS", "N_OUTPUTS",
+           "COMMAND_TORQUE", "COMMAND_FRACTION",
            "FLAG_DISCHARGE_POWER", "FLAG_SOC_LOW", "FLAG_CHARGE_POWER", "FLAG_SOC_HIGH",
            "FLAG_HOTEL_TO_BATTERY"]
 
@@ -39,7 +47,16 @@ H_HOTEL_POWER = H_BATTERY + bk.N_PARAMS
 """hotel load on the bus [W]"""
 H_HOTEL_THROUGH_PTO = H_HOTEL_POWER + 1
 """1.0: the machines generate the hotel load; 0.0: the battery supplies it"""
-N_PARAMS = H_HOTEL_THROUGH_PTO + 1
+H_COMMAND_MODE = H_HOTEL_THROUGH_PTO + 1
+"""what a torque command is: ``COMMAND_TORQUE`` or ``COMMAND_FRACTION``"""
+N_PARAMS = H_COMMAND_MODE + 1
+
+COMMAND_TORQUE = 0.0
+"""command mode: the command is the machine torque [N m] (PTI > 0, PTO < 0)"""
+COMMAND_FRACTION = 1.0
+"""command mode: the command is a fraction [-] of :func:`command_range` at each evaluation"""
+FRACTION_INSIDE = 1.0 - 1e-9
+"""share of the range a command of +-1 gets in ``COMMAND_FRACTION`` mode (round-off margin)"""
 
 FLAG_DISCHARGE_POWER = 8.0
 """PTI curtailed by the battery's discharge power rating"""
@@ -74,7 +91,10 @@ O_CHARGE_LIMIT = 13
 """charge power limit at this SOC [W]"""
 O_SOC = 14
 """state of charge [-]"""
-O_BATTERY = 15
+O_COMMAND = 15
+"""commanded machine torque before the hotel share [N m] (2 values): the command itself, or
+in ``COMMAND_FRACTION`` mode the torque its fraction of the range is"""
+O_BATTERY = 17
 """start of the battery's own outputs (``battery_kernels.O_*``: current, voltages, loss ...)"""
 N_OUTPUTS = O_BATTERY + bk.N_OUTPUTS
 
@@ -162,7 +182,9 @@ def hybrid_derivatives(params, battery_state, machine_speed, torque_command, tor
     machine_speed : float64[2]
         Machine speeds, port and starboard [rad/s].
     torque_command : float64[2]
-        Commanded machine torques, port and starboard [N m] (PTI positive, PTO negative).
+        Commanded machine torques, port and starboard [N m] (PTI positive, PTO negative), or
+        with ``H_COMMAND_MODE`` = ``COMMAND_FRACTION`` fractions [-] of :func:`command_range`
+        (see the module docstring).
     torque_out : float64[2]
         Delivered machine torques [N m], written (feed the shaft lines).
     dstate : float64[battery_kernels.N_STATES]
@@ -175,11 +197,17 @@ def hybrid_derivatives(params, battery_state, machine_speed, torque_command, tor
     p_hotel = params[H_HOTEL_POWER]
     through_pto = params[H_HOTEL_THROUGH_PTO] > 0.5
     soc = battery_state[bk.S_SOC]
+    fraction = params[H_COMMAND_MODE] == COMMAND_FRACTION
     p_motor = 0.0
     p_gen = 0.0
     for s in range(2):
         w = machine_speed[s]
-        q_req, q, flags = _side_torque(mp, w, torque_command[s], p_hotel, through_pto)
+        command = torque_command[s]
+        if fraction:
+            low, high = command_range(params, w, soc)
+            command *= FRACTION_INSIDE * (high if command > 0.0 else -low)
+        out[O_COMMAND + s] = command
+        q_req, q, flags = _side_torque(mp, w, command, p_hotel, through_pto)
         torque_out[s] = q
         pe = mk.machine_electric_power(mp, q, w)
         out[O_TORQUE_REQUEST + s] = q_req

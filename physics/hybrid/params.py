@@ -46,7 +46,8 @@ def build_battery_params(battery: BatteryConfig) -> np.ndarray:
 
 
 def build_hybrid_params(machine: ShaftMachineConfig, battery: BatteryConfig,
-                        hotel: HotelLoadConfig | None = None) -> np.ndarray:
+                        hotel: HotelLoadConfig | None = None, command: str = "torque"
+                        ) -> np.ndarray:
     """Flat parameters of :func:`physics.hybrid.hybrid_kernels.hybrid_derivatives` (``H_*``).
 
     Parameters
@@ -57,13 +58,21 @@ def build_hybrid_params(machine: ShaftMachineConfig, battery: BatteryConfig,
         The battery on the bus.
     hotel : HotelLoadConfig, optional
         Hotel load (None: no hotel load).
+    command : {"torque", "fraction"}
+        What a machine command is: a torque [N m] (``COMMAND_TORQUE``), or a fraction [-] in
+        [-1, 1] of the range the machine and the battery give at each evaluation
+        (``COMMAND_FRACTION``, see :mod:`physics.hybrid.hybrid_kernels`).
     """
+    modes = {"torque": hk.COMMAND_TORQUE, "fraction": hk.COMMAND_FRACTION}
+    if command not in modes:
+        raise ValueError(f"command = {command!r}; allowed: {', '.join(map(repr, modes))}")
     hotel = hotel if hotel is not None else HotelLoadConfig()
     p = np.zeros(hk.N_PARAMS)
     p[hk.H_MACHINE:hk.H_MACHINE + mk.N_PARAMS] = build_machine_params(machine)
     p[hk.H_BATTERY:hk.H_BATTERY + bk.N_PARAMS] = build_battery_params(battery)
     p[hk.H_HOTEL_POWER] = hotel.power
     p[hk.H_HOTEL_THROUGH_PTO] = 1.0 if hotel.through_pto else 0.0
+    p[hk.H_COMMAND_MODE] = modes[command]
     return p
 
 

@@ -309,7 +309,7 @@ def _write_outputs(model, sk, pw, state, control, dt, out):
         out[o + L.S_SETPOINT] = go[GK.G_OUT_SETPOINT]
         out[o + L.S_SMOKE] = go[GK.G_OUT_SMOKE_ACTIVE]
         out[o + L.S_TORQUE_LIM] = go[GK.G_OUT_TORQUE_ACTIVE]
-        out[o + L.S_MACHINE_CMD] = control[L.C_MACHINE + side]
+        out[o + L.S_MACHINE_CMD] = pw.hyb_out0[HK.O_COMMAND + side]
         out[o + L.S_MACHINE_TORQUE] = pw.m_torque0[side]
         out[o + L.S_MACHINE_CURTAIL] = pw.hyb_out0[HK.O_CURTAILMENT + side]
         out[o + L.S_MACHINE_FLAGS] = pw.hyb_out0[HK.O_FLAGS + side]

@@ -10,6 +10,11 @@ Controls (``C_*``, physical units; the environments scale their actions to these
 C_MACHINE_PORT / _STBD  torque command of each PTO/PTI machine (PTI > 0, PTO < 0)     N m
 C_SETPOINT_PORT / _STBD governor speed setpoint offset added to the base setpoint    rad/s
 ======================  ===========================================================  ======
+
+A model whose hybrid parameters have the command mode ``COMMAND_FRACTION``
+(:mod:`physics.hybrid.hybrid_kernels`) reads ``C_MACHINE_*`` as fractions [-] in [-1, 1] of the
+range the machine and the battery give at each evaluation; ``S_MACHINE_CMD`` is then the torque
+that fraction is at the step start.
 """
 
 from __future__ import annotations
@@ -85,7 +90,7 @@ S_RACK = 20          # governor rack [-]
 S_SETPOINT = 21      # rate-limited setpoint [rad/s]
 S_SMOKE = 22         # smoke limiter active [0/1]
 S_TORQUE_LIM = 23    # torque limiter active [0/1]
-S_MACHINE_CMD = 24   # machine torque requested [N m]
+S_MACHINE_CMD = 24   # machine torque commanded, before the hotel share [N m]
 S_MACHINE_TORQUE = 25  # delivered [N m]
 S_MACHINE_CURTAIL = 26  # requested - delivered [N m]
 S_MACHINE_FLAGS = 27    # curtailment flags (bit mask)

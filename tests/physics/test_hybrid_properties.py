@@ -233,3 +233,58 @@ def test_command_range_is_the_uncurtailed_range_of_both_machines(cfg, through_pt
                 hk.hybrid_derivatives(params, state, speeds, np.array([beyond, beyond]), q, ds,
                                       out)
                 assert np.all(np.abs(out[hk.O_CURTAILMENT:hk.O_CURTAILMENT + 2]) > 0.0)
+
+
+def test_fraction_commands_are_never_curtailed_for_random_states(cfg):
+    """``COMMAND_FRACTION`` mode: commands in [-1, 1] are that fraction of ``command_range`` at
+    each side's speed and the SOC, and add no curtailment (to the range's 1e-9 round-off
+    margin) to what a zero command has, over random forward speeds (incl. at and below the
+    minimum speed), SOC (incl. the bands and slightly beyond the limits), mixed PTO / PTI
+    fractions, hotel loads and the three batteries (ratings or the circuit binding). A zero
+    command is curtailed only where the hotel share alone exceeds the machine's limit (machine
+    speed below ~720 rpm with the 1 MW hotel load on the ramp of its torque limit)."""
+    m = cfg.machine
+    rng = np.random.default_rng(77)
+    batteries = _batteries(cfg)
+    names = list(batteries)
+    q = np.zeros(2)
+    ds = np.zeros(bk.N_STATES)
+    out = np.zeros(hk.N_OUTPUTS)
+    at_bound = uncurtailed = 0
+    for i in range(3000):
+        name = names[i % len(names)]
+        battery = batteries[name]
+        soc, speeds, _, hotel, through_pto = _random_state(rng, cfg, battery)
+        speeds = np.abs(speeds)                    # the plant's shafts turn forward
+        frac = rng.uniform(-1.0, 1.0, 2)
+        if rng.random() < 0.3:                     # full actions, either way
+            frac = rng.choice([-1.0, 1.0], 2)
+        hot = HotelLoadConfig(power=hotel, through_pto=through_pto)
+        params = build_hybrid_params(m, battery, hot, command="fraction")
+        torque = build_hybrid_params(m, battery, hot)
+        st = np.array([soc, 0.0, 0.0])
+        out0 = np.zeros(hk.N_OUTPUTS)
+        hk.hybrid_derivatives(params, st, speeds, np.zeros(2), q, ds, out0)
+        hk.hybrid_derivatives(params, st, speeds, frac, q, ds, out)
+        ctx = (name, soc, speeds.tolist(), frac.tolist(), hotel, through_pto)
+        for s in range(2):
+            low, high = hk.command_range(torque, speeds[s], soc)
+            bound = high if frac[s] > 0.0 else -low
+            expected = frac[s] * hk.FRACTION_INSIDE * bound
+            assert out[hk.O_COMMAND + s] == pytest.approx(expected, rel=1e-15, abs=1e-12), ctx
+            zero = abs(out0[hk.O_CURTAILMENT + s])
+            assert abs(out[hk.O_CURTAILMENT + s]) <= zero + 1e-7 * m.rated_torque, ctx
+            uncurtailed += zero == 0.0
+            at_bound += abs(frac[s]) == 1.0 and bound > 0.0 and zero == 0.0
+        # the same commands as torques in the torque mode give the same plant
+        q_t = np.zeros(2)
+        out_t = np.zeros(hk.N_OUTPUTS)
+        hk.hybrid_derivatives(torque, st, speeds, out[hk.O_COMMAND:hk.O_COMMAND + 2].copy(),
+                              q_t, np.zeros(bk.N_STATES), out_t)
+        np.testing.assert_array_equal(q_t, q)
+    assert at_bound > 500 and uncurtailed > 4000
+
+
+def test_unknown_command_mode_is_refused(cfg):
+    with pytest.raises(ValueError, match="command = 'power'.*'torque', 'fraction'"):
+        build_hybrid_params(cfg.machine, cfg.battery, command="power")

@@ -262,10 +262,72 @@ def test_available_speed_margin_keeps_full_actions_uncurtailed_in_waves():
         ship_env.ShipPropulsionEnv(available_speed_margin=0.5, **FAST)
 
 
-def test_checkers_pass_with_the_available_machine_action():
+def test_tracking_machine_action_is_never_curtailed_in_waves():
+    """machine_action="tracking": the torque follows the command range at every plant
+    evaluation, so the saturated random-sign actions of the margin test above (Hs 6.5 m, seed
+    3) are never curtailed at all, where "available" without a margin is (the machine's power
+    limit as the engine speeds up within the interval). Measured: 27 intervals then 0."""
+    counts, largest = {}, {}
+    for mode in ("available", "tracking"):
+        env = ship_env.ShipPropulsionEnv(scenario="scenarios/head_hs6.5.yaml",
+                                         machine_action=mode, **FAST)
+        env.reset(seed=3)
+        rng = np.random.default_rng(0)
+        n, big = 0, 0.0
+        for k in range(200):
+            if k % 6 == 0:
+                a = float(rng.choice([-1.0, 1.0]))
+            c = env.step(np.array([a, a]))[4]["curtailment"]
+            n += c > 0.01
+            big = max(big, c)
+        counts[mode], largest[mode] = n, big
+    assert counts["available"] >= 10
+    assert counts["tracking"] == 0 and largest["tracking"] < 1e-6
+
+
+def test_tracking_action_is_the_fraction_of_the_range_and_leaves_other_envs_alone():
+    """A tracking env steps its own copy of the shared plant model: a "rated" env made after
+    it runs as one made before it (bit for bit), a zero action gives the "rated" env's
+    trajectory (the same physics), and a half action commands half the available torque."""
+    def run(mode, a, steps=6):
+        env = ship_env.ShipPropulsionEnv(scenario="scenarios/head_hs6.5.yaml",
+                                         machine_action=mode, **FAST)
+        obs, _ = env.reset(seed=1)
+        rows = [obs]
+        for _ in range(steps):
+            rows.append(env.step(np.array([a, a]))[0])
+        return env, np.array(rows)
+
+    _, before = run("rated", 0.5)
+    _, zero_tracking = run("tracking", 0.0)
+    env_t, _ = run("tracking", 0.5)
+    _, after = run("rated", 0.5)
+    _, zero_rated = run("rated", 0.0)
+    np.testing.assert_array_equal(before, after)
+    np.testing.assert_array_equal(zero_tracking, zero_rated)
+    from physics.hybrid import hybrid_kernels as hk
+    from physics.plant import layout as L
+
+    batch = env_t._batch
+    assert batch.model.hybrid[hk.H_COMMAND_MODE] == hk.COMMAND_FRACTION
+    assert batch.plant.builder.model.hybrid[hk.H_COMMAND_MODE] == hk.COMMAND_TORQUE
+    out = batch.outs[0]
+    ratio = float(batch.scenario.propulsion.machine.speed_ratio)
+    for s in range(2):
+        o = L.O_SIDE + s * L.N_SIDE
+        w = out[o + L.S_ENGINE_SPEED] * ratio
+        _, high = hk.command_range(batch.plant.builder.model.hybrid, w,
+                                   out[L.O_BATTERY + L.B_SOC])
+        # the command is of the step-start speed, the speed output of the step end: within a
+        # 0.1 s plant step the speed (and the range, P / w where the battery binds) moves ~0.1 %
+        assert out[o + L.S_MACHINE_CMD] == pytest.approx(0.5 * high, rel=5e-3)
+
+
+@pytest.mark.parametrize("machine_action", ["available", "tracking"])
+def test_checkers_pass_with_the_range_machine_actions(machine_action):
     from gymnasium.utils.env_checker import check_env as gym_check
 
-    env = make(machine_action="available")
+    env = make(machine_action=machine_action)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         gym_check(env.unwrapped, skip_render_check=True)
