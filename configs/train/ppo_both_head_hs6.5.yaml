@@ -1,13 +1,15 @@
-# Experiment (not shipped): the shipped configuration (ppo_pto_pti_head_hs6.5.yaml) with
-# action_mode "both": the PTO/PTI torque of both machines (machine_action "available", 3 %
-# speed margin) and the two governor setpoint offsets (3 % of rated speed per unit action,
-# through the governor's 0.75 rpm/s setpoint-rate limiter).
+# Experiment (not shipped): the configuration shipped until 2026-12-17
+# (ppo_pto_pti_available_margin3_head_hs6.5.yaml) with action_mode "both": the PTO/PTI torque of
+# both machines (machine_action "available", 3 % speed margin) and the two governor setpoint
+# offsets (3 % of rated speed per unit action, through the governor's 0.75 rpm/s setpoint-rate
+# limiter).
 # Result (2026-12-17, seed 2, 1,201,152 steps in 1,402 s; held-out seeds 10000-10019, 600 s;
 # lighter points on 10 seeds): Hs 6.5 m -25.2 % against the PI (best checkpoint; final
 # -25.4 %), no curtailment. It lets the battery carry load more than it smooths: fuel 651.3
 # against the PI's 708.4 kg with SOC 0.60 -> 0.47 (fuel equivalent 688.7 kg), speed 22.1
 # against 22.2 kn; Hs 3.25 m -46.0 %, parametric roll +9.1 %. Within this training budget the
-# setpoint offsets made the load smoothing worse, not better (the pto_pti policy: -44.9 %).
+# setpoint offsets made the load smoothing worse, not better (the pto_pti policy of that
+# configuration: -44.9 %).
 name: ppo_both_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0

@@ -1,32 +1,30 @@
 # The shipped policy: PPO on the PTO/PTI torque of both shaft machines (rated at 15 % of the
-# engine MCR, configs/propulsion), machine_action "available": action +-1 is the torque the
-# machine and the battery give at the machine's speed and the SOC at the interval start, the
-# narrowest over +-3 % of that speed (available_speed_margin), so that a saturated action is
-# not curtailed when the shaft speeds up within the 0.5 s interval; the learning rate annealed
-# linearly to a tenth. Trained on a mix of operating points: a third of the ships in head seas
-# Tz 12.5 s at the 24 kn setting with Hs drawn from [3, 7.5] m, a third in Hs 6.5 m, a third in
-# the seed's parametric-roll case (Hs 4.5 m, Tz 9.0 s at the 18 kn setting); trained at the
-# 24 kn point alone, a policy made the power fluctuate more than the PI at 18 kn. The seas of
-# every training episode are new realisations; the evaluation seeds (10000-10019) are held out.
-# Evaluation during training: 6 ships on fixed seeds (900000 + i), 2 per scenario.
-# Seeds on the current physics (2026-12-17, after the cycle engine's burn correction and the
-# governor's re-tuning; held-out seeds 10000-10019, 600 s; Hs 3.25 m and parametric roll on
-# 10 seeds; brake-power std change against the PI, mean of the per-seed changes):
-#   seed 0 (shipped, best checkpoint at 1,159,884 steps; 1,201,152 steps in 1,486 s with another
-#     training and evaluations on the second core): Hs 6.5 m -44.9 %, curtailed in 0.3 of
-#     1,200 intervals per seed; Hs 3.25 m -19.7 %; parametric roll -15.4 %; final -44.8 %;
-#   seed 2: Hs 6.5 m -38.9 % (final -39.4 %), fuel +0.3 kg against the PI; Hs 3.25 m -51.2 %;
-#     parametric roll -8.3 %;
-#   seed 3: Hs 6.5 m -39.4 %, Hs 3.25 m -65.8 %, parametric roll +53.1 % (best checkpoint);
-#     final -30.9 %, -68.5 %, -23.5 %;
-#   the previous shipped policy (seed 2 on the physics before the correction, where it made
-#     -43.3 %) on the current physics: -39.5 %.
-# On the earlier physics: seed 0 -45.8 % but +4.7 % at Hs 3.25 m; seed 1 evaluation reward
-# -284 against seed 2's -229; seed 2 resumed to 2.4 M steps: best (1.24 M) -45.1 %, final
-# +30.3 % in the parametric-roll case; seed 2 with available_speed_margin 0.06: -43.0 %, no
-# curtailment, parametric roll +38.9 %.
-# The residual curtailment (a few intervals of the 20 seeds) is at the battery's charge-power
-# limit where the shaft speeds up by more than the 3 % margin within the interval.
+# engine MCR, configs/propulsion), machine_action "tracking": action +-1 is the torque the
+# machine and the battery give at the machine's speed and the SOC at every plant evaluation
+# within the 0.5 s interval (the plant's COMMAND_FRACTION mode, physics.hybrid.hybrid_kernels),
+# both machines alike, hotel share included, and an action in between the same fraction of it,
+# so that a full action follows the range as the shaft speeds up or slows down and no action
+# in [-1, 1] is ever curtailed. The learning rate annealed linearly to a tenth. Trained on a mix
+# of operating points: a third of the ships in head seas Tz 12.5 s at the 24 kn setting with Hs
+# drawn from [3, 7.5] m, a third in Hs 6.5 m, a third in the seed's parametric-roll case
+# (Hs 4.5 m, Tz 9.0 s at the 18 kn setting); trained at the 24 kn point alone, a policy made the
+# power fluctuate more than the PI at 18 kn. The seas of every training episode are new
+# realisations; the evaluation seeds (10000-10019) are held out. Evaluation during training:
+# 6 ships on fixed seeds (900000 + i), 2 per scenario.
+# Seeds (2026-12-17; held-out seeds 10000-10019, 600 s; Hs 3.25 m and parametric roll on 10
+# seeds; brake-power std change against the PI, mean of the per-seed changes; two trainings
+# side by side on the two cores, 1,201,152 steps each):
+#   seed 0 (shipped, best checkpoint at 1,159,884 steps; 1,232 s): Hs 6.5 m -46.5 %
+#     [-48.7, -44.2], no interval curtailed; Hs 3.25 m -20.6 %, parametric roll -32.8 %;
+#     final -46.5 %, -20.3 %, -32.6 %;
+#   seed 2 (1,209 s): Hs 6.5 m -44.3 % (final -42.2 %), no curtailment; Hs 3.25 m -43.6 %;
+#     parametric roll -2.5 % (final +10.5 %);
+#   seed 0 with a longer horizon (ratio of the mean stds, fuel paired against the PI):
+#     gamma 0.95: -35.9 % best, -39.7 % final, fuel +3.5 / +2.8 kg; gamma 0.97 with
+#     gae_lambda 0.95: -43.4 %, fuel +1.4 kg (the shipped gamma 0.9: -46.3 %, fuel -1.6 kg).
+# With machine_action "available" (the range at the interval start, narrowest over +-3 % of the
+# speed: ppo_pto_pti_available_margin3_head_hs6.5.yaml, shipped before) the same seed made
+# -44.9 % with 6 of the 24,000 intervals curtailed where the shaft sped up beyond the margin.
 name: ppo_pto_pti_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0
@@ -35,12 +33,11 @@ env:
   action_mode: pto_pti
   control_interval: 0.5
   hs_range: [3.0, 7.5]
-  machine_action: available
-  available_speed_margin: 0.03   # range narrowest over +-3 % of the start speed
+  machine_action: tracking      # action +-1 follows the range at every plant evaluation
 extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml]
 episode_steps: 600            # 300 s episodes
 n_envs: 12                    # 4 ships per scenario
-total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,486 s (25 min,
+total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,232 s (21 min,
                               # with another training on the second core)
 seed: 0                       # shipped: seed 0 (the other seeds in the header)
 ppo:

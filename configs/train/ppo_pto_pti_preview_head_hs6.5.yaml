@@ -1,8 +1,8 @@
-# PPO on the PTO/PTI torque with a wave-radar preview: the incident-wave elevation 0, 60 and
-# 120 m ahead of the bow joins the observations. Trained on the same mix of operating points as
-# the shipped ppo_pto_pti_head_hs6.5.yaml (24 kn head seas with Hs from [3, 7.5] m and Hs 6.5 m,
-# and the 18 kn parametric-roll case); trained at the head-sea point alone on the current
-# physics it reached only -21.6 % brake-power std against the PI (peak shaving -18.3 %).
+# PPO on the PTO/PTI torque with a wave-radar preview: the incident-wave elevation 0, 60 and 120
+# m ahead of the bow joins the observations. Trained on the same mix of operating points as the
+# shipped ppo_pto_pti_head_hs6.5.yaml of its time (24 kn head seas with Hs from [3, 7.5] m and
+# Hs 6.5 m, and the 18 kn parametric-roll case); trained at the head-sea point alone on the
+# current physics it reached only -21.6 % brake-power std against the PI (peak shaving -18.3 %).
 # Measured (1,201,152 steps in 1,105 s, 20 held-out seeds of Hs 6.5 m): -34.2 % against the PI
 # for the best checkpoint (-29.8 % final), fuel 713.0 against 708.6 kg. Not shipped.
 name: ppo_pto_pti_preview_head_hs6.5

@@ -6,8 +6,7 @@ rating for every policy. ``shipsim evaluate --seeds 20 --duration 600`` writes t
 What holds is asserted; the issue's targets that the shipped policy does not reach are strict
 xfails that state the measured value (see the README's known limitations: propeller emergence
 drops the torque by more than a 15 % machine can supply, and a static, clairvoyant estimate for
-a machine of that rating is -42.0 %; the policy's action range leaves a few intervals where the
-shaft speeds up by more than its 3 % speed margin and the battery's charge-power limit binds).
+a machine of that rating is -42.0 %).
 """
 
 from __future__ import annotations
@@ -36,11 +35,11 @@ def hs65():
 
 
 def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
-    """Measured: -44.7 % against the PI (ratio of the mean stds; the table's mean per-seed change
-    is -44.9 % [-47.1, -42.8]), lower on every seed (ratios 0.49-0.64). Fuel: the engines burn
-    707.5 against 708.4 kg, a paired difference per seed of -0.9 +- 0.6 kg (95 %); with the
-    energy the battery has gained (SOC up to 0.74 on average) valued at the fuel it saves
-    through the PTI, 666.6 kg. SOC 0.57-0.79 over the seeds (limits 0.2-0.9); no engine above
+    """Measured: -46.3 % against the PI (ratio of the mean stds; the table's mean per-seed change
+    is -46.5 % [-48.7, -44.2]), lower on every seed (ratios 0.47-0.63). Fuel: the engines burn
+    706.8 against 708.4 kg, a paired difference per seed of -1.6 +- 0.6 kg (95 %); with the
+    energy the battery has gained (SOC up to 0.75 on average) valued at the fuel it saves
+    through the PTI, 662.6 kg. SOC 0.57-0.79 over the seeds (limits 0.2-0.9); no engine above
     110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
@@ -58,12 +57,12 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
 
 
 def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy=POLICY):
-    """Measured: -32.4 % (0.534 vs 0.790 MW)."""
+    """Measured: -34.4 % (0.518 vs 0.790 MW)."""
     assert _std(hs65[policy]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
 
 
 @pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policy lowers "
-                   "the brake-power std by 44.7 % against the PI governor (target 50 %); the "
+                   "the brake-power std by 46.3 % against the PI governor (target 50 %); the "
                    "static clairvoyant estimate for the same rating is 42.0 % "
                    "(test_static_clairvoyant_estimate)")
 def test_shipped_policy_halves_the_fluctuation(hs65, policy=POLICY):
@@ -77,7 +76,7 @@ def test_static_clairvoyant_estimate():
     (1.3 MW of generator capacity left beside its hotel share to fill a dip, 2.3 MW of swing to
     shave a peak) leaves 58.0 % of the brake-power standard deviation (-42.0 %). It is not a
     strict bound (the machine also changes the shaft speed and the governor's response): the
-    shipped policy leaves 55.3 % (-44.7 %). The PI's fluctuation is 0.965 MW: the engines
+    shipped policy leaves 53.7 % (-46.3 %). The PI's fluctuation is 0.965 MW: the engines
     follow the propeller load, whose dips at emergence are several MW."""
     from agents.bounds import clairvoyant_residual_std, machine_capacities
     from agents.evaluate import policy_spec, run_episodes
@@ -94,18 +93,21 @@ def test_static_clairvoyant_estimate():
     assert ratio > 0.5
 
 
-@pytest.mark.xfail(strict=True, reason="machine torque is curtailed in 6 of the 24,000 "
-                   "control intervals of the 20 seeds (the battery's charge-power limit "
-                   "where the shaft speeds up by more than the 3 % speed margin of the action "
-                   "range within the interval), peak shaving in 97 per seed")
 def test_shipped_policy_has_no_limit_violation(hs65):
-    assert hs65[POLICY]["violations"].sum() == 0
+    """No interval of the 20 seeds with an engine above 110 % MCR, the SOC out of its limits,
+    a plant failure or a machine torque curtailed by more than 1 % of its rating: with
+    machine_action "tracking" an action in [-1, 1] follows the range the machines and the
+    battery give at every plant evaluation (the policy shipped before, "available" with a 3 %
+    speed margin, was curtailed in 6 of the 24,000 intervals). Peak shaving, which commands
+    torques, is curtailed in 97 intervals per seed (a metric, not asserted here)."""
+    m = hs65[POLICY]
+    assert m["violations"].sum() == 0 and m["curtailed"].sum() == 0
 
 
 @pytest.mark.parametrize("scenario", ["head_hs3.25", "parametric_roll"])
 def test_shipped_policy_generalises(scenario):
     """Held-out Hs 3.25 m and the parametric-roll sea (10 seeds): not worse than the PI.
-    Measured on 10 seeds: -19.7 % and -15.4 % (20 seeds: -20.0 % and -16.0 %; trained at the
+    Measured on 10 seeds: -20.6 % and -32.8 % (20 seeds: -20.8 % and -31.4 %; trained at the
     24 kn head-sea point alone, a policy had been +167 % worse than the PI in the parametric-roll
     case)."""
     res = evaluate_policies(["pi", POLICY], [scenario], SEEDS[:10], duration=600.0,

@@ -24,10 +24,12 @@ def test_make_vec_uses_native_vector_env():
     assert venv.action_space.shape == (3, 2)
 
 
-@pytest.mark.parametrize("mode", ["pto_pti", "both"])
-def test_vector_equals_single_envs_bit_for_bit(mode):
+@pytest.mark.parametrize("mode, machine_action", [("pto_pti", "rated"), ("both", "rated"),
+                                                  ("pto_pti", "tracking")])
+def test_vector_equals_single_envs_bit_for_bit(mode, machine_action):
     n, steps = 3, 12
-    kw = {**FAST, "action_mode": mode, "wave_preview": (30.0,), "hs_range": (3.0, 6.5)}
+    kw = {**FAST, "action_mode": mode, "wave_preview": (30.0,), "hs_range": (3.0, 6.5),
+          "machine_action": machine_action}
     venv = gym.make_vec("ShipPropulsion-v0", num_envs=n, **kw)
     envs = [gym.make("ShipPropulsion-v0", **kw) for _ in range(n)]
     rng = np.random.default_rng(7)
@@ -148,9 +150,12 @@ def test_sb3_adapter_trains_without_subprocvecenv():
 
 
 @pytest.mark.slow
-def test_parallel_kernel_equals_serial():
-    """The prange kernel (compiles for about a minute) gives the serial trajectories exactly."""
-    kw = {**FAST, "action_mode": "both", "wave_preview": (20.0,)}
+@pytest.mark.parametrize("machine_action", ["rated", "tracking"])
+def test_parallel_kernel_equals_serial(machine_action):
+    """The prange kernel (compiles for about a minute) gives the serial trajectories exactly,
+    also with the per-batch plant model of machine_action "tracking"."""
+    kw = {**FAST, "action_mode": "both", "wave_preview": (20.0,),
+          "machine_action": machine_action}
     a = ship_env.ShipPropulsionVectorEnv(4, parallel=True, **kw)
     b = ship_env.ShipPropulsionVectorEnv(4, **kw)
     oa, _ = a.reset(seed=3)

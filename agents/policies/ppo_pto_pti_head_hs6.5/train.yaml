@@ -28,8 +28,8 @@ env:
   - 7.5
   max_setpoint_offset: 0.03
   max_machine_torque: 1.0
-  machine_action: available
-  available_speed_margin: 0.03
+  machine_action: tracking
+  available_speed_margin: 0.0
   terminate_on_soc: false
   soc_limits: null
   settle: 120.0
