@@ -7,8 +7,10 @@ Per call (one evaluation of the coupled step):
    speed and SOC: command = c x high for c > 0 (motoring), c x (-low) for c < 0 (generating),
    times (1 - 1e-9) so that round-off never reports a curtailment at c = +-1. The command then
    follows the machine's and the battery's limits within a control interval, and a command
-   within [-1, 1] is never curtailed while both machines are commanded alike. With
-   ``COMMAND_TORQUE`` (the default) the command is a torque [N m].
+   within [-1, 1], either side, alike or mixed, adds no curtailment to what a zero command has
+   (which is curtailed only where the hotel share alone exceeds the machine's limit, on the
+   ramp of its torque limit at low speed). For forward machine speeds (w >= 0: the plant's
+   shafts do not reverse). With ``COMMAND_TORQUE`` (the default) the command is a torque [N m].
 1. Each side's torque request is the agent's command plus, with the hotel load supplied through
    the PTOs, a generator torque -P_hotel / (2 eta_gen w_m) (split equally). A side at or below
    its machine's minimum speed (where it can give no torque) gets no hotel share in its request:
