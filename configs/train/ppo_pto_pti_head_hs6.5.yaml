@@ -4,27 +4,32 @@
 # within the 0.5 s interval (the plant's COMMAND_FRACTION mode, physics.hybrid.hybrid_kernels),
 # both machines alike, hotel share included, and an action in between the same fraction of it,
 # so that a full action follows the range as the shaft speeds up or slows down and no action
-# in [-1, 1] is ever curtailed. The learning rate annealed linearly to a tenth. Trained on a mix
-# of operating points: a third of the ships in head seas Tz 12.5 s at the 24 kn setting with Hs
-# drawn from [3, 7.5] m, a third in Hs 6.5 m, a third in the seed's parametric-roll case
-# (Hs 4.5 m, Tz 9.0 s at the 18 kn setting); trained at the 24 kn point alone, a policy made the
-# power fluctuate more than the PI at 18 kn. The seas of every training episode are new
-# realisations; the evaluation seeds (10000-10019) are held out. Evaluation during training:
-# 6 ships on fixed seeds (900000 + i), 2 per scenario.
-# Seeds (2026-12-17; held-out seeds 10000-10019, 600 s; Hs 3.25 m and parametric roll on 10
-# seeds; brake-power std change against the PI, mean of the per-seed changes; two trainings
-# side by side on the two cores, 1,201,152 steps each):
-#   seed 0 (shipped, best checkpoint at 1,159,884 steps; 1,232 s): Hs 6.5 m -46.5 %
-#     [-48.7, -44.2], no interval curtailed; Hs 3.25 m -20.6 %, parametric roll -32.8 %;
-#     final -46.5 %, -20.3 %, -32.6 %;
-#   seed 2 (1,209 s): Hs 6.5 m -44.3 % (final -42.2 %), no curtailment; Hs 3.25 m -43.6 %;
-#     parametric roll -2.5 % (final +10.5 %);
-#   seed 0 with a longer horizon (ratio of the mean stds, fuel paired against the PI):
-#     gamma 0.95: -35.9 % best, -39.7 % final, fuel +3.5 / +2.8 kg; gamma 0.97 with
-#     gae_lambda 0.95: -43.4 %, fuel +1.4 kg (the shipped gamma 0.9: -46.3 %, fuel -1.6 kg).
+# in [-1, 1] is ever curtailed. The load part of the reward penalises the brake power's
+# deviation from its 120 s moving mean (the default 30 s leaves the slower swings of the wave
+# groups unpenalised, which the evaluation's standard deviation over 540 s counts; the
+# fluctuation observations use the same mean). The learning rate annealed linearly to a tenth.
+# Trained on a mix of operating points: a third of the ships in head seas Tz 12.5 s at the
+# 24 kn setting with Hs drawn from [3, 7.5] m, a third in Hs 6.5 m, a third in the seed's
+# parametric-roll case (Hs 4.5 m, Tz 9.0 s at the 18 kn setting); trained at the 24 kn point
+# alone, a policy made the power fluctuate more than the PI at 18 kn. The seas of every
+# training episode are new realisations; the evaluation seeds (10000-10019) are held out.
+# Evaluation during training: 6 ships on fixed seeds (900000 + i), 2 per scenario.
+# Measured (2026-12-17; held-out seeds 10000-10019, 600 s; Hs 3.25 m and parametric roll on 10
+# seeds; brake-power std change against the PI as the ratio of the mean stds, fuel as the
+# paired difference against the PI; two trainings side by side on the two cores, 1,201,152
+# steps each), all with machine_action "tracking" and seed 0:
+#   shipped (load_time_constant 120 s, best checkpoint at 1,199,880 steps; 1,644 s): Hs 6.5 m
+#     -47.9 %, fuel -1.6 kg, no interval curtailed; Hs 3.25 m -61.8 %, parametric roll -23.7 %
+#     (mean of the per-seed changes);
+#   the default 30 s (shipped before, best at 1,159,884 steps; 1,232 s): Hs 6.5 m -46.3 %, fuel
+#     -1.6 kg; Hs 3.25 m -20.6 %, parametric roll -32.8 %; seed 2: -44.1 %, Hs 3.25 m -43.6 %,
+#     parametric roll -2.5 %;
+#   30 s with net_arch [128, 128]: -44.3 % best, -47.2 % final (fuel -2.0 kg);
+#   30 s with gamma 0.95: -35.9 % best, -39.7 % final, fuel +3.5 / +2.8 kg; gamma 0.97 with
+#     gae_lambda 0.95: -43.4 %, fuel +1.4 kg.
 # With machine_action "available" (the range at the interval start, narrowest over +-3 % of the
-# speed: ppo_pto_pti_available_margin3_head_hs6.5.yaml, shipped before) the same seed made
-# -44.9 % with 6 of the 24,000 intervals curtailed where the shaft sped up beyond the margin.
+# speed: ppo_pto_pti_available_margin3_head_hs6.5.yaml, shipped before) seed 0 made -44.7 %
+# with 6 of the 24,000 intervals curtailed where the shaft sped up beyond the margin.
 name: ppo_pto_pti_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0
@@ -34,10 +39,12 @@ env:
   control_interval: 0.5
   hs_range: [3.0, 7.5]
   machine_action: tracking      # action +-1 follows the range at every plant evaluation
+  reward:
+    load_time_constant: 120.0   # s: the load part's moving mean (default 30 s)
 extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml]
 episode_steps: 600            # 300 s episodes
 n_envs: 12                    # 4 ships per scenario
-total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,232 s (21 min,
+total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,644 s (27 min,
                               # with another training on the second core)
 seed: 0                       # shipped: seed 0 (the other seeds in the header)
 ppo:
