@@ -24,7 +24,8 @@
 #   the default 30 s (shipped before, best at 1,159,884 steps; 1,232 s): Hs 6.5 m -46.3 %, fuel
 #     -1.6 kg; Hs 3.25 m -20.6 %, parametric roll -32.8 %; seed 2: -44.1 %, Hs 3.25 m -43.6 %,
 #     parametric roll -2.5 %;
-#   30 s with net_arch [128, 128]: -44.3 % best, -47.2 % final (fuel -2.0 kg);
+#   30 s with net_arch [128, 128]: -44.3 % best, -47.2 % final (fuel -2.0 kg); 120 s with
+#     [128, 128] (1,343 s): -45.7 % best, -46.0 % final (fuel -0.1 / -0.2 kg);
 #   30 s with gamma 0.95: -35.9 % best, -39.7 % final, fuel +3.5 / +2.8 kg; gamma 0.97 with
 #     gae_lambda 0.95: -43.4 %, fuel +1.4 kg.
 # With machine_action "available" (the range at the interval start, narrowest over +-3 % of the
