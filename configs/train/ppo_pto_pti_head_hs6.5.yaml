@@ -5,7 +5,7 @@
 # both machines alike, hotel share included, and an action in between the same fraction of it,
 # so that a full action follows the range as the shaft speeds up or slows down and no action
 # in [-1, 1] is ever curtailed. The load part of the reward penalises the brake power's
-# deviation from its 120 s moving mean (the default 30 s leaves the slower swings of the wave
+# deviation from its 300 s moving mean (the default 30 s leaves the slower swings of the wave
 # groups unpenalised, which the evaluation's standard deviation over 540 s counts; the
 # fluctuation observations use the same mean). The learning rate annealed linearly to a tenth.
 # Trained on a mix of operating points: a third of the ships in head seas Tz 12.5 s at the
@@ -14,16 +14,24 @@
 # alone, a policy made the power fluctuate more than the PI at 18 kn. The seas of every
 # training episode are new realisations; the evaluation seeds (10000-10019) are held out.
 # Evaluation during training: 6 ships on fixed seeds (900000 + i), 2 per scenario.
-# Measured (2026-12-17; held-out seeds 10000-10019, 600 s; Hs 3.25 m and parametric roll on 10
-# seeds; brake-power std change against the PI as the ratio of the mean stds, fuel as the
-# paired difference against the PI; two trainings side by side on the two cores, 1,201,152
-# steps each), all with machine_action "tracking" and seed 0:
-#   shipped (load_time_constant 120 s, best checkpoint at 1,199,880 steps; 1,644 s): Hs 6.5 m
-#     -47.9 %, fuel -1.6 kg, no interval curtailed; Hs 3.25 m -61.8 %, parametric roll -23.7 %
-#     (mean of the per-seed changes);
-#   the default 30 s (shipped before, best at 1,159,884 steps; 1,232 s): Hs 6.5 m -46.3 %, fuel
-#     -1.6 kg; Hs 3.25 m -20.6 %, parametric roll -32.8 %; seed 2: -44.1 %, Hs 3.25 m -43.6 %,
-#     parametric roll -2.5 %;
+# Measured (2026-12-17; Hs 6.5 m brake-power std change against the PI as the ratio of the mean
+# stds on the held-out seeds 10000-10019, 600 s, and on the validation seeds 20000-20019 that
+# chose among the runs; fuel as the paired difference against the PI on 10000-10019; two
+# trainings side by side on the two cores, 1,201,152 steps each unless said), all with
+# machine_action "tracking":
+#   shipped (300 s, seed 0, best checkpoint at 1,199,880 steps; 1,273 s): held out -49.7 %
+#     (validation -50.6 %), fuel -2.1 kg, no interval curtailed; Hs 3.25 m -74.0 %, parametric
+#     roll -35.0 % (10 seeds); final checkpoint -49.6 % (validation -50.5 %);
+#   300 s, seeds 1, 2, 3: best evaluation rewards -305, -296 and (stopped at 760,000 steps)
+#     -308 against seed 0's -229: not evaluated further;
+#   300 s, seed 0, 2,002,944 steps (2,148 s): -48.3 % best, -48.6 % final (validation -49.0 /
+#     -48.9 %); 300 s with the load weight 2: -47.8 % (validation -48.4 %);
+#   600 s, seed 0: -49.5 % best, -49.3 % final (validation -50.5 / -50.4 %), fuel -2.2 kg;
+#   120 s, seed 0 (shipped before, best at 1,199,880 steps; 1,644 s): -47.9 % (validation
+#     -48.5 %), fuel -1.6 kg; Hs 3.25 m -61.8 %, parametric roll -23.7 % (10 seeds);
+#   the default 30 s (best at 1,159,884 steps; 1,232 s): -46.3 %, fuel -1.6 kg; Hs 3.25 m
+#     -20.6 %, parametric roll -32.8 %; seed 2: -44.1 %, Hs 3.25 m -43.6 %, parametric roll
+#     -2.5 %;
 #   30 s with net_arch [128, 128]: -44.3 % best, -47.2 % final (fuel -2.0 kg); 120 s with
 #     [128, 128] (1,343 s): -45.7 % best, -46.0 % final (fuel -0.1 / -0.2 kg);
 #   30 s with gamma 0.95: -35.9 % best, -39.7 % final, fuel +3.5 / +2.8 kg; gamma 0.97 with
@@ -41,11 +49,11 @@ env:
   hs_range: [3.0, 7.5]
   machine_action: tracking      # action +-1 follows the range at every plant evaluation
   reward:
-    load_time_constant: 120.0   # s: the load part's moving mean (default 30 s)
+    load_time_constant: 300.0   # s: the load part's moving mean (default 30 s)
 extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml]
 episode_steps: 600            # 300 s episodes
 n_envs: 12                    # 4 ships per scenario
-total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,644 s (27 min,
+total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,273 s (21 min,
                               # with another training on the second core)
 seed: 0                       # shipped: seed 0 (the other seeds in the header)
 ppo:

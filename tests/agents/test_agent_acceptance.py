@@ -35,11 +35,11 @@ def hs65():
 
 
 def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
-    """Measured: -47.9 % against the PI (ratio of the mean stds; the table's mean per-seed change
-    is -48.1 % [-50.3, -46.0]), lower on every seed (ratios 0.46-0.60). Fuel: the engines burn
-    706.8 against 708.4 kg, a paired difference per seed of -1.6 +- 0.6 kg (95 %); with the
-    energy the battery has gained (SOC up to 0.74 on average) valued at the fuel it saves
-    through the PTI, 667.9 kg. SOC 0.59-0.77 over the seeds (limits 0.2-0.9); no engine above
+    """Measured: -49.7 % against the PI (ratio of the mean stds; the table's mean per-seed change
+    is -49.8 % [-52.0, -47.6]), lower on every seed (ratios 0.45-0.59). Fuel: the engines burn
+    706.3 against 708.4 kg, a paired difference per seed of -2.1 +- 0.6 kg (95 %); with the
+    energy the battery has gained (SOC up to 0.76 on average) valued at the fuel it saves
+    through the PTI, 661.1 kg. SOC 0.59-0.79 over the seeds (limits 0.2-0.9); no engine above
     110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
@@ -57,12 +57,12 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
 
 
 def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy=POLICY):
-    """Measured: -36.3 % (0.503 vs 0.790 MW)."""
+    """Measured: -38.5 % (0.486 vs 0.790 MW)."""
     assert _std(hs65[policy]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
 
 
 @pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policy lowers "
-                   "the brake-power std by 47.9 % against the PI governor (target 50 %); the "
+                   "the brake-power std by 49.7 % against the PI governor (target 50 %); the "
                    "static clairvoyant estimate for the same rating is 42.0 % "
                    "(test_static_clairvoyant_estimate)")
 def test_shipped_policy_halves_the_fluctuation(hs65, policy=POLICY):
@@ -76,7 +76,7 @@ def test_static_clairvoyant_estimate():
     (1.3 MW of generator capacity left beside its hotel share to fill a dip, 2.3 MW of swing to
     shave a peak) leaves 58.0 % of the brake-power standard deviation (-42.0 %). It is not a
     strict bound (the machine also changes the shaft speed and the governor's response): the
-    shipped policy leaves 52.1 % (-47.9 %). The PI's fluctuation is 0.965 MW: the engines
+    shipped policy leaves 50.3 % (-49.7 %). The PI's fluctuation is 0.965 MW: the engines
     follow the propeller load, whose dips at emergence are several MW."""
     from agents.bounds import clairvoyant_residual_std, machine_capacities
     from agents.evaluate import policy_spec, run_episodes
@@ -97,7 +97,7 @@ def test_shipped_policy_has_no_limit_violation(hs65):
     """No interval of the 20 seeds with an engine above 110 % MCR, the SOC out of its limits,
     a plant failure or a machine torque curtailed by more than 1 % of its rating: with
     machine_action "tracking" an action in [-1, 1] follows the range the machines and the
-    battery give at every plant evaluation (the policy shipped before, "available" with a 3 %
+    battery give at every plant evaluation (an earlier shipped policy, "available" with a 3 %
     speed margin, was curtailed in 6 of the 24,000 intervals). Peak shaving, which commands
     torques, is curtailed in 97 intervals per seed (a metric, not asserted here)."""
     m = hs65[POLICY]
@@ -107,7 +107,7 @@ def test_shipped_policy_has_no_limit_violation(hs65):
 @pytest.mark.parametrize("scenario", ["head_hs3.25", "parametric_roll"])
 def test_shipped_policy_generalises(scenario):
     """Held-out Hs 3.25 m and the parametric-roll sea (10 seeds): not worse than the PI.
-    Measured on 10 seeds: -61.8 % and -23.7 % (20 seeds: -61.5 % and -25.5 %; trained at the
+    Measured on 10 seeds: -74.0 % and -35.0 % (20 seeds: -73.7 % and -35.7 %; trained at the
     24 kn head-sea point alone, a policy had been +167 % worse than the PI in the parametric-roll
     case)."""
     res = evaluate_policies(["pi", POLICY], [scenario], SEEDS[:10], duration=600.0,

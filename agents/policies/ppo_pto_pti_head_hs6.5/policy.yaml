@@ -19,7 +19,7 @@ env:
     limits: 1.0
     termination: 100.0
     load_scale: 0.05
-    load_time_constant: 120.0
+    load_time_constant: 300.0
     soc_target: null
   observations:
   - engine_speed_port
