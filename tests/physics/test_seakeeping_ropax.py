@@ -63,7 +63,10 @@ def test_roll_decay_period_of_the_reference_ropax(ship0):
     # time-domain decay's undamped period is 8 % above the estimate sqrt((I55 + A55)/C55)
     # (the issue asks 3 %: this does not hold for the estimate; the exact linear solution from
     # the same coefficients has the time-domain period within 0.2 %:
-    # test_decays_match_the_frequency_domain_solution)
+    # test_decays_match_the_frequency_domain_solution). The figure depends on how the decay is
+    # read (measured 2026-12-17): from the first cycle's peaks and logarithmic decrement (ITTC
+    # style) +3.0 % (heave +0.9 %, roll -0.7 %); fitting a relaxation exp(-lambda t) beside the
+    # damped cosine +0.2 %, but then heave -3.8 %
     ("pitch", 4, math.radians(0.3), 0.09),
 ])
 def test_single_dof_decay_periods(dof, i, offset, tol):
