@@ -27,6 +27,8 @@
 #   300 s, seed 0, 2,002,944 steps (2,148 s): -48.3 % best, -48.6 % final (validation -49.0 /
 #     -48.9 %); 300 s with the load weight 2: -47.8 % (validation -48.4 %);
 #   600 s, seed 0: -49.5 % best, -49.3 % final (validation -50.5 / -50.4 %), fuel -2.2 kg;
+#   450 s, seed 0 (1,306 s; run after the choice): -49.6 % best (validation -50.8 %), fuel
+#     -2.1 kg: not shipped, the same within the scatter;
 #   120 s, seed 0 (shipped before, best at 1,199,880 steps; 1,644 s): -47.9 % (validation
 #     -48.5 %), fuel -1.6 kg; Hs 3.25 m -61.8 %, parametric roll -23.7 % (10 seeds);
 #   the default 30 s (best at 1,159,884 steps; 1,232 s): -46.3 %, fuel -1.6 kg; Hs 3.25 m
