@@ -22,6 +22,8 @@ from __future__ import annotations
 
 import math
 
+import numba
+
 from physics._jit import njit, njit_parallel, prange
 from physics.plant import layout as L
 from physics.plant.kernels import plant_step
@@ -276,8 +278,9 @@ def batch_interval_parallel(models, ships, states, memories, controls, active, n
     """
     for i in prange(states.shape[0]):
         if active[i]:
-            model = models[i]
-            sea, scr, pw = ships[i]
+            j = numba.int64(i)      # prange's index is uint64; typed lists take int64
+            model = models[j]
+            sea, scr, pw = ships[j]
             ship_interval(model, sea, scr, pw, states[i], memories[i], controls[i], n_sub, rp,
                           aux[i], outs[i], accs[i])
             observe(model, sea, states[i], outs[i], aux[i], src, ref, mref, scale, clip, preview,
