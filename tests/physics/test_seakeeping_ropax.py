@@ -66,7 +66,9 @@ def test_roll_decay_period_of_the_reference_ropax(ship0):
     # test_decays_match_the_frequency_domain_solution). The figure depends on how the decay is
     # read (measured 2026-12-17): from the first cycle's peaks and logarithmic decrement (ITTC
     # style) +3.0 % (heave +0.9 %, roll -0.7 %); fitting a relaxation exp(-lambda t) beside the
-    # damped cosine +0.2 %, but then heave -3.8 %
+    # damped cosine +0.2 %, but then heave -3.8 %; the dominant pole by the matrix-pencil method
+    # (0.1 s samples, 40 s) depends on the model order: pitch +0.4 % with one real pole beside
+    # the complex pair, -4.7 % with two pairs (heave -3.0 % / -4.8 %)
     ("pitch", 4, math.radians(0.3), 0.09),
 ])
 def test_single_dof_decay_periods(dof, i, offset, tol):
