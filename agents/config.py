@@ -120,6 +120,13 @@ class TrainConfig:
     eval: EvalConfig = param(EvalConfig(), doc="evaluation during training")
     checkpoint_freq: int = param(50_000, unit="env steps", ge=1, le=1_000_000_000,
                                  doc="env steps (all ships) between checkpoints")
+    init_policy: str | None = param(
+        None, doc="fine-tuning: a trained policy folder (model.zip, vecnormalize.pkl, "
+                  "policy.yaml; a path, relative to the working directory) whose weights and "
+                  "normalisation statistics the run starts from instead of fresh networks; "
+                  "its algorithm, network and observations must match this config; the "
+                  "hyper-parameters, learning-rate schedule, seed and total_timesteps are "
+                  "this config's (None: train from scratch)")
 
     @property
     def gamma(self) -> float:

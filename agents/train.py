@@ -9,7 +9,9 @@ trains PPO or SAC with
   evaluation; the best model is kept with its normalisation statistics),
 - checkpoints (model, normalisation statistics and replay buffer) every ``checkpoint_freq``
   env steps, from which :func:`train` resumes,
-- TensorBoard logs and a progress bar.
+- TensorBoard logs and a progress bar;
+- or, with ``init_policy``, fine-tuning of a trained policy (its weights and normalisation
+  statistics, this config's hyper-parameters and learning-rate schedule).
 
 The run folder holds::
 
@@ -149,6 +151,56 @@ def _new_model(cfg: TrainConfig, venv, tb: Path | None):
                 **common)
 
 
+def _init_from_policy(cfg: TrainConfig, venv, tb: Path | None):
+    """(VecNormalize, model) of ``cfg.init_policy`` on ``venv``, with ``cfg``'s hyper-parameters.
+
+    The weights (and for SAC the entropy coefficient; not the replay buffer) and the
+    normalisation statistics come from the policy folder; the learning-rate schedule, the
+    other hyper-parameters of ``cfg.ppo`` / ``cfg.sac`` and the seed are ``cfg``'s, so the
+    schedule runs over this run's ``total_timesteps`` from its start. Raises ValueError when
+    the folder's algorithm, network or observations differ from ``cfg``'s.
+    """
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    folder = Path(cfg.init_policy)
+    files = [folder / "model.zip", folder / "vecnormalize.pkl", folder / POLICY_FILE]
+    missing = [str(f) for f in files if not f.exists()]
+    if missing:
+        raise FileNotFoundError(f"init_policy = {cfg.init_policy!r}: missing " + ", ".join(missing))
+    meta = yaml.safe_load(files[2].read_text())
+    if meta.get("algorithm") != cfg.algorithm:
+        raise ValueError(f"init_policy = {cfg.init_policy!r} is a {meta.get('algorithm')!r} "
+                         f"policy; this run's algorithm is {cfg.algorithm!r}")
+    mine = _policy_meta(cfg)["env"]["observations"]
+    theirs = (meta.get("env") or {}).get("observations")
+    if list(theirs or []) != list(mine):
+        raise ValueError(f"init_policy = {cfg.init_policy!r} observes {theirs}; this run's env "
+                         f"observes {mine}: they must be the same")
+    h = cfg.ppo if cfg.algorithm == "ppo" else cfg.sac
+    venv = VecNormalize.load(str(files[1]), venv)
+    venv.training = True
+    venv.norm_obs, venv.norm_reward = cfg.normalize_observations, cfg.normalize_reward
+    venv.clip_obs, venv.gamma = cfg.clip_observations, cfg.gamma
+    lr = _learning_rate(h)
+    over: dict[str, Any] = {"learning_rate": lr, "gamma": h.gamma, "batch_size": h.batch_size,
+                            "seed": cfg.seed}
+    if cfg.algorithm == "ppo":
+        over.update(n_steps=h.n_steps, n_epochs=h.n_epochs, gae_lambda=h.gae_lambda,
+                    clip_range=h.clip_range, ent_coef=h.ent_coef, vf_coef=h.vf_coef,
+                    max_grad_norm=h.max_grad_norm)
+    else:
+        over.update(buffer_size=h.buffer_size, learning_starts=h.learning_starts, tau=h.tau,
+                    train_freq=h.train_freq, gradient_steps=h.gradient_steps)
+    model = _algorithm(cfg).load(files[0], env=venv, device="cpu", custom_objects=over,
+                                 tensorboard_log=None if tb is None else str(tb))
+    arch = list(model.policy_kwargs.get("net_arch", []))
+    if arch != list(h.net_arch):
+        raise ValueError(f"init_policy = {cfg.init_policy!r} has net_arch {arch}; this run's "
+                         f"is {list(h.net_arch)}: they must be the same")
+    model.set_random_seed(cfg.seed)
+    return venv, model
+
+
 def _policy_meta(cfg: TrainConfig) -> dict[str, Any]:
     """The content of policy.yaml: algorithm, env id and env settings.
 
@@ -247,6 +299,8 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
         buf = ckpt.with_name(vn_path.name.replace("_vecnormalize_", "_replay_buffer_"))
         if cfg.algorithm == "sac" and buf.exists():
             model.load_replay_buffer(buf)
+    elif cfg.init_policy is not None:
+        venv, model = _init_from_policy(cfg, venv, tb)
     else:
         venv = VecNormalize(venv, norm_obs=cfg.normalize_observations,
                             norm_reward=cfg.normalize_reward, clip_obs=cfg.clip_observations,
@@ -304,6 +358,7 @@ def _summary(cfg, model, evalcb, wall: float, resumed_from: int) -> dict[str, An
     return {
         "name": cfg.name, "algorithm": cfg.algorithm, "seed": cfg.seed,
         "total_timesteps": int(model.num_timesteps), "resumed_from": resumed_from,
+        "init_policy": cfg.init_policy,
         "wall_time_s": round(wall, 1),
         "steps_per_s": round((model.num_timesteps - resumed_from) / max(wall, 1e-9), 1),
         "eval_seed": cfg.eval.seed, "eval_episodes": cfg.eval.n_episodes,

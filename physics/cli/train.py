@@ -3,7 +3,8 @@
 Runs :func:`agents.train.train` (PPO or SAC on the native vector env, VecNormalize,
 evaluation on separate seeds, checkpoints, TensorBoard logs, progress bar) and writes the run
 folder ``<out>/<name>`` (see :mod:`agents.train`). ``--resume latest`` (or a checkpoint file)
-goes on from the last checkpoint of that run folder.
+goes on from the last checkpoint of that run folder; ``--init-policy <folder>`` (or the config's
+``init_policy``) fine-tunes a trained policy with the config's hyper-parameters and schedule.
 """
 
 from __future__ import annotations
@@ -25,6 +26,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--name", default=None, help="run name (default: the config's)")
     p.add_argument("--resume", default=None,
                    help="checkpoint .zip of the run, or 'latest'")
+    p.add_argument("--init-policy", default=None,
+                   help="fine-tune: start from this trained policy folder (overrides the "
+                        "config's init_policy)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--no-tensorboard", action="store_true", help="no TensorBoard logs")
     p.set_defaults(func=run)
@@ -37,7 +41,8 @@ def run(args: argparse.Namespace) -> int:
     from agents.train import load_train_config, train
 
     cfg = load_train_config(args.config, total_timesteps=args.total_timesteps, seed=args.seed,
-                            n_envs=args.n_envs, name=args.name)
+                            n_envs=args.n_envs, name=args.name,
+                            init_policy=args.init_policy)
     folder = train(cfg, args.out, resume=args.resume, progress=not args.no_progress,
                    tensorboard=not args.no_tensorboard)
     summary = json.loads((folder / "summary.json").read_text())

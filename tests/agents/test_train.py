@@ -18,6 +18,8 @@ from physics.config import ConfigError
 from physics.config.base import from_mapping
 from ship_env.vector import ShipPropulsionVectorEnv
 
+from .conftest import TINY_ENV
+
 
 def test_bad_training_config_names_the_key():
     with pytest.raises(ConfigError, match="algorithm"):
@@ -193,3 +195,49 @@ def test_learning_rate_anneals_linearly(tiny_config, tmp_path):
     assert model.policy.optimizer.param_groups[0]["lr"] == pytest.approx(1e-4)
     with pytest.raises(ConfigError, match="learning_rate_final"):
         from_mapping(TrainConfig, {"name": "x", "ppo": {"learning_rate_final": -1.0}})
+
+
+
+
+def test_fine_tuning_starts_from_the_policy(tiny_config, tmp_path):
+    """init_policy: the run starts from the folder's weights and normalisation statistics and
+    trains with this config's schedule and seed; mismatched networks, observations or
+    algorithms and missing files are refused."""
+    from agents.train import _init_from_policy, make_training_env
+
+    out = tmp_path / "runs"
+    src = train(load_train_config(tiny_config()), out, progress=False, tensorboard=False)
+    init = str(src / "final")
+
+    def tuned(file, **changes):
+        return load_train_config(tiny_config(name=file, **changes), name=file[:-5],
+                                 init_policy=init)
+
+    cfg = tuned("tune.yaml", ppo={"learning_rate": 1e-3, "learning_rate_final": 1e-4,
+                                  "n_epochs": 3})
+    venv, model = _init_from_policy(cfg, make_training_env(cfg, cfg.n_envs), None)
+    pa = _params(src)
+    for k, v in model.policy.state_dict().items():
+        assert torch.equal(pa[k], v), k
+    vs = TrainedPolicy(init)._norm
+    np.testing.assert_array_equal(venv.obs_rms.mean, vs.obs_rms.mean)
+    assert venv.obs_rms.count == vs.obs_rms.count and venv.training
+    assert model.lr_schedule(1.0) == pytest.approx(1e-3) and model.n_epochs == 3
+    venv.close()
+    run = train(cfg, out, progress=False, tensorboard=False)
+    assert any(not torch.equal(pa[k], v) for k, v in _params(run).items())
+    s = json.loads((run / "summary.json").read_text())
+    assert s["init_policy"] == init and s["total_timesteps"] == 128
+    assert TrainedPolicy(run / "final")._norm.obs_rms.count > vs.obs_rms.count
+    with pytest.raises(ValueError, match="net_arch"):
+        train(tuned("arch.yaml", ppo={"net_arch": [8]}), out, progress=False,
+              tensorboard=False)
+    with pytest.raises(ValueError, match="observes"):
+        train(tuned("obs.yaml", env={**TINY_ENV, "observations": ["soc", "ship_speed"]}), out,
+              progress=False, tensorboard=False)
+    with pytest.raises(ValueError, match="'ppo' policy"):
+        train(tuned("sac.yaml", algorithm="sac"), out, progress=False, tensorboard=False)
+    with pytest.raises(FileNotFoundError, match="init_policy.*missing"):
+        train(load_train_config(tiny_config(name="none.yaml"), name="none",
+                                init_policy=str(tmp_path / "nowhere")), out,
+              progress=False, tensorboard=False)
