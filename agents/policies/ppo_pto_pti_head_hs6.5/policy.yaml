@@ -63,4 +63,4 @@ env:
   settle: 120.0
   obs_clip: 10.0
   history: 300.0
-seed: 0
+seed: 10

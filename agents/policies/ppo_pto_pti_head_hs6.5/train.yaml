@@ -1,4 +1,4 @@
-name: ppo_pto_pti_head_hs6.5
+name: ppo_pto_pti_head_hs6.5_tuned
 algorithm: ppo
 env_id: ShipPropulsion-v0
 env:
@@ -39,17 +39,16 @@ episode_steps: 600
 n_envs: 12
 extra_scenarios:
 - scenarios/head_hs6.5.yaml
-- scenarios/parametric_roll.yaml
 parallel: false
-total_timesteps: 1200000
-seed: 0
+total_timesteps: 400000
+seed: 10
 torch_threads: 1
 normalize_observations: true
 normalize_reward: true
 clip_observations: 10.0
 ppo:
-  learning_rate: 0.0003
-  learning_rate_final: 3.0e-05
+  learning_rate: 0.0001
+  learning_rate_final: 1.0e-05
   n_steps: 256
   batch_size: 256
   n_epochs: 10
@@ -83,3 +82,4 @@ eval:
   n_episodes: 6
   seed: 900000
 checkpoint_freq: 50000
+init_policy: runs/ppo_pto_pti_head_hs6.5/best
