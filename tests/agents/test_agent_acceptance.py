@@ -3,10 +3,9 @@
 20 held-out seeds (10000-10019) of Hs 6.5 m, Tz 12.5 s head seas, 600 s episodes (statistics
 after 60 s) at the environments' training fidelity, the machines at their 1.8 MW (15 % MCR)
 rating for every policy. ``shipsim evaluate --seeds 20 --duration 600`` writes the same table.
-What holds is asserted; the issue's targets that the shipped policy does not reach are strict
-xfails that state the measured value (see the README's known limitations: propeller emergence
-drops the torque by more than a 15 % machine can supply, and a static, clairvoyant estimate for
-a machine of that rating is -42.0 %).
+Every target is asserted; the measured values are in the docstrings (propeller emergence drops
+the torque by more than a 15 % machine can supply: a static, clairvoyant estimate for a machine
+of that rating is -42.0 %, test_static_clairvoyant_estimate).
 """
 
 from __future__ import annotations
@@ -35,11 +34,11 @@ def hs65():
 
 
 def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
-    """Measured: -49.7 % against the PI (ratio of the mean stds; the table's mean per-seed change
-    is -49.8 % [-52.0, -47.6]), lower on every seed (ratios 0.45-0.59). Fuel: the engines burn
-    706.3 against 708.4 kg, a paired difference per seed of -2.1 +- 0.6 kg (95 %); with the
-    energy the battery has gained (SOC up to 0.76 on average) valued at the fuel it saves
-    through the PTI, 661.1 kg. SOC 0.59-0.79 over the seeds (limits 0.2-0.9); no engine above
+    """Measured: -50.5 % against the PI (ratio of the mean stds; the table's mean per-seed change
+    is -50.6 % [-52.9, -48.4]), lower on every seed (ratios 0.44-0.59). Fuel: the engines burn
+    706.5 against 708.4 kg, a paired difference per seed of -1.9 +- 0.6 kg (95 %); with the
+    energy the battery has gained (SOC up to 0.77 on average) valued at the fuel it saves
+    through the PTI, 660.4 kg. SOC 0.59-0.79 over the seeds (limits 0.2-0.9); no engine above
     110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
@@ -57,15 +56,14 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
 
 
 def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy=POLICY):
-    """Measured: -38.5 % (0.486 vs 0.790 MW)."""
+    """Measured: -39.4 % (0.478 vs 0.790 MW)."""
     assert _std(hs65[policy]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
 
 
-@pytest.mark.xfail(strict=True, reason="issue-9 target not reached: the shipped policy lowers "
-                   "the brake-power std by 49.7 % against the PI governor (target 50 %); the "
-                   "static clairvoyant estimate for the same rating is 42.0 % "
-                   "(test_static_clairvoyant_estimate)")
 def test_shipped_policy_halves_the_fluctuation(hs65, policy=POLICY):
+    """The issue's target, >= 50 % below the PI as the ratio of the mean stds. Measured:
+    -50.5 % (0.478 vs 0.966 MW; the mean of the per-seed changes -50.6 % [-52.9, -48.4]). The
+    margin is small: the first stage alone (ppo_pto_pti_head_hs6.5.yaml) made -49.7 %."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     assert _std(ppo).mean() <= 0.5 * _std(pi).mean()
 
@@ -76,7 +74,7 @@ def test_static_clairvoyant_estimate():
     (1.3 MW of generator capacity left beside its hotel share to fill a dip, 2.3 MW of swing to
     shave a peak) leaves 58.0 % of the brake-power standard deviation (-42.0 %). It is not a
     strict bound (the machine also changes the shaft speed and the governor's response): the
-    shipped policy leaves 50.3 % (-49.7 %). The PI's fluctuation is 0.965 MW: the engines
+    shipped policy leaves 49.5 % (-50.5 %). The PI's fluctuation is 0.965 MW: the engines
     follow the propeller load, whose dips at emergence are several MW."""
     from agents.bounds import clairvoyant_residual_std, machine_capacities
     from agents.evaluate import policy_spec, run_episodes
