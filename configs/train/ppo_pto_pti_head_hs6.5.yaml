@@ -1,5 +1,6 @@
-# The shipped policy: PPO on the PTO/PTI torque of both shaft machines (rated at 15 % of the
-# engine MCR, configs/propulsion), machine_action "tracking": action +-1 is the torque the
+# The shipped policy's first stage (the second, ppo_pto_pti_head_hs6.5_tuned.yaml, fine-tunes
+# this run's best/ checkpoint at the 24 kn point): PPO on the PTO/PTI torque of both shaft
+# machines (rated at 15 % of the engine MCR, configs/propulsion), machine_action "tracking": action +-1 is the torque the
 # machine and the battery give at the machine's speed and the SOC at every plant evaluation
 # within the 0.5 s interval (the plant's COMMAND_FRACTION mode, physics.hybrid.hybrid_kernels),
 # both machines alike, hotel share included, and an action in between the same fraction of it,
@@ -19,11 +20,14 @@
 # chose among the runs; fuel as the paired difference against the PI on 10000-10019; two
 # trainings side by side on the two cores, 1,201,152 steps each unless said), all with
 # machine_action "tracking":
-#   shipped (300 s, seed 0, best checkpoint at 1,199,880 steps; 1,273 s): held out -49.7 %
-#     (validation -50.6 %), fuel -2.1 kg, no interval curtailed; Hs 3.25 m -74.0 %, parametric
-#     roll -35.0 % (10 seeds); final checkpoint -49.6 % (validation -50.5 %);
+#   this config (300 s, seed 0, best checkpoint at 1,199,880 steps; 1,273 s; shipped until the
+#     fine-tuning): held out -49.7 % (validation -50.6 %), fuel -2.1 kg, no interval curtailed;
+#     Hs 3.25 m -74.0 %, parametric roll -35.0 % (10 seeds); final checkpoint -49.6 %
+#     (validation -50.5 %); checkpoints at 0.95 / 1.0 / 1.05 / 1.1 / 1.15 M steps: validation
+#     -45.7 / -46.8 / -48.4 / -49.1 / -49.7 %;
 #   300 s, seeds 1, 2, 3: best evaluation rewards -305, -296 and (stopped at 760,000 steps)
-#     -308 against seed 0's -229: not evaluated further;
+#     -308 against seed 0's -229: not evaluated further; seeds 4 and 5, stopped at 400,000
+#     steps: -343 and -353 there (seed 0: -288, seeds 1-3: -374 to -321);
 #   300 s, seed 0, 2,002,944 steps (2,148 s): -48.3 % best, -48.6 % final (validation -49.0 /
 #     -48.9 %); 300 s with the load weight 2: -47.8 % (validation -48.4 %);
 #   600 s, seed 0: -49.5 % best, -49.3 % final (validation -50.5 / -50.4 %), fuel -2.2 kg;
@@ -55,9 +59,9 @@ env:
 extra_scenarios: [scenarios/head_hs6.5.yaml, scenarios/parametric_roll.yaml]
 episode_steps: 600            # 300 s episodes
 n_envs: 12                    # 4 ships per scenario
-total_timesteps: 1200000      # shipped: 1,201,152 steps from scratch in 1,273 s (21 min,
+total_timesteps: 1200000      # 1,201,152 steps from scratch in 1,273 s (21 min,
                               # with another training on the second core)
-seed: 0                       # shipped: seed 0 (the other seeds in the header)
+seed: 0                       # seed 0 (the other seeds in the header)
 ppo:
   learning_rate: 3.0e-4
   learning_rate_final: 3.0e-5  # linear anneal: a stable final policy
