@@ -166,7 +166,9 @@ def _init_from_policy(cfg: TrainConfig, venv, tb: Path | None):
     files = [folder / "model.zip", folder / "vecnormalize.pkl", folder / POLICY_FILE]
     missing = [str(f) for f in files if not f.exists()]
     if missing:
-        raise FileNotFoundError(f"init_policy = {cfg.init_policy!r}: missing " + ", ".join(missing))
+        raise FileNotFoundError(f"init_policy = {cfg.init_policy!r}: missing " + ", ".join(missing)
+                                + f" (train that policy first; a relative path is taken from the "
+                                  f"working directory {Path.cwd()})")
     meta = yaml.safe_load(files[2].read_text())
     if meta.get("algorithm") != cfg.algorithm:
         raise ValueError(f"init_policy = {cfg.init_policy!r} is a {meta.get('algorithm')!r} "

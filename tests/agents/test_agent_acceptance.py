@@ -105,7 +105,7 @@ def test_shipped_policy_has_no_limit_violation(hs65):
 @pytest.mark.parametrize("scenario", ["head_hs3.25", "parametric_roll"])
 def test_shipped_policy_generalises(scenario):
     """Held-out Hs 3.25 m and the parametric-roll sea (10 seeds): not worse than the PI.
-    Measured on 10 seeds: -74.0 % and -35.0 % (20 seeds: -73.7 % and -35.7 %; trained at the
+    Measured on 10 seeds: -71.7 % and -29.9 % (20 seeds: -71.4 % and -30.3 %; trained at the
     24 kn head-sea point alone, a policy had been +167 % worse than the PI in the parametric-roll
     case)."""
     res = evaluate_policies(["pi", POLICY], [scenario], SEEDS[:10], duration=600.0,
