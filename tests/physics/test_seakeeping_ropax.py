@@ -68,7 +68,8 @@ def test_roll_decay_period_of_the_reference_ropax(ship0):
     # style) +3.0 % (heave +0.9 %, roll -0.7 %); fitting a relaxation exp(-lambda t) beside the
     # damped cosine +0.2 %, but then heave -3.8 %; the dominant pole by the matrix-pencil method
     # (0.1 s samples, 40 s) depends on the model order: pitch +0.4 % with one real pole beside
-    # the complex pair, -4.7 % with two pairs (heave -3.0 % / -4.8 %)
+    # the complex pair, -4.7 % with two pairs (heave -3.0 % / -4.8 %); with heave (and surge)
+    # free as well, the pitch decay is 7.35 s against the coupled estimate 6.82 s (+7.7 %)
     ("pitch", 4, math.radians(0.3), 0.09),
 ])
 def test_single_dof_decay_periods(dof, i, offset, tol):
