@@ -313,33 +313,64 @@ class ShipBatch:
         """Whether ship ``i``'s last interval ended its episode."""
         return bool(self.accs[i, K.A_TERMINATED] != 0.0)
 
-    def info(self, i: int, *, reset: bool = False) -> dict[str, Any]:
-        """Info dict of ship ``i`` (reward parts, measurements, status)."""
-        o, acc = self.outs[i], self.accs[i]
-        info: dict[str, Any] = {}
-        if not reset:
-            for name, col in zip(REWARD_PARTS, _PART_COLS, strict=True):
-                info[f"reward_{name}"] = float(acc[col])
-        info.update({
-            "time": self.time(i),
-            "sea_seed": int(self.sea_seed[i]),
-            "hs": float(self.hs[i]),
-            "status": int(o[L.O_STATUS]),
-            "fuel_kg": float(acc[K.A_FUEL_KG]),
-            "brake_power_port": float(o[L.O_SIDE + L.S_ENGINE_POWER]),
-            "brake_power_stbd": float(o[L.O_SIDE + L.N_SIDE + L.S_ENGINE_POWER]),
-            "mean_brake_power_port": float(acc[K.A_POWER]),
-            "mean_brake_power_stbd": float(acc[K.A_POWER + 1]),
-            "engine_speed_port": float(o[L.O_SIDE + L.S_ENGINE_SPEED]),
-            "engine_speed_stbd": float(o[L.O_SIDE + L.N_SIDE + L.S_ENGINE_SPEED]),
-            "ship_speed": float(o[L.O_U]),
-            "roll": float(o[L.O_ROLL]),
-            "soc": float(o[L.O_BATTERY + L.B_SOC]),
-            "h_over_r_port": float(o[L.O_SIDE + L.S_H_OVER_R]),
-            "h_over_r_stbd": float(o[L.O_SIDE + L.N_SIDE + L.S_H_OVER_R]),
-            "overload": float(acc[K.A_OVERLOAD]),
-            "curtailment": float(acc[K.A_CURTAIL]),
-            "soc_out_of_range": bool(acc[K.A_SOC_OUT] != 0.0),
-            "action_clipped": bool(self.clipped[i]),
+    def _info_columns(self) -> dict[str, np.ndarray]:
+        """Every ship's info entries as arrays (N,) (float64, int64 or bool), in info order."""
+        o, acc = self.outs, self.accs
+        side2 = L.O_SIDE + L.N_SIDE
+        cols: dict[str, np.ndarray] = {
+            f"reward_{name}": acc[:, col].copy()
+            for name, col in zip(REWARD_PARTS, _PART_COLS, strict=True)}
+        cols.update({
+            "time": self.states[:, self.plant.builder.idx[L.I_TIME]].copy(),
+            "sea_seed": self.sea_seed.copy(),
+            "hs": self.hs.copy(),
+            "status": o[:, L.O_STATUS].astype(np.int64),
+            "fuel_kg": acc[:, K.A_FUEL_KG].copy(),
+            "brake_power_port": o[:, L.O_SIDE + L.S_ENGINE_POWER].copy(),
+            "brake_power_stbd": o[:, side2 + L.S_ENGINE_POWER].copy(),
+            "mean_brake_power_port": acc[:, K.A_POWER].copy(),
+            "mean_brake_power_stbd": acc[:, K.A_POWER + 1].copy(),
+            "engine_speed_port": o[:, L.O_SIDE + L.S_ENGINE_SPEED].copy(),
+            "engine_speed_stbd": o[:, side2 + L.S_ENGINE_SPEED].copy(),
+            "ship_speed": o[:, L.O_U].copy(),
+            "roll": o[:, L.O_ROLL].copy(),
+            "soc": o[:, L.O_BATTERY + L.B_SOC].copy(),
+            "h_over_r_port": o[:, L.O_SIDE + L.S_H_OVER_R].copy(),
+            "h_over_r_stbd": o[:, side2 + L.S_H_OVER_R].copy(),
+            "overload": acc[:, K.A_OVERLOAD].copy(),
+            "curtailment": acc[:, K.A_CURTAIL].copy(),
+            "soc_out_of_range": acc[:, K.A_SOC_OUT] != 0.0,
+            "action_clipped": self.clipped.copy(),
         })
-        return info
+        return cols
+
+    def info(self, i: int, *, reset: bool = False) -> dict[str, Any]:
+        """Info dict of ship ``i`` (reward parts, measurements, status); Python scalars.
+
+        A reset info (``reset``) has no reward parts. The entries are those of
+        :meth:`infos`, which gives all ships' at once.
+        """
+        return {k: v[i].item() for k, v in self._info_columns().items()
+                if not (reset and k.startswith("reward_"))}
+
+    def infos(self, reset: np.ndarray, present: np.ndarray | None = None) -> dict[str, Any]:
+        """Gymnasium's vector info of all ships: an array (N,) per entry and a ``_key`` mask.
+
+        ``reset`` (N,) bool marks the ships whose info is a reset info (no reward parts: 0 and
+        mask False there); ``present`` (N,) bool, default all, the ships that have an info at
+        all (0 / False and mask False for the others). An entry no ship has is left out. The
+        values equal :meth:`info`'s.
+        """
+        n = self.outs.shape[0]
+        have = np.ones(n, bool) if present is None else np.asarray(present, bool)
+        stepped = have & ~np.asarray(reset, bool)
+        out: dict[str, Any] = {}
+        for k, v in self._info_columns().items():
+            mask = stepped if k.startswith("reward_") else have
+            if not mask.any():
+                continue        # as Gymnasium's vector infos: no entry that no ship has
+            if not mask.all():
+                v = np.where(mask, v, np.zeros((), v.dtype))
+            out[k] = v
+            out[f"_{k}"] = mask.copy()
+        return out

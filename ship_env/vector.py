@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 from gymnasium.utils import seeding
@@ -11,6 +10,8 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from physics.config.scenario import FidelityConfig, ScenarioConfig
+from physics.plant import layout as L
+from ship_env import kernels as K
 from ship_env.batch import ShipBatch, resolve_config
 from ship_env.config import RewardConfig, as_tuple
 from ship_env.env import ShipPropulsionEnv
@@ -135,7 +136,7 @@ class ShipPropulsionVectorEnv(VectorEnv):
         self._steps[:] = 0
         self._autoreset[:] = False
         self._started = True
-        infos = self._infos([b.info(i, reset=True) for i in range(self.num_envs)])
+        infos = b.infos(reset=np.ones(self.num_envs, bool))
         return b.obs.copy(), infos
 
     def step(self, actions):
@@ -149,62 +150,37 @@ class ShipPropulsionVectorEnv(VectorEnv):
         active = ~to_reset
         b.set_actions(actions, active)
         b.step(active)
-        rewards = np.zeros(n)
-        terminated = np.zeros(n, bool)
-        truncated = np.zeros(n, bool)
+        for i in np.flatnonzero(to_reset):
+            b.reset_ship(i, self._rngs[i])
+        self._steps[to_reset] = 0
+        self._steps[active] += 1
+        acc = b.accs
+        rewards = np.where(active, acc[:, K.A_REWARD], 0.0)
+        terminated = active & (acc[:, K.A_TERMINATED] != 0.0)
+        late = np.zeros(n, bool)
+        if self.max_episode_steps is not None:
+            late |= self._steps >= self.max_episode_steps
         ep = self.config.episode_length
-        rows = []
-        for i in range(n):
-            if to_reset[i]:
-                b.reset_ship(i, self._rngs[i])
-                self._steps[i] = 0
-                rows.append(b.info(i, reset=True))
-                continue
-            self._steps[i] += 1
-            rewards[i] = b.reward(i)
-            terminated[i] = b.terminated(i)
-            if not terminated[i]:
-                truncated[i] = (self.max_episode_steps is not None
-                                and self._steps[i] >= self.max_episode_steps) \
-                    or (ep is not None and b.time(i) >= ep - 1e-9)
-            rows.append(b.info(i))
+        if ep is not None:
+            late |= b.states[:, b.plant.builder.idx[L.I_TIME]] >= ep - 1e-9
+        truncated = active & ~terminated & late
         done = terminated | truncated
         if next_step:
             self._autoreset = done
-            return b.obs.copy(), rewards, terminated, truncated, self._infos(rows)
+            return b.obs.copy(), rewards, terminated, truncated, b.infos(reset=to_reset)
         obs = b.obs.copy()
-        final_obs = [None] * n
-        final_info = [None] * n
+        if not done.any():
+            return obs, rewards, terminated, truncated, b.infos(reset=to_reset)
+        # as Gymnasium's SyncVectorEnv: final_obs an object array, final_info a dict of arrays
+        # with ``_key`` masks (the ended ships' last infos); the ended ships start anew at once
+        final_info = b.infos(reset=to_reset, present=done)
+        fo = np.empty(n, dtype=object)
         for i in np.flatnonzero(done):
-            final_obs[i] = obs[i].copy()
-            final_info[i] = rows[i]
+            fo[i] = obs[i].copy()
             b.reset_ship(i, self._rngs[i])
             self._steps[i] = 0
-            rows[i] = b.info(i, reset=True)
             obs[i] = b.obs[i]
-        infos = self._infos(rows)
-        if done.any():
-            # as Gymnasium's SyncVectorEnv: final_obs an object array, final_info a dict of
-            # arrays with ``_key`` masks (the ended ships' last infos)
-            fo = np.empty(n, dtype=object)
-            for i in range(n):
-                fo[i] = final_obs[i]
-            infos.update(final_obs=fo, _final_obs=done.copy(),
-                         final_info=self._infos([r if r is not None else {}
-                                                 for r in final_info]),
-                         _final_info=done.copy())
+        infos = b.infos(reset=to_reset | done)
+        infos.update(final_obs=fo, _final_obs=done.copy(), final_info=final_info,
+                     _final_info=done.copy())
         return obs, rewards, terminated, truncated, infos
-
-    @staticmethod
-    def _infos(rows: list[dict[str, Any]]) -> dict[str, Any]:
-        """Gymnasium's vector info: a dict of arrays and ``_key`` masks."""
-        infos: dict[str, Any] = {}
-        keys = []
-        for r in rows:
-            keys += [k for k in r if k not in keys]
-        for k in keys:
-            mask = np.array([k in r for r in rows])
-            vals = [r.get(k, 0) for r in rows]
-            infos[k] = np.array(vals)
-            infos[f"_{k}"] = mask
-        return infos

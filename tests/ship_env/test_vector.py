@@ -110,6 +110,16 @@ def test_same_step_final_info_has_the_sync_vector_env_format():
     for key in ("time", "reward_load", "soc", "status"):
         np.testing.assert_allclose(a["final_info"][key], b["final_info"][key], rtol=1e-12)
         assert a["final_info"][f"_{key}"].all() and b["final_info"][f"_{key}"].all()
+    # every entry, mask and dtype of the vector infos (built from the batch's arrays at once)
+    # as Gymnasium's aggregation of the single envs' info dicts gives them
+    for x, y in ((a, b), (a["final_info"], b["final_info"])):
+        keys = {k for k in y if k not in ("final_obs", "_final_obs", "final_info",
+                                          "_final_info")}
+        assert keys == {k for k in x if k not in ("final_obs", "_final_obs", "final_info",
+                                                  "_final_info")}
+        for k in keys:
+            np.testing.assert_array_equal(x[k], y[k], err_msg=k)
+            assert x[k].dtype == y[k].dtype, k
 
 
 def test_vector_bad_actions():
