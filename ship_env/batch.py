@@ -200,6 +200,10 @@ class ShipBatch:
         """Simulated time of ship ``i`` since its episode start [s]."""
         return float(self.states[i, self.plant.builder.idx[L.I_TIME]])
 
+    def times(self) -> np.ndarray:
+        """Simulated time of every ship since its episode start [s], (N,) (a copy)."""
+        return self.states[:, self.plant.builder.idx[L.I_TIME]].copy()
+
     def reset_ship(self, i: int, rng: np.random.Generator) -> None:
         """Start ship ``i``'s episode: a new sea drawn from ``rng``, the settled state."""
         b = self.plant.builder
@@ -313,36 +317,39 @@ class ShipBatch:
         """Whether ship ``i``'s last interval ended its episode."""
         return bool(self.accs[i, K.A_TERMINATED] != 0.0)
 
-    def _info_columns(self) -> dict[str, np.ndarray]:
-        """Every ship's info entries as arrays (N,) (float64, int64 or bool), in info order."""
+    def _info_table(self) -> list[tuple[str, np.ndarray, int | None, type]]:
+        """The info entries: (name, array, column or None, float / int / bool), in info order.
+
+        Entry ``name`` of ship ``i`` is ``kind(array[i, column])`` (``array[i]`` without a
+        column); bool means "non-zero".
+        """
         o, acc = self.outs, self.accs
         side2 = L.O_SIDE + L.N_SIDE
-        cols: dict[str, np.ndarray] = {
-            f"reward_{name}": acc[:, col].copy()
-            for name, col in zip(REWARD_PARTS, _PART_COLS, strict=True)}
-        cols.update({
-            "time": self.states[:, self.plant.builder.idx[L.I_TIME]].copy(),
-            "sea_seed": self.sea_seed.copy(),
-            "hs": self.hs.copy(),
-            "status": o[:, L.O_STATUS].astype(np.int64),
-            "fuel_kg": acc[:, K.A_FUEL_KG].copy(),
-            "brake_power_port": o[:, L.O_SIDE + L.S_ENGINE_POWER].copy(),
-            "brake_power_stbd": o[:, side2 + L.S_ENGINE_POWER].copy(),
-            "mean_brake_power_port": acc[:, K.A_POWER].copy(),
-            "mean_brake_power_stbd": acc[:, K.A_POWER + 1].copy(),
-            "engine_speed_port": o[:, L.O_SIDE + L.S_ENGINE_SPEED].copy(),
-            "engine_speed_stbd": o[:, side2 + L.S_ENGINE_SPEED].copy(),
-            "ship_speed": o[:, L.O_U].copy(),
-            "roll": o[:, L.O_ROLL].copy(),
-            "soc": o[:, L.O_BATTERY + L.B_SOC].copy(),
-            "h_over_r_port": o[:, L.O_SIDE + L.S_H_OVER_R].copy(),
-            "h_over_r_stbd": o[:, side2 + L.S_H_OVER_R].copy(),
-            "overload": acc[:, K.A_OVERLOAD].copy(),
-            "curtailment": acc[:, K.A_CURTAIL].copy(),
-            "soc_out_of_range": acc[:, K.A_SOC_OUT] != 0.0,
-            "action_clipped": self.clipped.copy(),
-        })
-        return cols
+        table = [(f"reward_{name}", acc, col, float)
+                 for name, col in zip(REWARD_PARTS, _PART_COLS, strict=True)]
+        table += [
+            ("time", self.states, self.plant.builder.idx[L.I_TIME], float),
+            ("sea_seed", self.sea_seed, None, int),
+            ("hs", self.hs, None, float),
+            ("status", o, L.O_STATUS, int),
+            ("fuel_kg", acc, K.A_FUEL_KG, float),
+            ("brake_power_port", o, L.O_SIDE + L.S_ENGINE_POWER, float),
+            ("brake_power_stbd", o, side2 + L.S_ENGINE_POWER, float),
+            ("mean_brake_power_port", acc, K.A_POWER, float),
+            ("mean_brake_power_stbd", acc, K.A_POWER + 1, float),
+            ("engine_speed_port", o, L.O_SIDE + L.S_ENGINE_SPEED, float),
+            ("engine_speed_stbd", o, side2 + L.S_ENGINE_SPEED, float),
+            ("ship_speed", o, L.O_U, float),
+            ("roll", o, L.O_ROLL, float),
+            ("soc", o, L.O_BATTERY + L.B_SOC, float),
+            ("h_over_r_port", o, L.O_SIDE + L.S_H_OVER_R, float),
+            ("h_over_r_stbd", o, side2 + L.S_H_OVER_R, float),
+            ("overload", acc, K.A_OVERLOAD, float),
+            ("curtailment", acc, K.A_CURTAIL, float),
+            ("soc_out_of_range", acc, K.A_SOC_OUT, bool),
+            ("action_clipped", self.clipped, None, bool),
+        ]
+        return table
 
     def info(self, i: int, *, reset: bool = False) -> dict[str, Any]:
         """Info dict of ship ``i`` (reward parts, measurements, status); Python scalars.
@@ -350,7 +357,7 @@ class ShipBatch:
         A reset info (``reset``) has no reward parts. The entries are those of
         :meth:`infos`, which gives all ships' at once.
         """
-        return {k: v[i].item() for k, v in self._info_columns().items()
+        return {k: kind(a[i] if c is None else a[i, c]) for k, a, c, kind in self._info_table()
                 if not (reset and k.startswith("reward_"))}
 
     def infos(self, reset: np.ndarray, present: np.ndarray | None = None) -> dict[str, Any]:
@@ -365,10 +372,13 @@ class ShipBatch:
         have = np.ones(n, bool) if present is None else np.asarray(present, bool)
         stepped = have & ~np.asarray(reset, bool)
         out: dict[str, Any] = {}
-        for k, v in self._info_columns().items():
+        dtypes = {float: np.float64, int: np.int64}
+        for k, a, c, kind in self._info_table():
             mask = stepped if k.startswith("reward_") else have
             if not mask.any():
                 continue        # as Gymnasium's vector infos: no entry that no ship has
+            v = a if c is None else a[:, c]
+            v = v != 0 if kind is bool else v.astype(dtypes[kind])
             if not mask.all():
                 v = np.where(mask, v, np.zeros((), v.dtype))
             out[k] = v

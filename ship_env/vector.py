@@ -10,7 +10,6 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from physics.config.scenario import FidelityConfig, ScenarioConfig
-from physics.plant import layout as L
 from ship_env import kernels as K
 from ship_env.batch import ShipBatch, resolve_config
 from ship_env.config import RewardConfig, as_tuple
@@ -162,7 +161,7 @@ class ShipPropulsionVectorEnv(VectorEnv):
             late |= self._steps >= self.max_episode_steps
         ep = self.config.episode_length
         if ep is not None:
-            late |= b.states[:, b.plant.builder.idx[L.I_TIME]] >= ep - 1e-9
+            late |= b.times() >= ep - 1e-9
         truncated = active & ~terminated & late
         done = terminated | truncated
         if next_step:
