@@ -317,6 +317,14 @@ class ShipBatch:
         """Whether ship ``i``'s last interval ended its episode."""
         return bool(self.accs[i, K.A_TERMINATED] != 0.0)
 
+    def rewards(self) -> np.ndarray:
+        """Every ship's reward of its last interval, (N,) (a copy)."""
+        return self.accs[:, K.A_REWARD].copy()
+
+    def terminations(self) -> np.ndarray:
+        """Whether each ship's last interval ended its episode, (N,) bool."""
+        return self.accs[:, K.A_TERMINATED] != 0.0
+
     def _info_table(self) -> list[tuple[str, np.ndarray, int | None, type]]:
         """The info entries: (name, array, column or None, float / int / bool), in info order.
 

@@ -10,7 +10,6 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from physics.config.scenario import FidelityConfig, ScenarioConfig
-from ship_env import kernels as K
 from ship_env.batch import ShipBatch, resolve_config
 from ship_env.config import RewardConfig, as_tuple
 from ship_env.env import ShipPropulsionEnv
@@ -153,9 +152,8 @@ class ShipPropulsionVectorEnv(VectorEnv):
             b.reset_ship(i, self._rngs[i])
         self._steps[to_reset] = 0
         self._steps[active] += 1
-        acc = b.accs
-        rewards = np.where(active, acc[:, K.A_REWARD], 0.0)
-        terminated = active & (acc[:, K.A_TERMINATED] != 0.0)
+        rewards = np.where(active, b.rewards(), 0.0)
+        terminated = active & b.terminations()
         late = np.zeros(n, bool)
         if self.max_episode_steps is not None:
             late |= self._steps >= self.max_episode_steps
