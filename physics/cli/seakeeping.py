@@ -8,7 +8,9 @@ Writes, into ``--out`` (default ``seakeeping_validation``):
 - ``seakeeping_added_resistance.png``: the mean added resistance in regular head waves at
   20 kn against the empirical STAwave-2-type estimate from the main particulars;
 - ``seakeeping_decays.png``: single-DOF heave and pitch decays against the exact linear
-  Cummins solution (inverse Fourier transform of the database coefficients);
+  Cummins solution (inverse Fourier transform of the database coefficients), with the
+  estimate 2 pi sqrt((I + A(omega_n)) / C) and the exact decay's period as four usual
+  readings give it (:func:`physics.seakeeping.validation.decay_period_readings`);
 - ``seakeeping_validation.nc``: the numbers behind the three figures (groups ``raos``,
   ``added_resistance``, ``decays``).
 
@@ -82,8 +84,14 @@ def _validate(args) -> int:
     print(f"pitch RAO: largest relative difference {float(err.max()):.1%} "
           f"(where above 10 % of the peak, wave amplitude {args.amplitude} m)")
     for dof in ("heave", "pitch"):
-        print(f"{dof} decay: period {decays.attrs[f'{dof}_period_td_s']:.3f} s, exact "
-              f"{decays.attrs[f'{dof}_period_exact_s']:.3f} s")
+        a = decays.attrs
+        est = a[f"{dof}_reading_estimate_s"]
+        readings = ", ".join(f"{k.replace('_', ' ')} {a[f'{dof}_reading_{k}_s'] / est - 1:+.1%}"
+                             for k in ("fit", "first_cycle", "decay_spectrum_peak",
+                                       "response_peak"))
+        print(f"{dof} decay: period {a[f'{dof}_period_td_s']:.3f} s, exact "
+              f"{a[f'{dof}_period_exact_s']:.3f} s; estimate sqrt((I + A(wn))/C) {est:.3f} s, "
+              f"the exact decay's period read as {readings}")
     print(f"wrote {out}/seakeeping_raos.png, seakeeping_added_resistance.png, "
           "seakeeping_decays.png, seakeeping_validation.nc")
     return 0

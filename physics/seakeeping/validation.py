@@ -17,7 +17,8 @@ from physics.seakeeping.dynamics_kernels import resistance
 from physics.seakeeping.simulation import ShipMotions
 from physics.waves.realisation import WaveComponents, dispersion_wavenumber, regular_wave
 
-__all__ = ["fit_decay", "cummins_decay_reference", "decay_test", "speed_keeping_thrust",
+__all__ = ["fit_decay", "first_cycle_period", "decay_period_readings", "cummins_decay_reference",
+           "decay_test", "speed_keeping_thrust",
            "harmonic_amplitude", "regular_wave_rao", "regular_wave_added_resistance",
            "parametric_roll_run", "rao_comparison", "added_resistance_comparison",
            "plot_rao_comparison", "plot_added_resistance_comparison"]
@@ -54,6 +55,87 @@ def fit_decay(t: np.ndarray, x: np.ndarray) -> tuple[float, float]:
     a, zeta, wd, phi, c = fit.x
     wn = wd / math.sqrt(1.0 - zeta * zeta)
     return 2 * math.pi / wn, float(zeta)
+
+
+def first_cycle_period(t: np.ndarray, x: np.ndarray, x0: float) -> tuple[float, float]:
+    """Undamped period [s] and damping ratio [-] from a decay's first cycle (model-basin style).
+
+    The record ``x`` (offset from equilibrium) is released at t = 0 from ``x0`` at rest; the
+    damped period T_d is the time to the next peak of the same sign (located by a parabola
+    through the three samples around it), the logarithmic decrement delta = ln(x0 / x_peak)
+    gives zeta = delta / sqrt(4 pi^2 + delta^2), and T_n = T_d sqrt(1 - zeta^2). The peak is
+    the first one after the record has swung to the other side of the equilibrium.
+    """
+    t = np.asarray(t, float)
+    x = np.asarray(x, float) * math.copysign(1.0, x0)
+    below = np.nonzero(x < 0.0)[0]
+    if len(below) == 0:
+        raise ValueError("the record does not cross the equilibrium; overdamped or too short")
+    d = np.diff(x)
+    peaks = np.nonzero((d[:-1] > 0) & (d[1:] <= 0))[0] + 1
+    peaks = peaks[peaks > below[0]]  # the first peak after the swing to the other side
+    if len(peaks) == 0:
+        raise ValueError("the record holds no peak of the release's sign; run it longer")
+    i = peaks[0]
+    y0, y1, y2 = x[i - 1], x[i], x[i + 1]
+    den = y0 - 2.0 * y1 + y2
+    shift = 0.5 * (y0 - y2) / den if den != 0.0 else 0.0
+    td = t[i] + shift * (t[i + 1] - t[i])
+    peak = y1 - 0.25 * (y0 - y2) * shift
+    delta = math.log(abs(x0) / peak)
+    zeta = delta / math.sqrt(4.0 * math.pi**2 + delta**2)
+    return float(td * math.sqrt(1.0 - zeta * zeta)), float(zeta)
+
+
+def decay_period_readings(omega: np.ndarray, added_mass: np.ndarray, damping: np.ndarray,
+                          added_mass_inf: float, inertia: float, stiffness: float, *,
+                          duration: float = 40.0, dt: float = 0.05) -> dict:
+    """The natural period [s] of one DOF as the usual readings give it, from exact linear theory.
+
+    For a lightly damped DOF with slowly varying coefficients every reading gives
+    2 pi sqrt((I + A(omega_n)) / C); for a heavily damped one whose A and B change across the
+    resonance (heave and pitch of a ship) they part, because the decay mixes the ship's mode
+    with modes of the radiation memory. The record is the exact decay from rest
+    (:func:`cummins_decay_reference`); the readings:
+
+    - ``estimate``: omega^2 (I + A(omega)) = C solved on the table (bisection);
+    - ``fit``: a damped cosine fitted to the record over ``duration`` (:func:`fit_decay`);
+    - ``first_cycle``: first cycle's period and logarithmic decrement (:func:`first_cycle_period`);
+    - ``decay_spectrum_peak``: 2 pi / the frequency of the largest |X(omega)|, the Fourier
+      transform of the record;
+    - ``response_peak``: 2 pi / the frequency of the largest |H(omega)|,
+      H = 1 / (C - omega^2 (I + A) + i omega B) (the RAO's resonance).
+
+    Units as in :func:`cummins_decay_reference`; the spectra are searched on the table's range
+    every 1e-4 rad/s.
+    """
+    omega = np.asarray(omega, float)
+    a_tab = np.asarray(added_mass, float)
+    b_tab = np.asarray(damping, float)
+
+    def residual(w):
+        return stiffness - w * w * (inertia + float(np.interp(w, omega, a_tab)))
+
+    w = np.arange(omega[0], omega[-1], 1e-4)
+    r = stiffness - w * w * (inertia + np.interp(w, omega, a_tab))
+    roots = np.nonzero(np.sign(r[:-1]) != np.sign(r[1:]))[0]
+    if len(roots) == 0:
+        raise ValueError(f"no natural frequency within the table's [{omega[0]}, {omega[-1]}] rad/s")
+    lo, hi = w[roots[0]], w[roots[0] + 1]
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if np.sign(residual(mid)) == np.sign(residual(lo)) else (lo, mid)
+    out = {"estimate": 2.0 * math.pi / (0.5 * (lo + hi))}
+    t = np.arange(1, int(round(duration / dt)) + 1) * dt
+    x = cummins_decay_reference(omega, a_tab, b_tab, added_mass_inf, inertia, stiffness, 1.0, t)
+    out["fit"] = fit_decay(t, x)[0]
+    out["first_cycle"] = first_cycle_period(np.r_[0.0, t], np.r_[1.0, x], 1.0)[0]
+    m = inertia + np.interp(w, omega, a_tab)
+    b = np.interp(w, omega, b_tab)
+    den = stiffness - w * w * m + 1j * w * b
+    out["decay_spectrum_peak"] = 2.0 * math.pi / w[np.argmax(np.abs((1j * w * m + b) / den))]
+    out["response_peak"] = 2.0 * math.pi / w[np.argmax(1.0 / np.abs(den))]
+    return out
 
 
 def cummins_decay_reference(omega: np.ndarray, added_mass: np.ndarray, damping: np.ndarray,
@@ -365,8 +447,9 @@ def decay_comparison(ship_cfg, sk_cfg, *, duration: float = 40.0,
     Each DOF alone is released from its offset [m or rad] in calm water at zero speed
     (:func:`decay_test`) and compared with :func:`cummins_decay_reference` from the same
     database coefficients. Returns the records ``<dof>_td`` and ``<dof>_exact`` (offset from
-    the equilibrium) over ``time`` [s], and the fitted periods [s] and damping ratios as
-    attributes, for :func:`plot_decay_comparison`.
+    the equilibrium) over ``time`` [s], and as attributes the fitted periods [s] and damping
+    ratios and the readings of the exact decay's period ``<dof>_reading_<name>_s``
+    (:func:`decay_period_readings`, ``estimate`` among them), for :func:`plot_decay_comparison`.
     """
     from physics.hydro.database import load_database
     from physics.seakeeping.ship import build_ship_motions
@@ -393,6 +476,11 @@ def decay_comparison(ship_cfg, sk_cfg, *, duration: float = 40.0,
             p_ref, z_ref = fit_decay(t, ref)
             attrs.update({f"{dof}_period_td_s": period, f"{dof}_period_exact_s": p_ref,
                           f"{dof}_zeta_td": zeta, f"{dof}_zeta_exact": z_ref})
+            readings = decay_period_readings(
+                db.omega.values, db.added_mass.values[:, i, i],
+                db.radiation_damping.values[:, i, i], float(db.added_mass_inf.values[i, i]),
+                inertia, part.stiffness[i, i], duration=duration)
+            attrs.update({f"{dof}_reading_{k}_s": v for k, v in readings.items()})
             bar.update()
     return xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})}, attrs=attrs)
 
@@ -413,6 +501,16 @@ def plot_decay_comparison(ds: xr.Dataset, path) -> None:
                 label=f"exact linear (inverse Fourier), T = {p_ex:.2f} s")
         ax.plot(ds["time"], scale * ds[f"{dof}_td"], "--", color="C1",
                 label=f"time domain (RK4, convolution), T = {p_td:.2f} s")
+        keys = [k for k in ds.attrs if k.startswith(f"{dof}_reading_")]
+        if keys:
+            est = ds.attrs[f"{dof}_reading_estimate_s"]
+            names = {"fit": "fit", "first_cycle": "1st cycle", "decay_spectrum_peak":
+                     "spectrum peak", "response_peak": "RAO peak"}
+            lines = [f"estimate {est:.2f} s; exact decay read as:"]
+            lines += [f"{label} {ds.attrs[f'{dof}_reading_{k}_s'] / est - 1:+.1%}"
+                      for k, label in names.items() if f"{dof}_reading_{k}_s" in ds.attrs]
+            ax.text(0.98, 0.04, "\n".join(lines), transform=ax.transAxes, ha="right",
+                    va="bottom", fontsize=7)
         ax.set_xlabel("time [s]")
         ax.set_ylabel(f"{dof} [{unit}]")
         ax.grid(alpha=0.3)

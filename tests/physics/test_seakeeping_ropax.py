@@ -60,16 +60,18 @@ def test_roll_decay_period_of_the_reference_ropax(ship0):
     ("heave", 2, 0.3, 0.03),
     ("roll", 3, math.radians(1.0), 0.03),
     # pitch: heavily damped (zeta 0.24) with strongly frequency-dependent A55 and B55; the
-    # time-domain decay's undamped period is 8 % above the estimate sqrt((I55 + A55)/C55)
-    # (the issue asks 3 %: this does not hold for the estimate; the exact linear solution from
-    # the same coefficients has the time-domain period within 0.2 %:
-    # test_decays_match_the_frequency_domain_solution). The figure depends on how the decay is
-    # read (measured 2026-12-17): from the first cycle's peaks and logarithmic decrement (ITTC
-    # style) +3.0 % (heave +0.9 %, roll -0.7 %); fitting a relaxation exp(-lambda t) beside the
-    # damped cosine +0.2 %, but then heave -3.8 %; the dominant pole by the matrix-pencil method
-    # (0.1 s samples, 40 s) depends on the model order: pitch +0.4 % with one real pole beside
-    # the complex pair, -4.7 % with two pairs (heave -3.0 % / -4.8 %); with heave (and surge)
-    # free as well, the pitch decay is 7.35 s against the coupled estimate 6.82 s (+7.7 %)
+    # time-domain decay's fitted undamped period is 8 % above the estimate
+    # sqrt((I55 + A55(wn))/C55) (the issue asks 3 %). The model is not the cause: the exact
+    # linear solution from the same coefficients has the same period within 0.2 %
+    # (test_decays_match_the_frequency_domain_solution), and the usual readings of that exact
+    # decay part by more than the tolerance: -0.8 % (decay spectrum peak) to +7.7 % (fitted
+    # damped cosine; first cycle +2.8 %, RAO peak +4.1 %; heave -3.3 to +0.9 %, roll within
+    # 0.5 %; tests/physics/test_decay_readings.py). The eigenvalues of the single-DOF Cummins
+    # system with K fitted by exponentials (the ERA fit of physics.hydro.statespace, orders
+    # 8-24; measured 2026-12-18) put the ship's mode of pitch at 6.40-6.52 s (-5 to -7 %), of
+    # heave at 6.74-6.76 s (-6 %), beside memory modes of the fluid near 0.4-0.5 rad/s whose
+    # share in the decay is 40-50 % of the ship mode's. With heave (and surge)
+    # free as well the pitch decay is 7.35 s against the coupled estimate 6.82 s (+7.7 %).
     ("pitch", 4, math.radians(0.3), 0.09),
 ])
 def test_single_dof_decay_periods(dof, i, offset, tol):
