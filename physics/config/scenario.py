@@ -86,6 +86,19 @@ class ScenarioConfig:
                                     doc="roll angle given to the ship when the waves start (a "
                                         "seed for parametric roll in exact head seas)")
 
+    def _validate(self) -> None:
+        # the shaft line's engine rating (the propeller's design Reynolds number, the machine
+        # sizes) must be the engine's own
+        sl, geo = self.propulsion.shaft_line, self.engine.geometry
+        for field, value, unit, want in (
+                ("propulsion.shaft_line.engine_rated_power", sl.engine_rated_power, "W",
+                 geo.rated_power),
+                ("propulsion.shaft_line.engine_rated_rpm", sl.engine_rated_rpm, "rpm",
+                 geo.rated_speed_rpm)):
+            if abs(value / want - 1.0) > 0.005:
+                raise ValueError(f"{field} = {value:g} [{unit}] differs from the engine config's "
+                                 f"{want:g} [{unit}]; allowed: within 0.5 % of it")
+
     @property
     def speed(self) -> float:
         """Calm-water speed of the setpoint [m/s]."""

@@ -100,8 +100,15 @@ def generate_maps(cfg: EngineConfig, *, progress=None):
 
 
 def save_maps(cfg: EngineConfig, maps, grid, path: str | Path | None = None) -> Path:
-    """Write the maps (.npz, with the grid and the engine name) and return the path."""
+    """Write the maps (.npz) and return the path.
+
+    The file holds the grid, the engine name and the
+    :func:`~physics.engine.params.cycle_config_hash` of ``cfg``.
+    """
+    from physics.engine.params import cycle_config_hash
+
     path = Path(path) if path is not None else default_map_path(cfg)
     path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, engine=cfg.name, **maps, **{k: float(v) for k, v in grid.items()})
+    np.savez_compressed(path, engine=cfg.name, config_hash=cycle_config_hash(cfg), **maps,
+                        **{k: float(v) for k, v in grid.items()})
     return path

@@ -208,13 +208,20 @@ def engine_mv_advance(params, state, dt, omega, fuel, out):
     if nsub < 1:
         nsub = 1
     h = dt / nsub
-    imep = 0.0
-    texh = 0.0
+    imep_sum = 0.0
+    texh_sum = 0.0
     # first-order lag with the time constant of the mean fuel delay
     tau_f = params[P_MV_FUEL_DELAY] * math.pi / 180.0 / omega
     for _ in range(nsub):
         state[S_MV_FUEL] += (fuel - state[S_MV_FUEL]) * min(h / tau_f, 1.0)
-        imep, texh = _mv_substep(params, state, h, omega, state[S_MV_FUEL])
+        imep_k, texh_k = _mv_substep(params, state, h, omega, state[S_MV_FUEL])
+        imep_sum += imep_k
+        texh_sum += texh_k
+    # means over the step: the brake torque is the indicated work of the sub-steps (as the
+    # accumulators count it) over omega dt; the outlet temperature the sub-steps' mean (their
+    # mass flows differ by far less than the temperatures' spread within a step)
+    imep = imep_sum / nsub
+    texh = texh_sum / nsub
     ti = imep * params[P_VD] * params[P_NCYL] / (4.0 * math.pi)
     tf = friction_mep(params, omega) * params[P_VD] * params[P_NCYL] / (4.0 * math.pi)
     state[S_TORQUE_LAST] = ti - tf

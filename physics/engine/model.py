@@ -71,8 +71,10 @@ class Engine:
                                      fixed_boundary=fixed_boundary, model=model)
         if model == "mean_value" and params[L.P_MV_OK] != 1.0:
             raise ValueError(
-                f"engine.model = 'mean_value' but engine {cfg.name!r} has no mean-value maps; "
-                "generate them with `shipsim engine maps` or set engine.mean_value_maps")
+                f"engine.model = 'mean_value' but engine {cfg.name!r} has no mean-value maps "
+                "made from its configuration (the packaged maps are for the packaged engine "
+                "only); generate them with `shipsim engine maps --config <engine.yaml> --output "
+                "<file.npz>` and set engine.mean_value_maps")
         return cls(cfg=cfg, params=params, model=model)
 
     @classmethod
@@ -152,8 +154,17 @@ class Engine:
         """Advance ``state`` in place over ``dt`` [s] (either kernel).
 
         ``omega`` is the crankshaft speed [rad/s], ``fuel`` the fuel per cylinder and cycle
-        [kg]; outputs are written into ``out`` (layout ``O_*``).
+        [kg]; outputs are written into ``out`` (layout ``O_*``). A speed of 0 or below is the
+        kernels' stall (``O_STATUS`` 2), not an error; a negative or non-finite step or fuel is.
         """
+        if not (math.isfinite(dt) and dt > 0.0):
+            raise ValueError(f"dt = {dt!r} s; allowed: finite > 0")
+        if not math.isfinite(omega):
+            raise ValueError(f"omega = {omega!r} rad/s; allowed: finite")
+        f_max = 2.0 * self.params[L.P_MF_FULL]
+        if not (math.isfinite(fuel) and 0.0 <= fuel <= f_max):
+            raise ValueError(f"fuel = {fuel!r} kg per cylinder and cycle; allowed: 0 to "
+                             f"{f_max:.4g} (twice the full-rack fuel)")
         if self.model == "cycle":
             engine_cycle_advance(self.params, state, dt, omega, fuel, out)
         else:

@@ -35,11 +35,46 @@ def default_map_path(cfg: EngineConfig) -> Path:
     return Path(__file__).resolve().parents[1] / "data" / "engine" / f"{cfg.name}_mv_maps.npz"
 
 
-def load_mv_maps(path):
-    """Read mean-value maps (.npz with etav, imep, texh on the layout grid)."""
+_NOT_IN_MAPS = ("name", "model", "mean_value_maps", "governor")
+
+
+def cycle_config_hash(cfg: EngineConfig) -> str:
+    """SHA-256 (hex, 16 characters) of everything in ``cfg`` the cycle model's maps depend on.
+
+    Every field but the name, the model variant, the map file and the governor: a map file
+    stores it (:func:`physics.engine.mapgen.save_maps`) and :func:`load_mv_maps` refuses maps
+    made for another engine.
+    """
+    import hashlib
+    import json
+
+    from physics.config.base import to_mapping
+
+    data = {k: v for k, v in to_mapping(cfg).items() if k not in _NOT_IN_MAPS}
+    text = json.dumps(data, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def load_mv_maps(path, cfg: EngineConfig | None = None):
+    """Read mean-value maps (.npz with etav, imep, texh on the layout grid).
+
+    With ``cfg``, the file's ``config_hash`` must be :func:`cycle_config_hash` of it: maps made
+    from another engine configuration are refused (regenerate them with ``shipsim engine
+    maps``).
+    """
     with np.load(path) as d:
         maps = {k: np.asarray(d[k], dtype=float) for k in ("etav", "imep", "texh")}
         grid = {k: float(d[k]) for k in MV_GRID}
+        stored = str(d["config_hash"]) if "config_hash" in d.files else None
+    if cfg is not None:
+        want = cycle_config_hash(cfg)
+        if stored != want:
+            got = "no configuration hash" if stored is None else f"config_hash {stored}"
+            raise ValueError(
+                f"mean-value maps {path} hold {got}, not {want} of engine {cfg.name!r}: they "
+                "were made for another engine configuration; regenerate them with "
+                "`shipsim engine maps --config <engine.yaml> --output <file.npz>` and name the "
+                "file in the config's mean_value_maps")
     shape = (L.N_MV_N, L.N_MV_F, L.N_MV_P, L.N_MV_R)
     for k, v in maps.items():
         if v.shape != shape:
@@ -139,7 +174,9 @@ def build_engine_params(cfg: EngineConfig, *, mv_maps=None, base_dir=None,
         The engine.
     mv_maps : str, Path, tuple, None or False
         Mean-value maps: a file, a ``(maps, grid)`` pair, None for ``cfg.mean_value_maps``
-        or the packaged file, False for none (absent maps leave ``P_MV_OK = 0``).
+        or the packaged file of the engine's name if it was made from this configuration
+        (:func:`cycle_config_hash`), False for none (absent maps leave ``P_MV_OK = 0``). A
+        named file made from another configuration is refused.
     base_dir : str or Path, optional
         Folder that relative map file names in the config are resolved against.
     fixed_boundary : bool
@@ -200,8 +237,14 @@ def build_engine_params(cfg: EngineConfig, *, mv_maps=None, base_dir=None,
         if mv_maps is not None and base_dir is not None and not Path(mv_maps).is_absolute():
             mv_maps = Path(base_dir) / mv_maps
         if mv_maps is None and default_map_path(cfg).is_file():
-            mv_maps = default_map_path(cfg)
+            packaged = default_map_path(cfg)
+            with np.load(packaged) as d:
+                made_for = str(d["config_hash"]) if "config_hash" in d.files else None
+            # the packaged maps of the engine's name, only if made from this configuration
+            # (a variant of it has none: the mean-value model then refuses to run)
+            if made_for == cycle_config_hash(cfg):
+                mv_maps = packaged
     if mv_maps is not None:
-        maps, grid = mv_maps if isinstance(mv_maps, tuple) else load_mv_maps(mv_maps)
+        maps, grid = mv_maps if isinstance(mv_maps, tuple) else load_mv_maps(mv_maps, cfg)
         _fill_mean_value(p, maps, grid)
     return p

@@ -23,7 +23,7 @@ from physics.engine.model import Engine
 
 __all__ = ["SHAFT_INERTIA", "dynamometer_run", "steady_state", "steady_states", "simulate",
            "Balance", "balance_of", "storage_energy", "storage_mass", "SteadyPoint",
-           "propeller_law"]
+           "propeller_law", "check_load", "MAX_LOAD"]
 
 SHAFT_INERTIA = 10000.0
 """Test-bed inertia referred to the crankshaft [kg m^2]: engine and flywheel (~4,000), gearbox
@@ -34,8 +34,22 @@ STEPS_PER_CYCLE = 24
 """Outer steps per four-stroke cycle in the harness (30 crank degrees each)."""
 
 
+MAX_LOAD = 1.1
+"""Largest test-bed load [-] (share of MCR): the 110 % overload rating."""
+
+
+def check_load(load: float, name: str = "load") -> float:
+    """``load`` as a float after checking 0 < load <= :data:`MAX_LOAD` (a share, not a %)."""
+    load = float(load)
+    if not 0.0 < load <= MAX_LOAD:
+        raise ValueError(f"{name} = {load!r} [-]; allowed: 0 < {name} <= {MAX_LOAD} "
+                         "(share of MCR, not a percentage)")
+    return load
+
+
 def propeller_law(engine: Engine, load: float):
-    """Speed [rad/s] and brake torque [N m] at ``load`` (share of MCR) on the propeller law."""
+    """Speed [rad/s] and brake torque [N m] at ``load`` (share of MCR, 0-1.1) on the law."""
+    load = check_load(load)
     omega = engine.rated_speed * load ** (1.0 / 3.0)
     return omega, engine.rated_torque * load ** (2.0 / 3.0)
 

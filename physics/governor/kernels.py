@@ -129,7 +129,10 @@ def governor_step(params, state, setpoint, speed, charge_air_pressure, dt, out):
     rack = min(max(u, umin), umax)
     out[G_OUT_RACK] = rack
     out[G_OUT_RACK_MAX] = umax
-    out[G_OUT_SMOKE_ACTIVE] = 1.0 if (u >= umax and umax == smoke) else 0.0
-    out[G_OUT_TORQUE_ACTIVE] = 1.0 if (u >= umax and umax == torque and umax < smoke) else 0.0
+    # a limiter is active when it, not the mechanical stop (rack_max), sets the rack
+    stop = params[G_P_RACK_MAX]
+    out[G_OUT_SMOKE_ACTIVE] = 1.0 if (u >= umax and umax == smoke and smoke < stop) else 0.0
+    out[G_OUT_TORQUE_ACTIVE] = 1.0 if (u >= umax and umax == torque and umax < smoke
+                                       and torque < stop) else 0.0
     out[G_OUT_SETPOINT] = sp
     out[G_OUT_ERROR] = e

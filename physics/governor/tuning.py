@@ -23,7 +23,7 @@ import numpy as np
 
 from physics.engine import layout as L
 from physics.engine.model import Engine
-from physics.engine.testbed import SHAFT_INERTIA, STEPS_PER_CYCLE, dynamometer_run
+from physics.engine.testbed import SHAFT_INERTIA, STEPS_PER_CYCLE, check_load, dynamometer_run
 
 __all__ = ["FOPDT", "rack_step_response", "identify_fopdt", "ziegler_nichols_pi", "refine_pi",
            "fopdt_transfer_function", "tune"]
@@ -59,6 +59,10 @@ def rack_step_response(engine: Engine, *, load: float = 0.5, step: float = 0.05,
     -------
     t [s], relative speed change omega/omega_rated - initial [-], the rack step [-]
     """
+    load = check_load(load)
+    if not -1.0 < step < 1.0:
+        raise ValueError(f"step = {step!r} [-] (rack, share of full-rack fuel); allowed: -1 < "
+                         "step < 1")
     omega0 = engine.rated_speed * load ** (1.0 / 3.0)
     c = engine.rated_torque / engine.rated_speed**2
     state, fuel, _, _ = dynamometer_run(engine, omega0, c * omega0**2, t_end=30.0)

@@ -193,8 +193,14 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
     control : ndarray (N_CONTROLS,)
         PTO/PTI torque commands [N m] and setpoint offsets [rad/s].
     out : ndarray (N_OUTPUTS,)
-        Outputs of the step (the ship and the propulsion chain at its end; the fuel burnt
-        summed over its sub-steps).
+        Outputs of the step. At its end: the ship's motions, the propeller and engine speeds.
+        Over the last propulsion sub-step: the engine's torque, power, fuel rate, SFOC and
+        temperatures (its means) and the governor's rack, setpoint and limiter flags. At the
+        start of the last propulsion sub-step (the values that sub-step integrates with): the
+        propeller forces (thrust, torque, J, h/R, beta), the PTO/PTI machines (command, torque,
+        curtailment, flags, electric power) and the battery (SOC, power, limits, stored
+        energy). Summed over the step: the fuel burnt and the propeller and battery energies.
+        (With one propulsion sub-step, "last sub-step" is the whole step.)
     """
     idx = model.idx
     ctl = model.ctl

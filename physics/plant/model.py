@@ -73,7 +73,9 @@ class OperatingPoint:
     engine_speed: float      # engine speed, the governor setpoint [rad/s]
     thrust: float            # thrust per propeller [N]
     propeller_torque: float  # [N m]
-    engine_load: float       # brake power / MCR [-] (with gear and friction losses, estimate)
+    engine_load: float       # brake power / MCR [-]: propeller power over the gear efficiency
+    #                          (an estimate for the range check: the shaft friction, about
+    #                          0.8 % MCR, and the PTO hotel share are not counted)
 
 
 class PlantBuilder:
@@ -88,6 +90,10 @@ class PlantBuilder:
     """
 
     def __init__(self, scenario: ScenarioConfig, *, n_components: int | None = None):
+        if n_components is not None and not (isinstance(n_components, int | np.integer)
+                                             and 1 <= n_components <= 5000):
+            raise ValueError(f"n_components = {n_components!r} [-]; allowed: an integer "
+                             "from 1 to 5000, or None for the scenario's fidelity")
         self.scenario = scenario
         fid = scenario.fidelity
         ship = scenario.ship

@@ -67,9 +67,11 @@ SIDE_VARIABLES = {
     "setpoint_rpm": (L.S_SETPOINT, "rpm", "rate-limited governor setpoint"),
     "smoke_limited": (L.S_SMOKE, "-", "1 when the smoke limiter sets the rack"),
     "torque_limited": (L.S_TORQUE_LIM, "-", "1 when the torque limiter sets the rack"),
-    "machine_torque_command": (L.S_MACHINE_CMD, "kN m", "PTO/PTI torque requested"),
+    "machine_torque_command": (L.S_MACHINE_CMD, "kN m",
+                               "PTO/PTI torque commanded (before the hotel share)"),
     "machine_torque": (L.S_MACHINE_TORQUE, "kN m", "PTO/PTI torque delivered (PTI > 0)"),
-    "machine_curtailment": (L.S_MACHINE_CURTAIL, "kN m", "requested minus delivered torque"),
+    "machine_curtailment": (L.S_MACHINE_CURTAIL, "kN m",
+                            "requested (command with the hotel share) minus delivered torque"),
     "machine_limit_flags": (L.S_MACHINE_FLAGS, "-", "curtailment flags (bit mask)"),
     "machine_power": (L.S_MACHINE_POWER, "kW", "PTO/PTI electric power (motor > 0)"),
     "fuel_used": (L.S_FUEL_USED, "kg", "fuel burnt since the previous record"),
@@ -134,7 +136,15 @@ class Simulator:
         if not settle >= 0:
             raise ValueError(f"settle = {settle!r} s is outside the allowed range >= 0 s")
         comps = b.sea(self.seed)
-        ctrl = np.zeros(L.N_CONTROLS) if control is None else np.asarray(control, float)
+        if control is None:
+            ctrl = np.zeros(L.N_CONTROLS)
+        else:
+            ctrl = np.asarray(control, dtype=np.float64)
+            if ctrl.shape != (L.N_CONTROLS,) or not np.all(np.isfinite(ctrl)):
+                raise ValueError(f"control = {control!r}; allowed: {L.N_CONTROLS} finite values "
+                                 "(PTO/PTI machine commands port, starboard, see "
+                                 "physics.plant.layout; governor "
+                                 "setpoint offsets port, starboard [rad/s])")
         state = b.initial_state()
         memory = b.new_memory(state)
         out = np.zeros(L.N_OUTPUTS)

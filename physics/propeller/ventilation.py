@@ -125,10 +125,14 @@ def thrust_loss_factor(h_over_r, beta_v=0.25, onset: float = 1.5,
     ValueError
         For a non-positive width or beta_v outside (0, 1].
     """
-    if not width > 0.0:
-        raise ValueError(f"width = {width!r} [-] must be > 0")
+    if not (math.isfinite(width) and width > 0.0):
+        raise ValueError(f"width = {width!r} [-]; allowed: finite > 0")
+    if not math.isfinite(onset):
+        raise ValueError(f"onset = {onset!r} [-] (h/R); allowed: finite")
     x, bv = np.broadcast_arrays(np.asarray(h_over_r, dtype=np.float64),
                                 np.asarray(beta_v, dtype=np.float64))
+    if not np.all(np.isfinite(x)):
+        raise ValueError("h_over_r [-] must be finite; got non-finite values")
     if np.any(~(bv > 0.0)) or np.any(bv > 1.0):
         raise ValueError("beta_v [-] must lie in 0 < beta_v <= 1")
     out = np.empty(x.shape)
@@ -139,6 +143,13 @@ def thrust_loss_factor(h_over_r, beta_v=0.25, onset: float = 1.5,
 
 
 def torque_loss_factor(beta_t, exponent: float = 0.85) -> np.ndarray:
-    """Torque loss factor beta_qv = beta_tv^m [-] (m = 0.85 for open propellers)."""
+    """Torque loss factor beta_qv = beta_tv^m [-] (m = 0.85 for open propellers).
+
+    ``beta_t`` is the thrust loss factor in [0, 1]; ``exponent`` m in (0, 1] [-].
+    """
+    if not 0.0 < exponent <= 1.0:
+        raise ValueError(f"exponent = {exponent!r} [-]; allowed: 0 < exponent <= 1")
     b = np.asarray(beta_t, dtype=np.float64)
-    return np.where(b > 0.0, np.abs(b) ** exponent, 0.0)
+    if not np.all((b >= 0.0) & (b <= 1.0)):
+        raise ValueError("beta_t [-] must lie in 0 <= beta_t <= 1 (finite)")
+    return b ** exponent

@@ -191,3 +191,40 @@ def test_stopped_crankshaft_is_reported():
     out = eng.new_outputs()
     eng.advance(s, 0.01, 0.0, 0.01, out)
     assert out[L.O_STATUS] == 2.0
+
+
+def test_test_bed_and_advance_refuse_bad_input():
+    from physics.engine.testbed import propeller_law
+
+    eng = Engine.from_file(model="mean_value")
+    for load in (75.0, -0.5, 0.0):
+        with pytest.raises(ValueError, match="share of MCR, not a percentage"):
+            propeller_law(eng, load)
+    s, out = eng.initial_state(0.5), eng.new_outputs()
+    with pytest.raises(ValueError, match=r"dt = -0.5 s"):
+        eng.advance(s, -0.5, 50.0, 0.01, out)
+    with pytest.raises(ValueError, match="fuel = -0.01 kg"):
+        eng.advance(s, 0.01, 50.0, -0.01, out)
+    with pytest.raises(ValueError, match="omega"):
+        eng.advance(s, 0.01, float("nan"), 0.01, out)
+
+
+def test_mean_value_maps_belong_to_their_engine_configuration():
+    """The packaged maps carry the hash of the configuration they were made from: a variant of
+    the packaged engine under the same name gets none (the mean-value model refuses to run),
+    and naming the packaged file for it is refused."""
+    from physics.engine.params import cycle_config_hash, default_map_path
+
+    cfg = load_engine_config()
+    assert Engine.from_config(cfg, model="mean_value").params[L.P_MV_OK] == 1.0
+    variant = dataclasses.replace(cfg, geometry=dataclasses.replace(
+        cfg.geometry, compression_ratio=cfg.geometry.compression_ratio - 2.0))
+    assert cycle_config_hash(variant) != cycle_config_hash(cfg)
+    # the governor and the model variant do not enter the maps
+    assert cycle_config_hash(dataclasses.replace(cfg, model="mean_value")) == \
+        cycle_config_hash(cfg)
+    assert Engine.from_config(variant).params[L.P_MV_OK] == 0.0
+    with pytest.raises(ValueError, match="no mean-value maps made from its configuration"):
+        Engine.from_config(variant, model="mean_value")
+    with pytest.raises(ValueError, match="made for another engine configuration"):
+        Engine.from_config(variant, model="mean_value", mv_maps=default_map_path(cfg))

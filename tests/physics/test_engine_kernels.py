@@ -493,3 +493,32 @@ def test_engine_advance_dispatches_like_the_model_kernels(model):
         engine_advance(eng.params, s2, 0.01, 0.9 * eng.rated_speed, 0.01, o2)
     np.testing.assert_array_equal(s1, s2)
     np.testing.assert_array_equal(o1, o2)
+
+
+@pytest.mark.parametrize("model", ["cycle", "mean_value"])
+def test_brake_torque_is_the_mean_over_the_step(model):
+    """O_TORQUE times the crank angle stepped equals the step's indicated work less friction as
+    the accumulators count them, also in the steps after a 30 % fuel step, where the torque
+    changes within the step (the mean-value model's fuel lag, 0.08 s, is shorter than the
+    0.1 s step). The angle is omega dt for the mean-value model; the cycle model steps whole
+    crank degrees and carries the fraction to the next call."""
+    eng = Engine.from_file(model=model)
+    st = eng.initial_state(load=0.5)
+    out = eng.new_outputs()
+    w = eng.rated_speed * 0.5 ** (1 / 3)
+    f0 = 0.6 * eng.params[L.P_MF_RATED]
+    dt = 0.1
+    for _ in range(20):
+        eng.advance(st, dt, w, f0, out)
+    for fuel in (1.3 * f0, 1.3 * f0):
+        a0 = st[L.S_ACC:L.S_ACC + L.N_ACC].copy()
+        frac0 = st[L.S_CRANK_FRAC]
+        eng.advance(st, dt, w, fuel, out)
+        d = st[L.S_ACC:L.S_ACC + L.N_ACC] - a0
+        work = d[L.A_IND_WORK] - d[L.A_FRICTION]
+        if model == "cycle":
+            deg = math.radians(1.0)
+            angle = deg * round(frac0 + w * dt / deg - st[L.S_CRANK_FRAC])
+        else:
+            angle = w * dt
+        assert out[L.O_TORQUE] * angle == pytest.approx(work, rel=1e-9)

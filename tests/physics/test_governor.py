@@ -188,3 +188,20 @@ def test_seed_ramp_test_mean_value(mean_value):
     _, m = ramp_test(mean_value, governor_params_of(mean_value))
     assert m.overshoot_pct < 2.0
     assert 120.0 <= m.settling_time_s <= 240.0
+
+
+def test_limiter_flags_name_the_limit_that_sets_the_rack(gp):
+    """Far below the setpoint the rack saturates: at rated speed and a high charge-air pressure
+    on the mechanical stop (neither limiter flagged: the default torque table is 1.0 = the stop
+    above 450 rpm), at 300 rpm on the torque limiter (0.75), at a low charge-air pressure on
+    the smoke limiter."""
+    cases = ((RATED, 4.5e5, 0.0, 0.0), (300 * math.pi / 30, 4.5e5, 0.0, 1.0),
+             (RATED, 1.2e5, 1.0, 0.0))
+    for speed, p_ca, smoke, torque in cases:
+        state = np.zeros(K.G_N_STATES)
+        out = np.zeros(K.G_N_OUT)
+        K.governor_init(gp, state, 1.05 * RATED, 1.0)
+        for _ in range(200):
+            K.governor_step(gp, state, 1.05 * RATED, speed, p_ca, 0.01, out)
+        assert out[K.G_OUT_RACK] == out[K.G_OUT_RACK_MAX]
+        assert (out[K.G_OUT_SMOKE_ACTIVE], out[K.G_OUT_TORQUE_ACTIVE]) == (smoke, torque)

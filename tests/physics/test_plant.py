@@ -104,6 +104,23 @@ def test_bad_scenario_value_is_refused(tmp_path):
         load(ScenarioConfig, p)
 
 
+def test_shaft_line_rating_must_be_the_engines(tmp_path):
+    import yaml
+
+    from physics.config import config_root
+
+    root = config_root()
+    prop = yaml.safe_load((root / "propulsion/ropax_twin_screw.yaml").read_text())
+    prop["shaft_line"]["engine_rated_rpm"] = 1800.0
+    (tmp_path / "prop.yaml").write_text(yaml.safe_dump(prop))
+    text = (root / "scenarios/head_hs6.5.yaml").read_text()
+    p = tmp_path / "s.yaml"
+    p.write_text(text.replace("propulsion: propulsion/ropax_twin_screw.yaml",
+                              f"propulsion: {tmp_path / 'prop.yaml'}"))
+    with pytest.raises(ConfigError, match="engine_rated_rpm = 1800 .*514"):
+        load(ScenarioConfig, p)
+
+
 def test_multi_rate_step_follows_the_single_rate_step():
     """Motions in steps of 0.5 s with the propulsion chain in 5 sub-steps of 0.1 s (the
     environments' training fidelity) against everything at 0.1 s, same sea, 300 s after the

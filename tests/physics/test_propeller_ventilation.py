@@ -142,6 +142,15 @@ def test_public_wrappers_match_kernel_and_refuse_bad_input():
         thrust_loss_factor(x, 0.4, 1.5, 0.0)
     with pytest.raises(ValueError, match="beta_v"):
         thrust_loss_factor(x, 1.5)
+    with pytest.raises(ValueError, match="h_over_r"):
+        thrust_loss_factor([0.5, math.nan], 0.4)
+    with pytest.raises(ValueError, match="onset"):
+        thrust_loss_factor(x, 0.4, math.nan)
+    for beta_t in (2.0, -0.1, math.nan):
+        with pytest.raises(ValueError, match="beta_t"):
+            torque_loss_factor(beta_t)
+    with pytest.raises(ValueError, match="exponent"):
+        torque_loss_factor(0.5, -3.0)
 
 
 @pytest.mark.parametrize("kwargs,match", [
