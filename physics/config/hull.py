@@ -132,6 +132,16 @@ class HydroDatabaseConfig:
 
     Radiation coefficients are computed at zero speed and used at the encounter frequency (the
     encounter-frequency correction); see :mod:`physics.hydro.database`.
+
+    Of the time-domain settings, ``retardation_t_max`` [s] and ``truncation_tol`` [-] are used
+    by the seakeeping model (:func:`physics.seakeeping.ship.build_ship_motions`), whereas
+    ``retardation_dt`` [s] is the step of the tables of ``shipsim hydro info`` (and of
+    ``benchmarks/hydrostatics.py``) only: the model
+    samples the retardation functions K at its integrator step (``integrator.dt``).
+    ``speeds_kn`` [kn] is not used by the model either (the database is zero-speed, with the
+    encounter-frequency correction); it lists the speeds at which the scenario band
+    ``band_omega_min``..``band_omega_max`` is checked to be covered (the hydro-database tests).
+    None of these changes the stored database (they are left out of its cache key).
     """
 
     omega_min: float = param(0.1, unit="rad/s", gt=0.0, le=5.0, doc="lowest wave frequency")
@@ -140,8 +150,11 @@ class HydroDatabaseConfig:
     headings_deg: tuple[float, ...] = param(
         (0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0), unit="deg", ge=0.0, le=180.0,
         doc="wave headings of the excitation (0: following, 180: head seas)")
-    speeds_kn: tuple[float, ...] = param((0.0, 15.0, 24.0), unit="kn", ge=0.0, le=40.0,
-                                         doc="ship speeds the encounter band must cover")
+    speeds_kn: tuple[float, ...] = param(
+        (0.0, 15.0, 24.0), unit="kn", ge=0.0, le=40.0,
+        doc="ship speeds whose encounter frequencies the band must cover (checked by "
+            "tests/physics/test_hydro_database.py only; not used by the model: the database "
+            "is zero-speed, used at the encounter frequency)")
     bem_mesh: MeshResolutionConfig = param(
         MeshResolutionConfig(n_stations=60, n_below=10, n_above=1, n_deck=6),
         doc="resolution of the hull mesh given to the BEM solver (its wet part is used)")
@@ -150,8 +163,11 @@ class HydroDatabaseConfig:
                                   doc="lower end of the scenarios' encounter-frequency band")
     band_omega_max: float = param(1.5, unit="rad/s", gt=0.0, le=10.0,
                                   doc="upper end of the scenarios' encounter-frequency band")
-    retardation_dt: float = param(0.05, unit="s", gt=0.0, le=1.0,
-                                  doc="time step of the tabulated retardation functions")
+    retardation_dt: float = param(
+        0.05, unit="s", gt=0.0, le=1.0,
+        doc="time step of the retardation functions reported by 'shipsim hydro info' (and "
+            "benchmarks/hydrostatics.py) only "
+            "(the seakeeping model samples K at its integrator step integrator.dt)")
     retardation_t_max: float = param(120.0, unit="s", gt=1.0, le=1000.0,
                                      doc="longest retardation time considered")
     truncation_tol: float = param(0.01, unit="-", gt=0.0, lt=0.5,
@@ -168,7 +184,15 @@ class HydroDatabaseConfig:
 
 @dataclass(frozen=True)
 class ShipConfig:
-    """A ship: hull form, panel mesh resolution, mass properties and hydro-database settings."""
+    """A ship: hull form, panel mesh resolution, mass properties and hydro-database settings.
+
+    ``gravity`` enters the hydrostatics, the Froude-Krylov pressure and the BEM database,
+    whereas the waves' dispersion relation omega^2 = g k uses the fixed standard gravity
+    :data:`physics.waves.realisation.G` = 9.80665 m/s^2. The default 9.81 m/s^2 differs from it
+    by 3.4e-4 (kept: published results depend on it); a larger mismatch would make the
+    incident wave and the ship's wave forces disagree on the wavelength of a frequency, so
+    gravity is limited to 9.797..9.816 m/s^2, i.e. within 0.1 % of G.
+    """
 
     hull: HullFormConfig = param(doc="hull form")
     mass: MassConfig = param(doc="mass properties")
@@ -177,4 +201,7 @@ class ShipConfig:
     hydro: HydroDatabaseConfig = param(HydroDatabaseConfig(), doc="hydro database settings")
     water_density: float = param(1025.0, unit="kg/m^3", ge=990.0, le=1035.0,
                                  doc="sea-water density")
-    gravity: float = param(9.81, unit="m/s^2", ge=9.7, le=9.9, doc="gravitational acceleration")
+    gravity: float = param(9.81, unit="m/s^2", ge=9.797, le=9.816,
+                           doc="gravitational acceleration of the hull, Froude-Krylov and BEM "
+                               "forces (within 0.1 % of the waves' dispersion constant "
+                               "physics.waves.realisation.G = 9.80665 m/s^2)")

@@ -57,7 +57,9 @@ class SeaStateConfig:
     heading_deg: float = param(180.0, unit="deg", ge=-360.0, le=360.0,
                                doc="mean wave heading relative to the course (180 = head seas)")
     depth: float | None = param(None, unit="m", gt=0.0,
-                                doc="water depth (null = deep water)")
+                                doc="water depth (null = deep water); finite depths are for "
+                                    "physics.waves alone: the seakeeping model (and so the "
+                                    "coupled simulator) is deep-water only and refuses them")
     spreading: SpreadingConfig | None = param(None, doc="short-crested spreading (null = long-"
                                                           "crested)")
     discretisation: WaveDiscretisationConfig = param(WaveDiscretisationConfig())

@@ -86,19 +86,41 @@ class ManoeuvringDampingConfig:
 
 @dataclass(frozen=True)
 class ResistanceConfig:
-    """Still-water resistance curve R(U), interpolated linearly in the table (R(0) = 0)."""
+    """Still-water resistance curve R(U), interpolated linearly in the table.
+
+    The table starts at rest (``speeds_kn[0] = 0`` kn with ``resistance_kn[0] = 0`` kN), its
+    speeds increase strictly and its resistance never decreases with speed, so that R(U) is a
+    continuous, odd, monotonic function of the surge speed (the kernel mirrors it for U < 0 and
+    extrapolates it quadratically beyond the last speed;
+    :func:`physics.seakeeping.dynamics_kernels.resistance`).
+    """
 
     speeds_kn: tuple[float, ...] = param(unit="kn", ge=0.0, le=40.0,
-                                         doc="speeds of the table, increasing")
+                                         doc="speeds of the table, from 0, strictly increasing")
     resistance_kn: tuple[float, ...] = param(unit="kN", ge=0.0, le=1.0e5,
-                                             doc="total calm-water resistance at those speeds")
+                                             doc="total calm-water resistance at those speeds, "
+                                                 "from 0, non-decreasing")
 
     def _validate(self) -> None:
         if len(self.speeds_kn) != len(self.resistance_kn) or len(self.speeds_kn) < 2:
             raise ValueError("speeds_kn [kn] and resistance_kn [kN] need the same length >= 2; "
                              f"got {len(self.speeds_kn)} and {len(self.resistance_kn)}")
-        if np.any(np.diff(self.speeds_kn) <= 0):
-            raise ValueError(f"speeds_kn [kn] must increase; got {self.speeds_kn}")
+        if self.speeds_kn[0] != 0.0:
+            raise ValueError(f"speeds_kn[0] = {self.speeds_kn[0]!r} kn; allowed: 0 kn (the "
+                             "table starts at rest)")
+        if self.resistance_kn[0] != 0.0:
+            raise ValueError(f"resistance_kn[0] = {self.resistance_kn[0]!r} kN; allowed: 0 kN "
+                             "(no resistance at rest)")
+        for i in range(1, len(self.speeds_kn)):
+            if not self.speeds_kn[i] > self.speeds_kn[i - 1]:
+                raise ValueError(
+                    f"speeds_kn[{i}] = {self.speeds_kn[i]!r} kn; allowed: > speeds_kn[{i - 1}] "
+                    f"= {self.speeds_kn[i - 1]!r} kn (speeds strictly increasing)")
+            if self.resistance_kn[i] < self.resistance_kn[i - 1]:
+                raise ValueError(
+                    f"resistance_kn[{i}] = {self.resistance_kn[i]!r} kN; allowed: >= "
+                    f"resistance_kn[{i - 1}] = {self.resistance_kn[i - 1]!r} kN (resistance "
+                    "non-decreasing with speed)")
 
     @property
     def speeds(self) -> np.ndarray:
@@ -126,8 +148,10 @@ class AutopilotConfig:
     damping_ratio: float = param(0.9, unit="-", gt=0.0, le=3.0, doc="closed-loop yaw damping")
     rudder_area: float = param(28.0, unit="m^2", gt=0.0, le=500.0,
                                doc="total rudder area (both rudders)")
-    rudder_x: float = param(-88.0, unit="m", ge=-300.0, le=0.0,
-                            doc="rudder stock position relative to the CG, along x")
+    rudder_x: float = param(-88.0, unit="m", ge=-300.0, lt=0.0,
+                            doc="rudder stock position relative to the CG, along x (aft of the "
+                                "CG: the rudder's yaw moment N_delta = x_R Y_delta needs x_R "
+                                "< 0)")
     lift_slope: float = param(3.0, unit="1/rad", gt=0.0, le=7.0,
                               doc="rudder lift-curve slope dC_L/d(delta)")
     max_angle_deg: float = param(35.0, unit="deg", gt=0.0, le=45.0, doc="rudder angle limit")

@@ -102,7 +102,8 @@ def check_mesh(mesh: HullMesh, *, min_length: float = 5.0, max_length: float = 5
         The mesh to check.
     min_length, max_length : float
         Plausible range of the hull's largest dimension [m]; outside it the unit is obviously
-        wrong (e.g. millimetres or feet read as metres).
+        wrong: too large for millimetres, centimetres or (for a ship over 152 m) feet read as
+        metres, too small for kilometres or a normalised (model-scale) hull.
     rel_area_tol : float
         Faces smaller than this fraction of the mean face area are degenerate [-].
 
@@ -117,12 +118,18 @@ def check_mesh(mesh: HullMesh, *, min_length: float = 5.0, max_length: float = 5
         raise MeshError(f"mesh '{mesh.name}' has {len(f)} faces; a closed hull needs at least 4")
     size = float(mesh.extents().max())
     if not min_length <= size <= max_length:
-        factor = "1000 (millimetres?)" if size > max_length else "0.001 or 0.3048 (feet?)"
+        if size > max_length:
+            # a unit smaller than the metre reads too large
+            fix = ("millimetres? multiply by 0.001 (scale=0.001); centimetres? by 0.01; "
+                   "feet? by 0.3048")
+        else:
+            # a unit larger than the metre, or a normalised or model-scale hull, reads too small
+            fix = ("kilometres? multiply by 1000 (scale=1000); a normalised or model-scale "
+                   "hull? multiply by its length or scale factor")
         raise MeshError(
             f"mesh '{mesh.name}': largest dimension = {size:.4g} m is outside the plausible "
             f"range {min_length:g} m <= size <= {max_length:g} m for a ship; the file is "
-            f"probably in another unit: rescale it (e.g. divide by {factor}) or pass "
-            f"`scale=` when loading"
+            f"probably in another unit: rescale it ({fix}) with `scale=` when loading"
         )
     areas = mesh.areas()
     bad = np.flatnonzero(areas <= rel_area_tol * areas.mean())

@@ -2,10 +2,16 @@
 
 - :func:`radiation_model`: A_inf, the truncated retardation functions of the significant pairs
   on the model's time step (convolution form) and, optionally, their state-space fit;
-- :func:`excitation_for_components`: the excitation transfer functions (Froude-Krylov plus
-  diffraction) interpolated to a set of wave components (frequency, heading), ready for the
-  superposition ``F(t) = sum_c a_c Re(X_c exp(i(omega_e,c t + phi_c)))`` (project phase
-  convention, see :mod:`physics.hydro.bem`).
+- :func:`excitation_for_components` and :func:`interpolate_transfer`: the excitation
+  (Froude-Krylov plus diffraction) or the diffraction transfer functions X_c interpolated to a
+  set of wave components (absolute frequency omega_c, heading). For the sea
+  ``eta = sum_c a_c cos(k_c . x - omega_c t + phi_c)`` (:mod:`physics.waves.realisation`) the
+  seakeeping kernel superposes ``F(t) = Re sum_c a_c X_c exp(i (omega_c t - k_c . x_s(t) -
+  phi_c))`` at the ship's instantaneous horizontal position x_s(t)
+  (:func:`physics.seakeeping.dynamics_kernels.diffraction_force`): the phase is the wave's own
+  at x_s, so the encounter frequency follows from the ship's motion, not from an omega_e in the
+  formula (project phase convention ``eta(t) = a cos(omega t + phi)`` ->
+  ``F(t) = a |X| cos(omega t + phi + arg X)``, see :mod:`physics.hydro.bem`).
 """
 
 from __future__ import annotations

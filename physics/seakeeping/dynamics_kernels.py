@@ -28,7 +28,9 @@ Equations (body axes at the CG; see :mod:`physics.seakeeping.rigid_body_kernels`
 - F_resistance = -R(u) in surge (the still-water curve, sign of u);
 - F_thrust: the effective thrust (1 - t) T of each propeller along body x at its position
   (the moments of the thrust lines about the CG included);
-- F_rudder: a lift force at the rudder, Y = -N_delta delta / x_R, from the PD autopilot.
+- F_rudder: the rudder's yaw moment N = N_delta delta with N_delta = K u |u|,
+  K = -x_R 1/2 rho A_R dC_L/d(delta) > 0 (x_R < 0, aft of the CG), and the lift force that
+  makes it at the rudder, Y = N / x_R; delta from the PD autopilot.
 
 Rotation of the linear forces: the radiation and diffraction forces are integrals of linear
 pressures over the hull, whose normals turn with it, so they act as body-fixed vectors: their
@@ -43,8 +45,11 @@ and the regular-wave added resistance in long waves 3-8 x the empirical one
 (tests/physics/test_added_resistance.py).
 
 Integration: classical RK4 (4th order) or Heun (2nd order) at a fixed step dt; the thrust is
-held over the step, the convolution's history part is evaluated once per step (the current
-velocity's own tau = 0 term at every stage).
+held over the step. The convolution's history part is evaluated twice per step, mu_0 with the
+lags from t and mu_1 with the lags from t + dt (where dnu(t) is at lag dt); a stage at
+t + c dt uses (1 - c) mu_0 + c mu_1 (mu_0 at the first stage, their mean at the midpoint
+stages, mu_1 at the last), and the current velocity's own tau = 0 term is added at every
+stage.
 """
 
 from __future__ import annotations

@@ -3,8 +3,10 @@
 Three namedtuples of arrays feed :func:`physics.seakeeping.dynamics_kernels.step`:
 
 - :class:`SeakeepingModel` (shared by every ship of a batch): parameter vector
-  (:mod:`physics.seakeeping.layout`), hull vertices and faces, rigid-body inertia, the inverse
-  of M_RB + A_inf, retardation functions or state-space radiation models, resistance table;
+  (:mod:`physics.seakeeping.layout`), hull vertices, faces and edges, rigid-body inertia and
+  mass matrix M_RB, the infinite-frequency added mass A_inf (the kernels assemble
+  M_RB + A_inf T at the instantaneous pose and solve it at every stage; no inverse is held),
+  retardation functions or state-space radiation models, resistance table;
 - :class:`SeaArrays` (one per ship): wave components on the wavenumber grid, and the
   diffraction transfer functions already multiplied by each component's amplitude and phase;
 - :class:`Scratch` (one per ship): work arrays, so the kernels never allocate.
@@ -255,7 +257,17 @@ def build_sea(components: WaveComponents, hydro: HydroCoefficients) -> SeaArrays
     form the Froude-Krylov recurrence needs. The diffraction transfer functions are taken at
     each component's wave frequency and heading (the encounter frequency enters through the
     ship's moving position in the phase; see :mod:`physics.seakeeping.dynamics_kernels`).
+
+    The seakeeping model is deep-water only: the Froude-Krylov kernel uses the deep-water
+    pressure decay exp(k z) and the hydrodynamic database is solved with the deep-water Green
+    function. A sea realised at a finite depth (``sea_state.depth`` not null) is refused with a
+    :class:`ValueError` rather than simulated as if it were deep.
     """
+    if math.isfinite(components.depth):
+        raise ValueError(
+            f"sea_state.depth = {components.depth!r} m: the seakeeping model is deep-water only "
+            "(deep-water Froude-Krylov pressure and hydrodynamic database); allowed: null "
+            "(infinite depth)")
     j0, dk = components.wavenumber_grid()
     mu = components.direction
     if np.ptp(mu) > 1e-12:

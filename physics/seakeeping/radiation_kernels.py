@@ -10,8 +10,10 @@ database. A_inf moves to the mass side of the equations of motion; mu is compute
 
 ``convolution``
     by the trapezoidal rule over a ring buffer of past velocities sampled at the outer time step
-    dt (:func:`convolution_history`, evaluated once per step), plus the tau = 0 term of the
-    velocity being integrated (:func:`add_current_sample`, at every stage of the integrator), or
+    dt (:func:`convolution_history`, evaluated twice per step: with the lags from the step's
+    start t and from its end t + dt, the stages taking their linear interpolation in time; see
+    :func:`physics.seakeeping.dynamics_kernels.step`), plus the tau = 0 term of the velocity
+    being integrated (:func:`add_current_sample`, at every stage of the integrator), or
 ``state_space``
     by linear state-space models K_ij(t) ~= C_ij exp(A_ij t) B_ij, one per significant pair
     (i, j), whose states x_ij obey x_dot = A x + B dnu_j and give mu_i += C x. Their states are

@@ -18,7 +18,10 @@ Kinematics:  d(x, y, z)/dt = R (u, v, w);   d(phi, theta, psi)/dt = T(phi, theta
          [0, cos(phi),            -sin(phi)          ],
          [0, sin(phi)/cos(theta),  cos(phi)/cos(theta)]]
 
-(singular at theta = +-90 deg, far outside any ship state; the integrator refuses it).
+(singular at theta = +-90 deg, far outside any ship state). The integrator does not check the
+pitch: :func:`physics.seakeeping.dynamics_kernels.step` flags only a non-finite state and a roll
+beyond the capsize limit, so a pitch near +-90 deg would show only as huge (or non-finite)
+Euler rates.
 
 Dynamics about the CG (Fossen 2011, Handbook of Marine Craft Hydrodynamics and Motion Control,
 eq. 3.44 with r_g = 0): M_RB nu_dot + C_RB(nu) nu = tau, with M_RB = diag(m, m, m, I_cg) and

@@ -154,8 +154,8 @@ def state_space_matrices(ss):
     return a_all, b_all, c_all, order, np.ascontiguousarray(ss.pairs, dtype=np.int64)
 
 
-def hydro_coefficients(db, *, dt: float, added_mass_roll: float,
-                       state_space: bool = False) -> HydroCoefficients:
+def hydro_coefficients(db, *, dt: float, added_mass_roll: float, state_space: bool = False,
+                       t_max: float = 120.0, tol: float = 0.01) -> HydroCoefficients:
     """The time-domain coefficients of a database (:func:`physics.hydro.database.load_database`).
 
     Parameters
@@ -168,10 +168,15 @@ def hydro_coefficients(db, *, dt: float, added_mass_roll: float,
         A44 at the natural roll frequency [kg m^2].
     state_space : bool
         Also fit the state-space radiation models.
+    t_max : float
+        Longest retardation time considered [s] (``ship.hydro.retardation_t_max``).
+    tol : float
+        Truncation tolerance of K relative to each pair's peak |K| [-]
+        (``ship.hydro.truncation_tol``).
     """
     from physics.hydro.timedomain import radiation_model
 
-    rad = radiation_model(db, dt=dt, statespace=state_space)
+    rad = radiation_model(db, dt=dt, t_max=t_max, tol=tol, statespace=state_space)
     kernel = rad.retardation.kernel
     diffraction = db.diffraction_re.values + 1j * db.diffraction_im.values
     return HydroCoefficients(
@@ -233,7 +238,8 @@ def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
     a33, a44, a55 = (float(np.interp(w, db.omega.values, db.added_mass.values[:, i, i]))
                      for w, i in ((w3, 2), (w4, 3), (w5, 4)))
     hydro = hydro_coefficients(db, dt=sk.integrator.dt, added_mass_roll=a44,
-                               state_space=sk.integrator.radiation == "state_space")
+                               state_space=sk.integrator.radiation == "state_space",
+                               t_max=ship.hydro.retardation_t_max, tol=ship.hydro.truncation_tol)
     h = ship.hull
     cb = hs.volume / (h.lpp * h.beam * eq.draft)
     prop_pos = tuple(float(v) for v in prop_position)

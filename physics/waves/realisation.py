@@ -50,7 +50,14 @@ __all__ = ["G", "WaveComponents", "realise", "regular_wave", "dispersion_wavenum
            "encounter_frequency"]
 
 G = 9.80665
-"""Standard gravity [m/s^2]."""
+"""Standard gravity [m/s^2] of the waves: the dispersion relation omega^2 = g k tanh(k d) and the
+wave kinematics and pressure of this package.
+
+The ship side uses its own ``ShipConfig.gravity`` (default 9.81 m/s^2) in the hydrostatics, the
+Froude-Krylov pressure and the BEM database, so the two differ by 3.4e-4 in the default
+configs; the value is kept as is because published results depend on it. ``ShipConfig``
+refuses a gravity more than 0.1 % away from this constant (9.797..9.816 m/s^2).
+"""
 
 
 def dispersion_wavenumber(omega, depth: float | None = None):

@@ -74,11 +74,20 @@ def test_degenerate_panel_is_refused():
         check_mesh(HullMesh(m.vertices, faces, name="degenerate"))
 
 
-@pytest.mark.parametrize("scale, hint", [(1000.0, "millimetres"), (0.01, "feet")])
+@pytest.mark.parametrize("scale, hint", [
+    (1000.0, r"millimetres\? multiply by 0\.001"),
+    (1000.0, r"feet\? by 0\.3048"),
+    (0.01, r"kilometres\? multiply by 1000"),
+])
 def test_wrong_units_are_refused(scale, hint):
+    """Too large: a unit below the metre (mm, cm, ft: feet->m is x 0.3048); too small: above."""
     m = _box()
-    with pytest.raises(MeshError, match=f"another unit.*{hint}"):
+    with pytest.raises(MeshError, match=f"another unit.*{hint}") as err:
         check_mesh(HullMesh(m.vertices * scale, m.faces, name="units"))
+    if scale < 1.0:
+        assert "millimetres" not in str(err.value) and "feet" not in str(err.value)
+    else:
+        assert "kilometres" not in str(err.value)
 
 
 def test_stl_round_trip_and_bad_file(tmp_path):

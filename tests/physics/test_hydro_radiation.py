@@ -14,7 +14,7 @@ from physics.config.hull import ShipConfig
 from physics.config.loader import load
 from physics.hydro import statespace as rk
 from physics.hydro.database import load_database
-from physics.hydro.retardation import cosine_transform, ogilvie
+from physics.hydro.retardation import cosine_transform, ogilvie, retardation_functions
 from physics.hydro.statespace import evaluate_modes
 from physics.hydro.timedomain import radiation_model
 from physics.seakeeping.radiation_kernels import (
@@ -76,13 +76,23 @@ def test_cosine_transform_is_exact_for_a_known_pair():
     np.testing.assert_allclose(got, exact, atol=2e-6)
 
 
-def test_truncation_time_follows_the_decay(model, ship):
+def test_truncation_time_follows_the_decay(model, ship, db):
     ret = model.retardation
-    assert 10.0 < ret.truncation_time < ship.hydro.retardation_t_max
-    # beyond the table the kernels are below tol x peak: recompute longer and check
+    h = ship.hydro
+    assert 10.0 < ret.truncation_time < h.retardation_t_max
+    # beyond the table the kernels stay below tol x peak: recompute them untruncated (tol = 0
+    # keeps every sample) out to twice t_max and check every sample after the truncation time,
+    # not only the ones the truncation itself looked at (a kernel growing again after t_max,
+    # or a table cut too early, fails here)
+    full = retardation_functions(db.omega.values, db.radiation_damping.values,
+                                 db.added_mass_inf.values, dt=h.retardation_dt,
+                                 t_max=2.0 * h.retardation_t_max, tol=0.0)
+    n = ret.kernel.shape[2]
+    assert full.t[-1] == pytest.approx(2.0 * h.retardation_t_max)
     for i, j in ret.pairs:
-        k = ret.kernel[i, j]
-        assert np.abs(k[-1]) <= ship.hydro.truncation_tol * np.abs(k).max() * 1.0001
+        k = np.abs(full.kernel[i, j])
+        np.testing.assert_array_equal(ret.kernel[i, j], full.kernel[i, j, :n])
+        assert k[n:].max() <= h.truncation_tol * k.max(), (i, j, k[n:].max() / k.max())
     # port/starboard symmetry: symmetric and antisymmetric modes do not couple
     assert not ret.significant[0, 1] and not ret.significant[2, 3]
 
