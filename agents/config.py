@@ -107,8 +107,9 @@ class TrainConfig:
     parallel: bool = param(False, doc="step the ships in numba threads (prange)")
     total_timesteps: int = param(200_000, unit="env steps", ge=1, le=1_000_000_000,
                                  doc="env steps of the whole run (all ships)")
-    seed: int = param(0, unit="-", ge=0, doc="seed of the networks, the sampling and the "
-                                            "training seas (ship i resets with seed + i)")
+    seed: int = param(0, unit="-", ge=0, lt=2**32,
+                      doc="seed of the networks, the sampling and the training seas (ship i "
+                          "resets with seed + i); below 2**32 (NumPy's legacy seeding in SB3)")
     torch_threads: int = param(1, unit="-", ge=1, le=256,
                                doc="torch CPU threads (1 keeps a run reproducible)")
     normalize_observations: bool = param(True, doc="VecNormalize the observations")
@@ -124,7 +125,10 @@ class TrainConfig:
         None, doc="fine-tuning: a trained policy folder (model.zip, vecnormalize.pkl, "
                   "policy.yaml; a path, relative to the working directory) whose weights and "
                   "normalisation statistics the run starts from instead of fresh networks; "
-                  "its algorithm, network and observations must match this config; the "
+                  "its algorithm, network, observations and the env settings that define "
+                  "its actions and observations (action_mode, control_interval, "
+                  "machine_action and the action scales, wave_preview, obs_clip) must match "
+                  "this config; the "
                   "hyper-parameters, learning-rate schedule, seed and total_timesteps are "
                   "this config's (None: train from scratch)")
 

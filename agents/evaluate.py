@@ -62,9 +62,9 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["EVAL_SCENARIOS", "PolicySpec", "policy_spec", "run_episodes", "episode_metrics",
-           "summarise", "evaluate_policies", "write_tables", "comparison_figures",
-           "METRICS"]
+__all__ = ["EVAL_SCENARIOS", "PolicySpec", "policy_spec", "unique_labels", "run_episodes",
+           "episode_metrics", "summarise", "evaluate_policies", "write_tables",
+           "comparison_figures", "METRICS"]
 
 EVAL_SCENARIOS = {
     "head_hs6.5": "scenarios/head_hs6.5.yaml",
@@ -114,6 +114,7 @@ class PolicySpec:
     label: str
     factory: Any                 # callable(venv) -> object with predict(obs, ...)
     env: dict[str, Any]          # env keyword arguments of the policy (observations, ...)
+    source: Path | None = None   # a trained policy's folder (None: a baseline)
 
 
 def policy_spec(token: str) -> PolicySpec:
@@ -132,7 +133,37 @@ def policy_spec(token: str) -> PolicySpec:
     e = pol.env_config
     env = {f.name: getattr(e, f.name) for f in dataclasses.fields(e)
            if f.name not in EVALUATION_ENV_FIELDS}
-    return PolicySpec(pol.name, lambda v: pol, env)
+    return PolicySpec(pol.name, lambda v: pol, env, source=Path(pol.path).resolve())
+
+
+def unique_labels(specs: Sequence[PolicySpec]) -> list[str]:
+    """The policies' labels, made unique where trained policies share a ``name``.
+
+    A run's ``best/`` and ``final/`` have the same ``name`` in their ``policy.yaml``; such
+    labels get the folder, ``"name (best)"``, or as many trailing parts of the folder's path
+    as it takes to tell them apart (``"name (run_a/best)"``).
+
+    Raises
+    ------
+    ValueError
+        If a policy is given twice (the same baseline, or the same folder).
+    """
+    labels = [s.label for s in specs]
+    for label in set(labels):
+        group = [i for i, lab in enumerate(labels) if lab == label]
+        if len(group) < 2:
+            continue
+        sources = [specs[i].source for i in group]
+        if any(src is None for src in sources) or len(set(sources)) < len(sources):
+            raise ValueError(f"policies: {label!r} is given twice; give each policy once")
+        depth = 1
+        while len({src.parts[-depth:] for src in sources}) < len(sources):
+            depth += 1
+        for i, src in zip(group, sources, strict=True):
+            labels[i] = f"{label} ({'/'.join(src.parts[-depth:])})"
+    if len(set(labels)) != len(labels):
+        raise ValueError(f"policies have repeated labels {labels}; give each policy once")
+    return labels
 
 
 def _interval(spec: PolicySpec) -> float:
@@ -140,6 +171,28 @@ def _interval(spec: PolicySpec) -> float:
     from ship_env.config import EnvConfig
 
     return float(spec.env.get("control_interval") or EnvConfig().control_interval)
+
+
+SEED_LIMIT = 2**32
+"""Reset seeds of the evaluation are integers in [0, SEED_LIMIT)."""
+
+
+def _check_duration(duration: float) -> None:
+    """Refuse a duration that is not a finite number > 0 [s]."""
+    if isinstance(duration, bool) or not isinstance(duration, int | float | np.number) \
+            or not (math.isfinite(duration) and duration > 0.0):
+        raise ValueError(f"duration = {duration!r} s; allowed: a finite number > 0 s")
+
+
+def _check_seeds(seeds: Sequence[int]) -> list[int]:
+    """The reset seeds as ints; each must be an integer in [0, 2**32)."""
+    out = []
+    for s in seeds:
+        if isinstance(s, bool) or not isinstance(s, int | np.integer) \
+                or not 0 <= int(s) < SEED_LIMIT:
+            raise ValueError(f"seed = {s!r}; allowed: an integer in [0, 2**32)")
+        out.append(int(s))
+    return out
 
 
 def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration: float, *,
@@ -151,8 +204,12 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     [W], ``speed`` (engine) [rad/s], ``soc``, ``ship_speed`` [m/s], ``roll`` [rad], ``fuel``
     [kg per interval], ``fuel_eq`` [kg per interval], ``above_mcr`` and ``violation`` (bool),
     ``alive`` (bool), and ``terminated`` (n_seeds,) bool: the episode ended early (plant
-    failure). ``fidelity`` and ``settle`` set the plant (None: the env defaults),
-    the same for every policy; the policy's own env settings do not change them.
+    failure, or the SOC limits with ``terminate_on_soc``). Once a ship's episode has ended
+    (``alive`` False: the rows after its terminating step) nothing more is recorded for it:
+    ``time``, ``power``, ``speed``, ``soc``, ``ship_speed`` and ``roll`` are NaN there, the
+    fuel 0 and the flags False (the vector env resets the ship and runs a new episode, which
+    is not part of the evaluation). ``fidelity`` and ``settle`` set the plant (None: the env
+    defaults), the same for every policy; the policy's own env settings do not change them.
     """
     from physics.plant import layout as L
     from ship_env import kernels as K
@@ -161,10 +218,11 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     env = dict(spec.env)
     env["fidelity"] = fidelity        # None: the env default, for every policy
     env["settle"] = settle
+    _check_duration(duration)
     n_steps = int(round(duration / _interval(spec)))
     if n_steps < 2:
         raise ValueError(f"duration = {duration} s is shorter than two control intervals")
-    seeds = [int(s) for s in seeds]
+    seeds = _check_seeds(seeds)
     venv = ShipPropulsionVectorEnv(len(seeds), scenario=scenario, parallel=parallel,
                                    max_episode_steps=n_steps + 1, **{k: v for k, v in
                                                                      env.items()
@@ -203,6 +261,9 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
         h["soc"][k] = info["soc"]
         h["ship_speed"][k] = info["ship_speed"]
         h["roll"][k] = info["roll"]
+        if ended.any():     # the ended ships run a new episode: not recorded
+            for key in _MASKED:
+                h[key][k, ended] = np.nan
         h["fuel"][k] = np.where(alive, info["fuel_kg"], 0.0)
         stored = batch.outs[:, col_stored].copy()
         if batt_prev is not None:
@@ -228,32 +289,77 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
 
 
 def episode_metrics(h: dict[str, np.ndarray], warmup: float) -> dict[str, np.ndarray]:
-    """Per-seed metrics (see :data:`METRICS`) of the histories of :func:`run_episodes`."""
-    t = h["time"][:, 0]
+    """Per-seed metrics (see :data:`METRICS`) of the histories of :func:`run_episodes`.
+
+    ``warmup`` [s]: the statistics use the control instants from ``warmup`` on. A ship whose
+    episode ended early contributes its instants up to its end only (``h["alive"]``); where
+    fewer than two of them are left after ``warmup``, its statistics are NaN (its violation
+    counts, over the whole episode, remain).
+
+    Raises
+    ------
+    ValueError
+        If ``warmup`` leaves fewer than two instants of the longest episode.
+    """
+    t_all = h["time"]
+    n_steps, n = t_all.shape
+    alive = h.get("alive")
+    if alive is None:
+        alive = np.ones((n_steps, n), bool)
+    n_alive = alive.sum(axis=0)
+    ref = int(np.argmax(n_alive))           # the longest episode: the time axis
+    t = t_all[:n_alive[ref], ref]
     k0 = int(np.searchsorted(t, warmup - 1e-9))
     if not 0 <= k0 < t.shape[0] - 1:
         raise ValueError(f"warmup = {warmup} s leaves fewer than two samples of the "
                          f"{t[-1]:.0f} s episodes")
-    s = slice(k0, None)
-    p = h["power"][s] / 1e6
-    rpm = h["speed"][s] * _RPM
-    soc = h["soc"][s]
-    m = {
+    m = _statistics(h, k0, slice(None))
+    for i in np.flatnonzero(n_alive < n_steps):
+        # an episode ended early: its statistics over its own instants from k0 to its end
+        rows = np.arange(k0, n_alive[i])
+        if rows.shape[0] < 2:
+            for name in _STATISTICS:
+                m[name][i] = np.nan
+            continue
+        mi = _statistics({key: h[key][:, i:i + 1] for key in (*_MASKED, "fuel", "fuel_eq",
+                                                                "above_mcr")}, 0, rows)
+        for name in _STATISTICS:
+            m[name][i] = mi[name][0]
+    m["violations"] = h["violation"].sum(axis=0).astype(float)
+    m["over_limit"] = h["over_limit"].sum(axis=0).astype(float)
+    m["curtailed"] = h["curtailed"].sum(axis=0).astype(float)
+    m["soc_out"] = h["soc_out"].sum(axis=0).astype(float)
+    return {name: m[name] for name in METRICS if name in m}
+
+
+_MASKED = ("time", "power", "speed", "soc", "ship_speed", "roll")
+"""Histories of :func:`run_episodes` that are NaN after a ship's episode has ended."""
+
+_STATISTICS = ("power_std_port", "power_std_stbd", "power_mean_port", "power_mean_stbd",
+               "fuel", "fuel_equivalent", "rpm_std_port", "rpm_std_stbd", "soc_min",
+               "soc_max", "soc_range", "above_mcr", "mean_speed", "max_roll")
+"""The metrics taken over the instants after the warm-up (the others count the episode)."""
+
+
+def _statistics(h: dict[str, np.ndarray], k0: int, rows) -> dict[str, np.ndarray]:
+    """The :data:`_STATISTICS` per seed over the rows ``k0:`` of ``h``, then ``rows`` of them."""
+    def sel(key):
+        return h[key][k0:][rows]
+
+    p = sel("power") / 1e6
+    rpm = sel("speed") * _RPM
+    soc = sel("soc")
+    return {
         "power_std_port": p[:, :, 0].std(axis=0), "power_std_stbd": p[:, :, 1].std(axis=0),
         "power_mean_port": p[:, :, 0].mean(axis=0), "power_mean_stbd": p[:, :, 1].mean(axis=0),
-        "fuel": h["fuel"][s].sum(axis=0), "fuel_equivalent": h["fuel_eq"][s].sum(axis=0),
+        "fuel": sel("fuel").sum(axis=0), "fuel_equivalent": sel("fuel_eq").sum(axis=0),
         "rpm_std_port": rpm[:, :, 0].std(axis=0), "rpm_std_stbd": rpm[:, :, 1].std(axis=0),
         "soc_min": soc.min(axis=0), "soc_max": soc.max(axis=0),
         "soc_range": soc.max(axis=0) - soc.min(axis=0),
-        "above_mcr": 100.0 * h["above_mcr"][s].mean(axis=0),
-        "violations": h["violation"].sum(axis=0).astype(float),
-        "over_limit": h["over_limit"].sum(axis=0).astype(float),
-        "curtailed": h["curtailed"].sum(axis=0).astype(float),
-        "soc_out": h["soc_out"].sum(axis=0).astype(float),
-        "mean_speed": h["ship_speed"][s].mean(axis=0) * _KN,
-        "max_roll": np.degrees(np.abs(h["roll"][s]).max(axis=0)),
+        "above_mcr": 100.0 * sel("above_mcr").mean(axis=0),
+        "mean_speed": sel("ship_speed").mean(axis=0) * _KN,
+        "max_roll": np.degrees(np.abs(sel("roll")).max(axis=0)),
     }
-    return m
 
 
 def _t95(n: int) -> float:
@@ -279,17 +385,22 @@ def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: 
                       progress: bool = True, keep_histories: bool = True) -> dict[str, Any]:
     """Run every policy on every scenario and seed (see the module docstring).
 
-    ``scenarios`` are short names of :data:`EVAL_SCENARIOS` or scenario YAML paths.
+    ``scenarios`` are short names of :data:`EVAL_SCENARIOS` or scenario YAML paths;
+    ``seeds`` reset seeds in [0, 2**32); ``duration`` and ``warmup`` in s. Trained policies
+    that share a ``name`` are labelled with their folder (:func:`unique_labels`).
     Returns ``{"per_seed": {(scenario, label): {metric: array}}, "rows": [...],
     "histories": {(scenario, label): dict}, "seeds": [...], "labels": [...]}``.
     """
     specs = [policy_spec(p) for p in policies]
-    labels = [s.label for s in specs]
-    if len(set(labels)) != len(labels):
-        raise ValueError(f"policies {list(policies)} have repeated labels {labels}")
-    seeds = [int(s) for s in seeds]
+    labels = unique_labels(specs)
+    specs = [dataclasses.replace(s, label=lab) for s, lab in zip(specs, labels, strict=True)]
+    seeds = _check_seeds(seeds)
     if not seeds:
         raise ValueError("seeds: at least one seed is needed")
+    _check_duration(duration)
+    if not (isinstance(warmup, int | float | np.number) and 0.0 <= warmup < duration):
+        raise ValueError(f"warmup = {warmup!r} s; allowed: 0 <= warmup < duration "
+                         f"({duration} s)")
     bar = None
     if progress:
         from tqdm.auto import tqdm
@@ -417,8 +528,10 @@ def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "eva
         ax[0].set_ylabel("brake power std, mean of engines [MW]")
         ax[0].set_title(f"{sc}: {len(result['seeds'])} seeds")
         for lab, h in zip(labels, hs, strict=True):
-            k0 = int(np.searchsorted(h["time"][:, 0], result["warmup"] - 1e-9))
+            t = h["time"][:, 0]
+            k0 = int(np.searchsorted(t[np.isfinite(t)], result["warmup"] - 1e-9))
             x = (h["power"][k0:] / 1e6).ravel()
+            x = x[np.isfinite(x)]         # the instants after an episode's early end are NaN
             ax[1].hist(x - x.mean(), bins=60, histtype="step", density=True, label=lab)
         ax[1].set_xlabel("brake power - mean [MW] (all seeds, both engines)")
         ax[1].set_ylabel("density")

@@ -158,7 +158,8 @@ def _init_from_policy(cfg: TrainConfig, venv, tb: Path | None):
     normalisation statistics come from the policy folder; the learning-rate schedule, the
     other hyper-parameters of ``cfg.ppo`` / ``cfg.sac`` and the seed are ``cfg``'s, so the
     schedule runs over this run's ``total_timesteps`` from its start. Raises ValueError when
-    the folder's algorithm, network or observations differ from ``cfg``'s.
+    the folder's algorithm, network, observations or what its actions and observations mean
+    (:func:`_check_init_env`) differ from ``cfg``'s.
     """
     from stable_baselines3.common.vec_env import VecNormalize
 
@@ -178,6 +179,7 @@ def _init_from_policy(cfg: TrainConfig, venv, tb: Path | None):
     if list(theirs or []) != list(mine):
         raise ValueError(f"init_policy = {cfg.init_policy!r} observes {theirs}; this run's env "
                          f"observes {mine}: they must be the same")
+    _check_init_env(cfg, meta, files[2])
     h = cfg.ppo if cfg.algorithm == "ppo" else cfg.sac
     venv = VecNormalize.load(str(files[1]), venv)
     venv.training = True
@@ -201,6 +203,52 @@ def _init_from_policy(cfg: TrainConfig, venv, tb: Path | None):
                          f"is {list(h.net_arch)}: they must be the same")
     model.set_random_seed(cfg.seed)
     return venv, model
+
+
+def _init_env_fields(env) -> list[str]:
+    """The env fields that define what a policy's actions and observations mean.
+
+    ``action_mode`` (which controls), ``control_interval`` [s] (how long an action is held;
+    the 'available' range is taken at its start), the scale of action 1 of the controls the
+    mode has (``machine_action``, ``max_machine_torque``, with 'available' its
+    ``available_speed_margin``; ``max_setpoint_offset``), the wave-radar distances
+    ``wave_preview`` [m], the observation clip ``obs_clip``, and with a fluctuation
+    observation the time constant of its moving mean, ``reward.load_time_constant`` [s]. The
+    observation names are compared separately.
+    """
+    fields = ["action_mode", "control_interval"]
+    if env.action_mode in ("pto_pti", "both"):
+        fields += ["machine_action", "max_machine_torque"]
+        if env.machine_action == "available":
+            fields.append("available_speed_margin")
+    if env.action_mode in ("setpoint", "both"):
+        fields.append("max_setpoint_offset")
+    fields += ["wave_preview", "obs_clip"]
+    return fields
+
+
+def _check_init_env(cfg: TrainConfig, meta: dict[str, Any], file: Path) -> None:
+    """Refuse an ``init_policy`` whose env gave its actions or observations another meaning.
+
+    Compares :func:`_init_env_fields` of the policy's env (its ``policy.yaml``) with this
+    run's ``cfg.env``; raises ValueError naming the field and both values.
+    """
+    from physics.config.base import from_mapping
+    from ship_env.config import EnvConfig
+
+    theirs = from_mapping(EnvConfig, meta.get("env") or {}, file=file, key="env")
+    mine = cfg.env
+    checks = [(f, getattr(theirs, f), getattr(mine, f))
+              for f in dict.fromkeys(_init_env_fields(theirs) + _init_env_fields(mine))]
+    names = meta.get("env", {}).get("observations") or ()
+    if any("fluctuation" in str(n) for n in names):
+        checks.append(("reward.load_time_constant", theirs.reward.load_time_constant,
+                       mine.reward.load_time_constant))
+    for field, a, b in checks:
+        if a != b:
+            raise ValueError(f"init_policy = {cfg.init_policy!r} was trained with env.{field} "
+                             f"= {a!r}; this run's env.{field} = {b!r}: they must be the same "
+                             "(the policy's actions or observations would mean something else)")
 
 
 def _policy_meta(cfg: TrainConfig) -> dict[str, Any]:
@@ -262,7 +310,8 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
         Parent folder of the run folder ``<out>/<cfg.name>``.
     resume : path, optional
         A checkpoint ``model_<steps>_steps.zip`` of this run (or ``"latest"``): training goes
-        on from it up to ``cfg.total_timesteps``.
+        on from it up to ``cfg.total_timesteps``; the evaluation record and the best mean
+        reward carry on from ``eval/evaluations.npz`` (:func:`_restore_evaluations`).
     progress : bool
         Show a progress bar (tqdm/rich).
     tensorboard : bool
@@ -323,6 +372,9 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
                           eval_freq=max(1, cfg.eval.freq // n),
                           log_path=str(run / "eval"), best_model_save_path=None,
                           deterministic=True, callback_on_new_best=_SaveBest(), verbose=0)
+    if resume is not None:
+        _restore_evaluations(evalcb, run / "eval" / "evaluations.npz", done_steps,
+                             cfg.eval.n_episodes)
     ckpt_cb = CheckpointCallback(save_freq=max(1, cfg.checkpoint_freq // n),
                                  save_path=str(run / "checkpoints"), name_prefix="model",
                                  save_vecnormalize=True,
@@ -342,6 +394,41 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
     venv.close()
     eval_env.close()
     return run
+
+
+def _restore_evaluations(evalcb, path: Path, done_steps: int, n_episodes: int) -> None:
+    """Give a resumed run's ``EvalCallback`` the record of the run so far (``path``).
+
+    The evaluations up to the checkpoint's ``done_steps`` go back into the callback's lists,
+    so that ``eval/evaluations.npz`` and ``summary.json`` go on with them (later ones belong
+    to the continuation the resume replaces); the best mean reward is that of every
+    evaluation in the file (``best/`` holds the model of the best of them), so that ``best/``
+    is replaced only by a better evaluation. Nothing happens without a file.
+
+    Raises
+    ------
+    ValueError
+        If the record's episodes per evaluation differ from ``eval.n_episodes``.
+    """
+    if not path.exists():
+        return
+    with np.load(path) as data:
+        steps = data["timesteps"].astype(np.int64)
+        results = data["results"]
+        lengths = data["ep_lengths"]
+    if steps.shape[0] == 0:
+        return
+    if results.ndim != 2 or results.shape[1] != n_episodes:
+        raise ValueError(f"resume: {path} records {results.shape[-1]} episodes per evaluation; "
+                         f"this run's eval.n_episodes = {n_episodes}: they must be the same")
+    means = results.mean(axis=1)
+    evalcb.best_mean_reward = float(means.max())
+    keep = steps <= done_steps
+    evalcb.evaluations_timesteps = [int(t) for t in steps[keep]]
+    evalcb.evaluations_results = [list(r) for r in results[keep]]
+    evalcb.evaluations_length = [list(n) for n in lengths[keep]]
+    if keep.any():
+        evalcb.last_mean_reward = float(means[keep][-1])
 
 
 def _summary(cfg, model, evalcb, wall: float, resumed_from: int) -> dict[str, Any]:

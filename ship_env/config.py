@@ -70,7 +70,8 @@ class EnvConfig:
                                     doc="time between actions (a multiple of the plant step)")
     episode_length: float | None = param(None, unit="s", gt=0.0, le=1e6,
                                          doc="simulated time after which the env itself "
-                                             "truncates (null: only the registry's TimeLimit)")
+                                             "truncates, >= control_interval (null: only "
+                                             "the registry's TimeLimit)")
     fidelity: FidelityConfig = param(TRAINING_FIDELITY, doc="mesh, wave components, engine")
     reward: RewardConfig = param(RewardConfig(), doc="reward weights")
     observations: tuple[str, ...] | None = param(
@@ -87,8 +88,10 @@ class EnvConfig:
                                       doc="machine torque of action 1, fraction of its rating")
     machine_action: str = param(
         "rated", choices=("rated", "available", "tracking"),
-        doc="what a machine action of 1 means: 'rated', max_machine_torque x the rated torque "
-            "(the machine's and the battery's limits and the hotel share act on it); "
+        doc="what a machine action of 1 means (action_mode 'pto_pti' or 'both'; with "
+            "'setpoint' only the default 'rated' is allowed): 'rated', max_machine_torque x "
+            "the rated torque (the machine's and the battery's limits and the hotel share act "
+            "on it); "
             "'available', max_machine_torque x the torque the machine can add at its speed and "
             "the SOC at the start of the interval, both machines alike, hotel share included "
             "(physics.hybrid.hybrid_kernels.command_range; -1 the same towards generating); "
@@ -125,6 +128,17 @@ class EnvConfig:
             raise ValueError(f"hs_range = {self.hs_range} m: low must be <= high")
         if self.soc_limits is not None and not self.soc_limits[0] < self.soc_limits[1]:
             raise ValueError(f"soc_limits = {self.soc_limits}: low must be < high")
+        if self.episode_length is not None and self.episode_length < self.control_interval:
+            raise ValueError(f"episode_length = {self.episode_length} s is shorter than "
+                             f"control_interval = {self.control_interval} s; allowed: "
+                             "episode_length >= control_interval (or null)")
+        if self.action_mode == "setpoint" and self.machine_action != "rated":
+            # the setpoint mode commands no machine torque: a machine_action other than its
+            # default would be ignored (an explicit "rated" cannot be told from the default)
+            raise ValueError(f"machine_action = {self.machine_action!r} with action_mode = "
+                             "'setpoint': the setpoint actions command no machine torque; "
+                             "allowed: machine_action 'rated' (the default) with 'setpoint', "
+                             "or action_mode 'pto_pti' / 'both'")
 
 
 def as_tuple(value):

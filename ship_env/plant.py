@@ -3,7 +3,8 @@
 :func:`settled_plant` builds :class:`physics.plant.model.PlantBuilder` for a scenario and
 settles the plant in calm water at zero control (engines, turbochargers, governors and shafts
 reach their steady state), as :class:`physics.plant.simulator.Simulator` does. Every episode
-starts from a copy of that state with the time set to 0. The result depends only on the
+starts from a copy of that state with the time set to 0 (and the scenario's initial heel, which
+the start outputs show). The result depends only on the
 (frozen, hashable) scenario config and the settling time, so it is cached: a
 ``SyncVectorEnv`` of N single envs builds the plant once. The cached arrays are never written.
 """
@@ -18,7 +19,7 @@ import numpy as np
 
 from physics.config.scenario import ScenarioConfig
 from physics.plant import layout as L
-from physics.plant.kernels import run_plant
+from physics.plant.kernels import run_plant, write_outputs
 from physics.plant.model import PlantBuilder
 from physics.seakeeping import layout as SL
 
@@ -64,9 +65,15 @@ def settled_plant(scenario: ScenarioConfig, settle: float) -> SettledPlant:
                            f"{L.STATUS_NAMES[int(out[L.O_STATUS])]}")
     state[b.idx[L.I_TIME]] = 0.0
     if scenario.initial_roll_deg:
-        # the scenario's initial heel (a seed for parametric roll), as in the Simulator
-        state[b.idx[L.I_SK] + SL.S_ROLL] += math.radians(scenario.initial_roll_deg)
+        # the scenario's initial heel (a seed for parametric roll), as in the Simulator; the
+        # outputs are written again from the heeled state by the step's own output kernel
+        # (the other outputs, from the last settling step's work arrays, are unchanged), so
+        # that the reset observation and info["roll"] show the heel the episode starts with
+        i0 = b.idx[L.I_SK]
+        state[i0 + SL.S_ROLL] += math.radians(scenario.initial_roll_deg)
         memory = b.new_memory(state)
+        sk = state[i0:i0 + b.idx[L.I_N_SK]]
+        write_outputs(b.model, sk, pw, state, control, float(b.model.ctl[L.K_DT]), out)
     for a in (state, memory, out):
         a.flags.writeable = False
     return SettledPlant(builder=b, state=state, memory=memory, out=out)

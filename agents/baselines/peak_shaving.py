@@ -23,9 +23,15 @@ three 200 s head-sea (Hs 6.5 m) episodes (seeds 100, 105, 107) at the training f
 power term alone (share 1) lowered the brake-power standard deviation by ~4 % on average over
 10 seeds and raised it on 3 of them; with the speed term it falls on every seed (slow test).
 The gains were chosen before the radiation-memory fix and the multi-rate training fidelity of
-2026-12-13 and kept: with them peak shaving lowers the brake-power std by 18.3 % against the
-PI governor on the 20 held-out seeds of ``docs/agents`` (Hs 6.5 m; 37.5 % in Hs 3.25 m, 27.5 %
-in the parametric-roll case).
+2026-12-13 and kept; what peak shaving then does to the brake-power std against the PI
+governor on the held-out seeds is in ``docs/agents/evaluation_head_hs6.5.md`` (Hs 6.5 m) and
+``docs/agents/evaluation_generalisation.md`` (Hs 3.25 m and the parametric-roll case), row
+``power_std_change``.
+
+The torque of action 1 is a fixed torque, so the policy needs an env with
+``machine_action='rated'`` (action 1 = ``max_machine_torque`` x the rated torque); with
+'available' or 'tracking' action 1 is a fraction of a range that changes with the shaft speed
+and the SOC, and :meth:`PeakShavingPolicy.from_env` refuses such an env.
 """
 
 from __future__ import annotations
@@ -118,11 +124,24 @@ class PeakShavingPolicy:
 
     @classmethod
     def from_env(cls, env, **kwargs) -> PeakShavingPolicy:
-        """The policy for a :class:`ship_env.ShipPropulsionEnv` (or its vector form)."""
+        """The policy for a :class:`ship_env.ShipPropulsionEnv` (or its vector form).
+
+        Raises
+        ------
+        ValueError
+            If the env's ``machine_action`` is not ``'rated'`` (the torque of action 1 is then
+            no fixed torque; see the module docstring), or for the checks of the constructor.
+        """
         from ship_env.spaces import OBSERVATIONS
 
         core = env.unwrapped
         cfg = core.config
+        if cfg.machine_action != "rated":
+            raise ValueError(f"machine_action = {cfg.machine_action!r}: PeakShavingPolicy "
+                             "computes a machine torque [N m] and needs machine_action "
+                             "'rated' (action 1 = max_machine_torque x the rated torque); "
+                             "with 'available' or 'tracking' action 1 is a fraction of a "
+                             "range that varies with shaft speed and SOC")
         batch = core._batch
         b = batch.plant.builder
         machine = batch.scenario.propulsion.machine

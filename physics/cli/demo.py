@@ -4,8 +4,8 @@
    the parametric-roll sea Hs 4.5 m, Tz 9.0 s) from one seed: ``<out>/waves/``.
 2. Runs the seed's coupled scenarios (configs/scenarios/): still water at 24 kn, the Hs 3.25 m
    and Hs 6.5 m head seas (one realisation, 1:2 in height), the parametric-roll case (Hs 4.5 m,
-   Tz 9.0 s, 15 kn) and the governor ramp (+1/3 of the revolutions, calm water): NetCDF,
-   summary and figures of each in ``<out>/runs/``.
+   Tz 9.0 s, the 18 kn setting: about 16 kn in these waves) and the governor ramp (+1/3 of
+   the revolutions, calm water): NetCDF, summary and figures of each in ``<out>/runs/``.
 3. Compares still water, Hs 3.25 m and Hs 6.5 m (the seed's Figs. 2-5 as overlays, and the
    statistics with the Hs 6.5 / Hs 3.25 ratios): ``<out>/compare_*``.
 4. Compares the policies in the Hs 6.5 m head seas at the environments' training fidelity:
@@ -20,9 +20,10 @@ mean-value engine (about 110-130x real time in waves; the cycle engine with the 
 about 30x), for 1200 s in still water and in each head sea, 1800 s in the parametric-roll sea
 (the roll needs time to build up) and 400 s for the governor ramp (the ramp takes about 140 s);
 each run first settles 120 s in calm water (not recorded; none for the ramp, whose first 60 s
-are calm). Measured on this project's 2-core machine on 2026-12-14 with the slow tests running
-on the other core: 1 min 26 s with numba's cache warm (85 s of CPU time), of which 24 s for
-the policy comparison (at the environments' multi-rate training fidelity). ``--fidelity
+are calm). Measured on this project's 2-core machine on 2026-12-14 with numba's cache warm:
+65 s (the README's figure, the later measurement); earlier that day, with the slow tests
+running on the other core, 1 min 26 s (85 s of CPU time), of which 24 s for the policy
+comparison (at the environments' multi-rate training fidelity). ``--fidelity
 scenario`` uses each scenario's own fidelity (the cycle engine, the full mesh) and its own
 duration (3600 s; 600 s for the governor ramp) unless ``--duration`` is given: about 2-3
 minutes per hour-long wave scenario.

@@ -11,6 +11,7 @@ shipped policy, e.g. ``ppo_pto_pti_head_hs6.5``) on the scenarios given (``head_
 from __future__ import annotations
 
 import argparse
+import math
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -24,8 +25,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="head_hs6.5, head_hs3.25, parametric_roll or YAML paths (head_hs6.5)")
     p.add_argument("--seeds", type=int, default=20, help="number of held-out seeds (20)")
     p.add_argument("--first-seed", type=int, default=10_000,
-                   help="first reset seed; seed i is first-seed + i (10000)")
-    p.add_argument("--duration", type=float, default=600.0, help="episode length [s] (600)")
+                   help="first reset seed; seed i is first-seed + i, all in [0, 2**32) "
+                        "(10000)")
+    p.add_argument("--duration", type=float, default=600.0,
+                   help="episode length [s], finite and > 0 (600)")
     p.add_argument("--warmup", type=float, default=60.0,
                    help="time left out of the statistics [s] (60)")
     p.add_argument("--parallel", action="store_true",
@@ -42,6 +45,12 @@ def run(args: argparse.Namespace) -> int:
 
     if args.seeds < 1:
         raise ValueError(f"--seeds {args.seeds}: allowed: >= 1")
+    if not 0 <= args.first_seed <= 2**32 - args.seeds:
+        raise ValueError(f"--first-seed {args.first_seed}: allowed: 0 <= first-seed and "
+                         f"first-seed + seeds <= 2**32 (reset seeds are in [0, 2**32); "
+                         f"--seeds {args.seeds})")
+    if not (math.isfinite(args.duration) and args.duration > 0.0):
+        raise ValueError(f"--duration {args.duration} s: allowed: a finite number > 0 s")
     if not 0.0 <= args.warmup < args.duration:
         raise ValueError(f"--warmup {args.warmup} s: allowed 0 <= warmup < duration "
                          f"({args.duration} s)")

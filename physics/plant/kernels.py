@@ -255,12 +255,15 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
             _propeller_loads(model, pw, uj)
         _propulsion_substep(model, pw, state, control, tj, h, uj)
     state[idx[L.I_TIME]] = t + dt
-    _write_outputs(model, sk, pw, state, control, dt, out)
+    write_outputs(model, sk, pw, state, control, dt, out)
 
 
 @njit
-def _write_outputs(model, sk, pw, state, control, dt, out):
-    """Fill the output vector and the status code."""
+def write_outputs(model, sk, pw, state, control, dt, out):
+    """Fill the output vector and the status code from the state and the work arrays.
+
+    The step's last act; also used to show an episode's initial state.
+    """
     idx = model.idx
     ctl = model.ctl
     out[L.O_X] = sk[SL.S_X]

@@ -112,6 +112,18 @@ def test_from_env_gain_matches_plant():
     assert math.isfinite(pol.gain) and pol.gain > 0
 
 
+@pytest.mark.parametrize("machine_action", ["available", "tracking"])
+def test_from_env_refuses_a_range_machine_action(machine_action):
+    """The policy computes a torque [N m]; with 'available' or 'tracking' action 1 is a
+    fraction of a varying range, not max_machine_torque x the rated torque (an earlier version
+    scaled its actions as if it were)."""
+    from ship_env.vector import ShipPropulsionVectorEnv
+
+    venv = ShipPropulsionVectorEnv(1, machine_action=machine_action, **FAST)
+    with pytest.raises(ValueError, match=f"machine_action = '{machine_action}'.*'rated'"):
+        PeakShavingPolicy.from_env(venv)
+
+
 @pytest.mark.slow
 def test_peak_shaving_lowers_brake_power_std_hs65_ten_seeds():
     """Hs 6.5 m head seas, 10 seeds (200-209; the gains were chosen on seeds 0, 1, 100, 105,

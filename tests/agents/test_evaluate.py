@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 
 import numpy as np
 import pytest
@@ -117,3 +118,113 @@ def test_trained_policy_keeps_its_env_settings(tmp_path):
     assert set(spec.env) == names - set(EVALUATION_ENV_FIELDS)
     assert spec.env["machine_action"] == "available"
     assert spec.env["available_speed_margin"] == 0.03
+
+
+def test_an_ended_episode_is_not_recorded_after_its_end():
+    """A ship whose episode ends early (here: full PTI drains the SOC below 0.59 after 18 s)
+    is reset by the vector env; the evaluation keeps only its own episode: the histories are
+    NaN after its end and its metrics equal a single-env run stopped at the termination. An
+    earlier version went on recording the new episode (its time axis restarting at 0)."""
+    from agents.evaluate import PolicySpec, episode_metrics, run_episodes
+
+    class MotorFirstShip:
+        def predict(self, obs, **kw):
+            a = np.zeros((obs.shape[0], 2), np.float32)
+            a[0] = 1.0
+            return a, None
+
+    env = {"action_mode": "pto_pti", "terminate_on_soc": True, "soc_limits": (0.59, 0.9)}
+    spec = PolicySpec("motor", lambda v: MotorFirstShip(), env)
+    h = run_episodes(spec, "scenarios/head_hs6.5.yaml", [3, 4], 30.0, fidelity=FID,
+                     settle=10.0)
+    assert h["terminated"].tolist() == [True, False]
+    n_alive = h["alive"].sum(axis=0)
+    assert 10 < n_alive[0] < 60 and n_alive[1] == 60
+    for key in ("time", "power", "speed", "soc", "ship_speed", "roll"):
+        assert np.all(np.isnan(h[key][n_alive[0]:, 0])), key
+        assert np.all(np.isfinite(h[key][:n_alive[0], 0])), key
+        assert np.all(np.isfinite(h[key][:, 1])), key
+    assert np.all(np.diff(h["time"][:n_alive[0], 0]) > 0.0)
+    m = episode_metrics(h, 5.0)
+    single = ShipPropulsionEnv(fidelity=FID, settle=10.0, **env)
+    single.reset(seed=3)
+    t, p, soc, speed, fuel = [], [], [], [], 0.0
+    while True:
+        _, _, term, _, info = single.step(np.ones(2))
+        t.append(info["time"])
+        p.append(info["brake_power_port"])
+        soc.append(info["soc"])
+        speed.append(info["ship_speed"])
+        if info["time"] > 5.0 - 1e-9:
+            fuel += info["fuel_kg"]
+        if term:
+            break
+    assert len(t) == n_alive[0]
+    k0 = int(np.searchsorted(t, 5.0 - 1e-9))
+    assert m["power_std_port"][0] == pytest.approx(np.std(p[k0:]) / 1e6, rel=1e-12)
+    assert m["soc_min"][0] == pytest.approx(min(soc[k0:]), rel=1e-12)
+    assert m["mean_speed"][0] == pytest.approx(np.mean(speed[k0:]) * 3600 / 1852, rel=1e-12)
+    assert m["fuel"][0] == pytest.approx(fuel, rel=1e-12)
+    assert all(np.all(np.isfinite(v)) for v in m.values())
+    # a warm-up beyond the ended episode: its statistics are NaN, its violations remain
+    m = episode_metrics(h, 25.0)
+    assert np.isnan(m["power_std_port"][0]) and np.isfinite(m["power_std_port"][1])
+    assert m["violations"][0] > 0
+
+
+def test_policies_of_the_same_name_are_told_apart_by_folder(tmp_path):
+    """A run's best/ and final/ share the name of their policy.yaml; they are labelled with
+    the folder (an earlier version refused them as "repeated labels"). The same policy twice
+    is still refused."""
+    import shutil
+
+    from agents.evaluate import policy_spec, unique_labels
+    from agents.policy import resolve_policy_path
+
+    src = resolve_policy_path("ppo_pto_pti_head_hs6.5")
+    for run in ("run_a", "run_b"):
+        for folder in ("best", "final"):
+            shutil.copytree(src, tmp_path / run / folder)
+    name = policy_spec(str(tmp_path / "run_a" / "best")).label
+    specs = [policy_spec(t) for t in ("pi", str(tmp_path / "run_a" / "best"),
+                                      str(tmp_path / "run_a" / "final"))]
+    assert unique_labels(specs) == ["PI governor", f"{name} (best)", f"{name} (final)"]
+    specs = [policy_spec(str(tmp_path / r / "best")) for r in ("run_a", "run_b")]
+    assert unique_labels(specs) == [f"{name} (run_a/best)", f"{name} (run_b/best)"]
+    with pytest.raises(ValueError, match="given twice"):
+        unique_labels([policy_spec("pi"), policy_spec("pi")])
+    with pytest.raises(ValueError, match="given twice"):
+        unique_labels([policy_spec(str(tmp_path / "run_a" / "best"))] * 2)
+    r = evaluate_policies([str(tmp_path / "run_a" / f) for f in ("best", "final")],
+                          ["head_hs6.5"], [1], duration=2.0, warmup=0.0, fidelity=FID,
+                          settle=10.0, progress=False, keep_histories=False)
+    assert r["labels"] == [f"{name} (best)", f"{name} (final)"]
+    assert {p for _, p in r["per_seed"]} == set(r["labels"])
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["--first-seed", "-1"], "--first-seed -1"),
+    (["--first-seed", str(2**32 - 1), "--seeds", "2"], "first-seed \\+ seeds <= 2\\*\\*32"),
+    (["--duration", "inf"], "--duration inf s"),
+    (["--duration", "nan"], "--duration nan s"),
+    (["--duration", "-5"], "--duration -5.0 s"),
+])
+def test_cli_evaluate_rejects_bad_seeds_and_durations(argv, match, capsys):
+    assert main(["evaluate", "--policies", "pi", "--seeds", "1", *argv]) == 2
+    err = capsys.readouterr().err
+    assert re.search(match, err), err
+
+
+def test_evaluation_rejects_bad_seeds_and_durations():
+    with pytest.raises(ValueError, match=r"seed = -1; allowed: an integer in \[0, 2\*\*32\)"):
+        evaluate_policies(["pi"], ["head_hs6.5"], [-1], duration=10.0, warmup=0.0,
+                          progress=False)
+    with pytest.raises(ValueError, match="seed = 4294967296"):
+        evaluate_policies(["pi"], ["head_hs6.5"], [2**32], duration=10.0, warmup=0.0,
+                          progress=False)
+    with pytest.raises(ValueError, match="duration = inf s; allowed: a finite number > 0 s"):
+        evaluate_policies(["pi"], ["head_hs6.5"], [1], duration=math.inf, warmup=0.0,
+                          progress=False)
+    with pytest.raises(ValueError, match="warmup = 20.0 s"):
+        evaluate_policies(["pi"], ["head_hs6.5"], [1], duration=10.0, warmup=20.0,
+                          progress=False)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import gymnasium
 import numpy as np
@@ -26,6 +27,15 @@ def test_bad_training_config_names_the_key():
         from_mapping(TrainConfig, {"name": "x", "algorithm": "dqn"})
     with pytest.raises(ConfigError, match="n_envs"):
         from_mapping(TrainConfig, {"name": "x", "n_envs": 0})
+    for seed in (-1, 2**32, 2**40):        # SB3 seeds NumPy's legacy generator: < 2**32
+        with pytest.raises(ConfigError, match=f"'seed'.*got {seed}"):
+            from_mapping(TrainConfig, {"name": "x", "seed": seed})
+    assert from_mapping(TrainConfig, {"name": "x", "seed": 2**32 - 1}).seed == 2**32 - 1
+    with pytest.raises(ConfigError, match="episode_length = 0.2 s .*control_interval = 0.5 s"):
+        from_mapping(TrainConfig, {"name": "x", "env": {"episode_length": 0.2}})
+    with pytest.raises(ConfigError, match="machine_action = 'available' with action_mode"):
+        from_mapping(TrainConfig, {"name": "x", "env": {"action_mode": "setpoint",
+                                                         "machine_action": "available"}})
     with pytest.raises(ConfigError, match="batch_size"):
         from_mapping(TrainConfig, {"name": "x", "n_envs": 1, "ppo": {"n_steps": 8,
                                                                       "batch_size": 64}})
@@ -71,11 +81,25 @@ def test_cli_train_smoke_then_resume(tiny_config, tmp_path):
     assert a.shape == (2, 2) and np.all(np.isfinite(a))
     with pytest.raises(ValueError, match="expects"):
         pol.predict(obs[:, :5])
-    # resume from the last checkpoint up to 256 steps
+    # resume from the last checkpoint up to 256 steps. The evaluation record carries on, and
+    # best/ is replaced only by a better evaluation: the record's one evaluation (at 128
+    # steps) is made unbeatable here, so best/ must stay as it is (an earlier version started
+    # a fresh record with best -inf, and its first evaluation overwrote best/)
+    ev = dict(np.load(run / "eval" / "evaluations.npz"))
+    assert ev["timesteps"].tolist() == [128]
+    ev["results"] = np.full_like(ev["results"], 1e6)
+    np.savez(run / "eval" / "evaluations.npz", **ev)
+    best = (run / "best" / "model.zip").read_bytes()
     assert main(["train", str(cfg), "--total-timesteps", "256", "--out", str(out),
                  "--no-progress", "--resume", "latest"]) == 0
     s = json.loads((run / "summary.json").read_text())
     assert s["total_timesteps"] == 256 and s["resumed_from"] == 128
+    assert s["evaluations"]["timesteps"] == [128, 256]
+    assert s["evaluations"]["mean_reward"][0] == 1e6 and s["best_mean_reward"] == 1e6
+    ev = np.load(run / "eval" / "evaluations.npz")
+    assert ev["timesteps"].tolist() == [128, 256] and ev["results"].shape == (2, 2)
+    assert ev["ep_lengths"].shape == (2, 2)
+    assert (run / "best" / "model.zip").read_bytes() == best
 
 
 def test_cli_train_bad_resume(tiny_config, tmp_path, capsys):
@@ -241,3 +265,35 @@ def test_fine_tuning_starts_from_the_policy(tiny_config, tmp_path):
         train(load_train_config(tiny_config(name="none.yaml"), name="none",
                                 init_policy=str(tmp_path / "nowhere")), out,
               progress=False, tensorboard=False)
+
+
+def test_init_policy_must_mean_the_same_actions_and_observations():
+    """init_policy: a policy whose env gave its actions or observations another meaning is
+    refused, naming the field and both values. An earlier version compared only the
+    algorithm, network and observation names, so the shipped pto_pti policy (machine_action
+    'tracking') started a setpoint run: same action shape, other controls."""
+    import dataclasses
+
+    import yaml
+
+    from agents.policy import resolve_policy_path
+    from agents.train import _check_init_env, _init_from_policy
+
+    shipped = resolve_policy_path("ppo_pto_pti_head_hs6.5")
+    cfg = load_train_config("train/ppo_setpoint_head_hs6.5.yaml", init_policy=str(shipped))
+    with pytest.raises(ValueError, match=r"env\.action_mode = 'pto_pti'.*= 'setpoint'"):
+        _init_from_policy(cfg, None, None)     # refused before the env is used
+    meta = yaml.safe_load((shipped / "policy.yaml").read_text())
+    base = load_train_config("train/ppo_pto_pti_head_hs6.5_tuned.yaml",
+                             init_policy=str(shipped))
+    _check_init_env(base, meta, shipped / "policy.yaml")     # its own second stage: accepted
+    for field, value in (("machine_action", "rated"), ("max_machine_torque", 0.5),
+                         ("control_interval", 1.0), ("wave_preview", (0.0, 60.0)),
+                         ("obs_clip", 5.0)):
+        cfg = dataclasses.replace(base, env=dataclasses.replace(base.env, **{field: value}))
+        with pytest.raises(ValueError, match=rf"env\.{field} = .*this run's env\.{field} = "
+                                             rf"{re.escape(repr(value))}"):
+            _check_init_env(cfg, meta, shipped / "policy.yaml")
+    # a field of the other action mode does not matter
+    cfg = dataclasses.replace(base, env=dataclasses.replace(base.env, max_setpoint_offset=0.1))
+    _check_init_env(cfg, meta, shipped / "policy.yaml")

@@ -137,6 +137,10 @@ def test_step_before_reset_raises():
     ({"observations": "soc"}, "observations.*expected a list"),
     ({"observations": ("soc", "soc")}, "named twice"),
     ({"soc_limits": (0.05, 0.99)}, "soc_limits.*battery"),
+    ({"episode_length": 0.25}, r"episode_length = 0.25 s .*control_interval = 0.5 s"),
+    ({"action_mode": "setpoint", "machine_action": "tracking"},
+     "machine_action = 'tracking' with action_mode = 'setpoint'"),
+    ({"action_mode": "setpoint", "machine_action": "available"}, "machine_action"),
 ])
 def test_bad_arguments_raise_clear_errors(kw, match):
     with pytest.raises((ConfigError, ValueError, TypeError), match=match):
@@ -331,3 +335,36 @@ def test_checkers_pass_with_the_range_machine_actions(machine_action):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         gym_check(env.unwrapped, skip_render_check=True)
+
+
+def test_reset_shows_the_scenarios_initial_heel():
+    """The parametric-roll scenario starts heeled by initial_roll_deg = 0.5 deg; the reset
+    observation and info show it, as the first step then does (an earlier version added the
+    heel to the state after the start outputs were written, so the reset read roll 0)."""
+    import math
+
+    from physics.config.loader import load
+    from physics.config.scenario import ScenarioConfig
+    from physics.plant import layout as L
+    from physics.seakeeping import layout as SL
+    from ship_env.spaces import OBSERVATIONS
+    from ship_env.vector import ShipPropulsionVectorEnv
+
+    heel = math.radians(load(ScenarioConfig, "scenarios/parametric_roll.yaml").initial_roll_deg)
+    assert heel > 0.0
+    env = make("ShipPropulsionParamRoll-v0").unwrapped
+    obs, info = env.reset(seed=0)
+    k = env.observation_names.index("roll")
+    scale = OBSERVATIONS["roll"][3]
+    b = env._batch
+    roll0 = b.states[0, b.plant.builder.idx[L.I_SK] + SL.S_ROLL]   # heel + settled residue
+    assert info["roll"] == roll0 == pytest.approx(heel, abs=1e-12)
+    assert obs[k] == pytest.approx(roll0 / scale, rel=1e-12)
+    assert b.plant.out[L.O_ROLL] == roll0
+    obs1, _, _, _, info1 = env.step(np.zeros(2))
+    assert abs(info1["roll"] - heel) < 0.1 * heel        # the roll goes on from the heel
+    venv = ShipPropulsionVectorEnv(2, scenario="scenarios/parametric_roll.yaml", **FAST)
+    vobs, vinfo = venv.reset(seed=[0, 1])
+    assert np.array_equal(vobs[0], obs) and vinfo["roll"][0] == info["roll"]
+    vobs, _, _, _, vinfo = venv.step(np.zeros((2, 2)))
+    assert np.array_equal(vobs[0], obs1) and vinfo["roll"][0] == info1["roll"]
