@@ -20,9 +20,8 @@ mean-value engine (about 110-130x real time in waves; the cycle engine with the 
 about 30x), for 1200 s in still water and in each head sea, 1800 s in the parametric-roll sea
 (the roll needs time to build up) and 400 s for the governor ramp (the ramp takes about 140 s);
 each run first settles 120 s in calm water (not recorded; none for the ramp, whose first 60 s
-are calm). Measured on this project's 2-core machine on 2026-12-14 with numba's cache warm:
-65 s (the README's figure, the later measurement); earlier that day, with the slow tests
-running on the other core, 1 min 26 s (85 s of CPU time), of which 24 s for the policy
+are calm). Measured on this project's 2-core machine with numba's cache warm: 60 s wall, 59 s
+of CPU time (2026-12-18, beside a training on the other core), of which 17 s for the policy
 comparison (at the environments' multi-rate training fidelity). ``--fidelity
 scenario`` uses each scenario's own fidelity (the cycle engine, the full mesh) and its own
 duration (3600 s; 600 s for the governor ramp) unless ``--duration`` is given: about 2-3
