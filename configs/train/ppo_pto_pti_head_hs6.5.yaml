@@ -15,9 +15,12 @@
 # alone, a policy made the power fluctuate more than the PI at 18 kn. The seas of every
 # training episode are new realisations; the evaluation seeds (10000-10019) are held out.
 # Evaluation during training: 6 ships on fixed seeds (900000 + i), 2 per scenario.
-# Measured (2026-12-17; Hs 6.5 m brake-power std change against the PI as the ratio of the mean
-# stds on the held-out seeds 10000-10019, 600 s, and on the validation seeds 20000-20019 that
-# chose among the runs; fuel as the paired difference against the PI on 10000-10019; two
+# Trained again 2026-12-18 after the mean-value engine's brake torque became the step mean
+# (seed 0, best/, 1,201,152 steps in 1,260 s): validation -51.3 %, Hs 3.25 m -70.6 %,
+# parametric roll -36.2 % (20 seeds); the shipped policy fine-tunes it (_tuned.yaml).
+# Measured before (2026-12-17; Hs 6.5 m brake-power std change against the PI as the ratio of
+# the mean stds on the held-out seeds 10000-10019, 600 s, and on the validation seeds
+# 20000-20019 that chose among the runs; fuel as the paired difference against the PI on 10000-10019; two
 # trainings side by side on the two cores, 1,201,152 steps each unless said), all with
 # machine_action "tracking":
 #   this config (300 s, seed 0, best checkpoint at 1,199,880 steps; 1,273 s; shipped until the

@@ -5,7 +5,7 @@ after 60 s) at the environments' training fidelity, the machines at their 1.8 MW
 rating for every policy. ``shipsim evaluate --seeds 20 --duration 600`` writes the same table.
 Every target is asserted; the measured values are in the docstrings (propeller emergence drops
 the torque by more than a 15 % machine can supply: a static, clairvoyant estimate for a machine
-of that rating is -42.0 %, test_static_clairvoyant_estimate).
+of that rating is -41.2 %, test_static_clairvoyant_estimate).
 """
 
 from __future__ import annotations
@@ -34,12 +34,12 @@ def hs65():
 
 
 def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
-    """Measured: -50.5 % against the PI (ratio of the mean stds; the table's mean per-seed change
-    is -50.6 % [-52.9, -48.4]), lower on every seed (ratios 0.44-0.59). Fuel: the engines burn
-    706.5 against 708.4 kg, a paired difference per seed of -1.9 +- 0.6 kg (95 %); with the
-    energy the battery has gained (SOC up to 0.77 on average) valued at the fuel it saves
-    through the PTI, 660.4 kg. SOC 0.59-0.79 over the seeds (limits 0.2-0.9); no engine above
-    110 % MCR."""
+    """Measured (2026-12-18): -50.8 % against the PI (ratio of the mean stds; the table's mean
+    per-seed change is -51.0 % [-53.3, -48.7]), lower on every seed (ratios 0.43-0.59). Fuel:
+    the engines burn 706.2 against 708.2 kg, a paired difference per seed of -2.0 +- 0.6 kg
+    (95 %); with the energy the battery has gained (SOC up to 0.77 on average) valued at the
+    fuel it saves through the PTI, 658.6 kg. SOC 0.59-0.79 over the seeds (limits 0.2-0.9); no
+    engine above 110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
     print(f"\n{policy}: brake-power std change vs PI: {change:.1f} %")
@@ -56,14 +56,14 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
 
 
 def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy=POLICY):
-    """Measured: -39.4 % (0.478 vs 0.790 MW)."""
+    """Measured: -39.9 % (0.484 vs 0.807 MW)."""
     assert _std(hs65[policy]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
 
 
 def test_shipped_policy_halves_the_fluctuation(hs65, policy=POLICY):
     """The issue's target, >= 50 % below the PI as the ratio of the mean stds. Measured:
-    -50.5 % (0.478 vs 0.966 MW; the mean of the per-seed changes -50.6 % [-52.9, -48.4]). The
-    margin is small: the first stage alone (ppo_pto_pti_head_hs6.5.yaml) made -49.7 %."""
+    -50.8 % (0.484 vs 0.986 MW; the mean of the per-seed changes -51.0 % [-53.3, -48.7]). The
+    margin is small (the validation seeds chose the checkpoint: -51.9 % there)."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     assert _std(ppo).mean() <= 0.5 * _std(pi).mean()
 
@@ -72,9 +72,9 @@ def test_static_clairvoyant_estimate():
     """The -50 % target against the static estimate of :mod:`agents.bounds`: on the PI
     governor's own records of the 20 held-out seeds, a lag-free, clairvoyant 1.8 MW machine
     (1.3 MW of generator capacity left beside its hotel share to fill a dip, 2.3 MW of swing to
-    shave a peak) leaves 58.0 % of the brake-power standard deviation (-42.0 %). It is not a
+    shave a peak) leaves 58.8 % of the brake-power standard deviation (-41.2 %). It is not a
     strict bound (the machine also changes the shaft speed and the governor's response): the
-    shipped policy leaves 49.5 % (-50.5 %). The PI's fluctuation is 0.965 MW: the engines
+    shipped policy leaves 49.2 % (-50.8 %). The PI's fluctuation is 0.986 MW: the engines
     follow the propeller load, whose dips at emergence are several MW."""
     from agents.bounds import clairvoyant_residual_std, machine_capacities
     from agents.evaluate import policy_spec, run_episodes
@@ -97,7 +97,7 @@ def test_shipped_policy_has_no_limit_violation(hs65):
     machine_action "tracking" an action in [-1, 1] follows the range the machines and the
     battery give at every plant evaluation (an earlier shipped policy, "available" with a 3 %
     speed margin, was curtailed in 6 of the 24,000 intervals). Peak shaving, which commands
-    torques, is curtailed in 97 intervals per seed (a metric, not asserted here)."""
+    torques, is curtailed in 99 intervals per seed (a metric, not asserted here)."""
     m = hs65[POLICY]
     assert m["violations"].sum() == 0 and m["curtailed"].sum() == 0
 
@@ -105,7 +105,7 @@ def test_shipped_policy_has_no_limit_violation(hs65):
 @pytest.mark.parametrize("scenario", ["head_hs3.25", "parametric_roll"])
 def test_shipped_policy_generalises(scenario):
     """Held-out Hs 3.25 m and the parametric-roll sea (10 seeds): not worse than the PI.
-    Measured on 10 seeds: -71.7 % and -29.9 % (20 seeds: -71.4 % and -30.3 %; trained at the
+    Measured on 10 seeds: -71.6 % and -23.2 % (20 seeds: -71.2 % and -23.7 %; trained at the
     24 kn head-sea point alone, a policy had been +167 % worse than the PI in the parametric-roll
     case)."""
     res = evaluate_policies(["pi", POLICY], [scenario], SEEDS[:10], duration=600.0,

@@ -83,3 +83,4 @@ eval:
   n_episodes: 6
   seed: 900000
 checkpoint_freq: 50000
+init_policy: null

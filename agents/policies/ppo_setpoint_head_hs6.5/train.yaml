@@ -81,3 +81,4 @@ eval:
   n_episodes: 4
   seed: 900000
 checkpoint_freq: 50000
+init_policy: null
