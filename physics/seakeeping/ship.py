@@ -20,6 +20,7 @@ from physics.seakeeping.model import HydroCoefficients, build_model
 from physics.seakeeping.simulation import ShipMotions
 
 __all__ = ["ShipParticulars", "build_ship_motions", "hydro_coefficients", "natural_frequencies",
+           "uncoupled_natural_frequency",
            "hydrostatic_stiffness", "state_space_matrices"]
 
 
@@ -88,6 +89,25 @@ def hydrostatic_stiffness(mesh, cg, pose, mass: float, *, rho: float, g: float) 
         d[j] = h
         c[:, j] = -(load(pose + d) - load(pose - d)) / (2.0 * h)
     return c
+
+
+def uncoupled_natural_frequency(omega: np.ndarray, added_mass: np.ndarray,
+                                added_mass_inf: float, inertia: float, stiffness: float) -> float:
+    """Natural frequency [rad/s] of one DOF alone: omega = sqrt(C / (I + A(omega))).
+
+    "From hydrostatics and added mass at the natural frequency": solved by damped fixed-point
+    iteration from the infinite-frequency estimate, A interpolated linearly on the database's
+    ``omega`` [rad/s] (held beyond it). Units: ``added_mass``, ``inertia`` [kg or kg m^2],
+    ``stiffness`` [N/m or N m/rad].
+    """
+    w = math.sqrt(stiffness / (inertia + added_mass_inf))
+    for _ in range(200):
+        w_new = math.sqrt(stiffness / (inertia + float(np.interp(w, omega, added_mass))))
+        if abs(w_new - w) < 1e-13:
+            return w_new
+        w = 0.5 * (w + w_new)
+    raise ValueError(f"the natural frequency did not converge (last {w_new!r} rad/s): check "
+                     "C / (I + A(omega)) of this DOF")
 
 
 def natural_frequencies(db, mass_matrix: np.ndarray, stiffness: np.ndarray,
@@ -250,18 +270,12 @@ def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
         c44=c44, hydro=hydro, cfg=sk, lpp=h.lpp, beam=h.beam, draft=eq.draft, cb=cb,
         u_ref=speed, heading=heading, prop_position=prop_pos, cm=h.midship_coefficient,
         kg=m.vcg, rho=rho, g=g, free_dofs=free_dofs)
-    uncoupled = {}
-    for name, i, inertia_i in (("heave", 2, mass), ("roll", 3, inertia[0, 0]),
-                               ("pitch", 4, inertia[1, 1])):
-        # one DOF alone: omega = sqrt(C_ii / (M_ii + A_ii(omega))) by fixed-point iteration
-        w = math.sqrt(stiffness[i, i] / (inertia_i + db.added_mass_inf.values[i, i]))
-        for _ in range(200):
-            a_ii = float(np.interp(w, db.omega.values, db.added_mass.values[:, i, i]))
-            w_new = math.sqrt(stiffness[i, i] / (inertia_i + a_ii))
-            if abs(w_new - w) < 1e-13:
-                break
-            w = 0.5 * (w + w_new)
-        uncoupled[name] = w_new
+    uncoupled = {
+        name: uncoupled_natural_frequency(db.omega.values, db.added_mass.values[:, i, i],
+                                          float(db.added_mass_inf.values[i, i]), inertia_i,
+                                          stiffness[i, i])
+        for name, i, inertia_i in (("heave", 2, mass), ("roll", 3, inertia[0, 0]),
+                                   ("pitch", 4, inertia[1, 1]))}
     part = ShipParticulars(
         mass=mass, volume=hs.volume, gm=hs.gm_t, gm_l=hs.gm_l, c33=c33, c44=c44, c55=c55,
         stiffness=stiffness,

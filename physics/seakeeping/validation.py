@@ -98,7 +98,8 @@ def decay_period_readings(omega: np.ndarray, added_mass: np.ndarray, damping: np
     with modes of the radiation memory. The record is the exact decay from rest
     (:func:`cummins_decay_reference`); the readings:
 
-    - ``estimate``: omega^2 (I + A(omega)) = C solved on the table (bisection);
+    - ``estimate``: omega^2 (I + A(omega)) = C solved on the table
+      (:func:`physics.seakeeping.ship.uncoupled_natural_frequency`);
     - ``fit``: a damped cosine fitted to the record over ``duration`` (:func:`fit_decay`);
     - ``first_cycle``: first cycle's period and logarithmic decrement (:func:`first_cycle_period`);
     - ``decay_spectrum_peak``: 2 pi / the frequency of the largest |X(omega)|, the Fourier
@@ -109,23 +110,14 @@ def decay_period_readings(omega: np.ndarray, added_mass: np.ndarray, damping: np
     Units as in :func:`cummins_decay_reference`; the spectra are searched on the table's range
     every 1e-4 rad/s.
     """
+    from physics.seakeeping.ship import uncoupled_natural_frequency
+
     omega = np.asarray(omega, float)
     a_tab = np.asarray(added_mass, float)
     b_tab = np.asarray(damping, float)
-
-    def residual(w):
-        return stiffness - w * w * (inertia + float(np.interp(w, omega, a_tab)))
-
+    w_n = uncoupled_natural_frequency(omega, a_tab, added_mass_inf, inertia, stiffness)
     w = np.arange(omega[0], omega[-1], 1e-4)
-    r = stiffness - w * w * (inertia + np.interp(w, omega, a_tab))
-    roots = np.nonzero(np.sign(r[:-1]) != np.sign(r[1:]))[0]
-    if len(roots) == 0:
-        raise ValueError(f"no natural frequency within the table's [{omega[0]}, {omega[-1]}] rad/s")
-    lo, hi = w[roots[0]], w[roots[0] + 1]
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if np.sign(residual(mid)) == np.sign(residual(lo)) else (lo, mid)
-    out = {"estimate": 2.0 * math.pi / (0.5 * (lo + hi))}
+    out = {"estimate": 2.0 * math.pi / w_n}
     t = np.arange(1, int(round(duration / dt)) + 1) * dt
     x = cummins_decay_reference(omega, a_tab, b_tab, added_mass_inf, inertia, stiffness, 1.0, t)
     out["fit"] = fit_decay(t, x)[0]
