@@ -8,7 +8,7 @@ data, so ``pip install .`` followed by ``gymnasium.make(...)`` works outside a c
 from setuptools import find_namespace_packages, find_packages, setup
 
 code_packages = find_packages(include=["physics", "physics.*", "ship_env", "ship_env.*",
-                                       "agents", "agents.*"])
+                                       "agents", "agents.*", "shipsim", "shipsim.*"])
 # configs/__init__.py makes physics._configs a regular package in the wheel (its sub-folders are
 # data folders, listed as namespace packages so that their YAML files are included)
 config_packages = ["physics._configs"] + [

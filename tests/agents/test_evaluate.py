@@ -18,7 +18,7 @@ from agents.evaluate import (
     summarise,
     write_tables,
 )
-from physics.cli import main
+from shipsim.cli import main
 from ship_env import ShipPropulsionEnv
 
 FID = {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mean_value"}

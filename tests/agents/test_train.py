@@ -14,7 +14,7 @@ from agents.baselines import PIGovernorPolicy
 from agents.config import TrainConfig
 from agents.policy import TrainedPolicy
 from agents.train import env_kwargs, load_train_config, train
-from physics.cli import main
+from shipsim.cli import main
 from physics.config import ConfigError
 from physics.config.base import from_mapping
 from ship_env.vector import ShipPropulsionVectorEnv

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
-from physics.cli import main
+from shipsim.cli import main
 from physics.config.loader import config_root
 
 

@@ -12,7 +12,7 @@ import pytest
 import xarray as xr
 import yaml
 
-from physics.cli import main
+from shipsim.cli import main
 from physics.config.loader import config_root
 from physics.plant.results import (
     port_starboard_correlation,

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from physics.cli import main
+from shipsim.cli import main
 from physics.config import load
 from physics.config.propulsion import PropulsionConfig
 from physics.propeller import propeller_kernels as pk

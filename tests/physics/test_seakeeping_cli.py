@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from physics.cli import main
+from shipsim.cli import main
 
 
 def test_bad_amplitude_is_refused(capsys):

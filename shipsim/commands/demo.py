@@ -73,9 +73,9 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Command body."""
-    from physics.cli.compare import run_compare
-    from physics.cli.simulate import derive_scenario, run_simulation
-    from physics.cli.waves import run_waves
+    from shipsim.commands.compare import run_compare
+    from shipsim.commands.simulate import derive_scenario, run_simulation
+    from shipsim.commands.waves import run_waves
 
     if args.duration is not None and not args.duration > 0:
         raise ValueError(f"--duration = {args.duration!r} s is outside the allowed range > 0 s")
