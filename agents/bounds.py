@@ -11,9 +11,9 @@ exactly that on the baseline's own record leaves the residual
 The estimate is static and not a strict bound: it takes the baseline's brake-power record as
 what the machine has to fight, while the machine's torque also changes the shaft speed and with
 it the governor's fuel response, which the estimate does not see, and it ignores the battery's
-charge-power limit. Trained policies have beaten it on the reference plant (the shipped
-``machine_action="tracking"`` policy -50.8 % against the estimate's -41.2 %,
-``agents/policies``, 2026-12-18).
+charge-power limit. Trained policies can beat it on the reference plant (the shipped
+policy's result and the estimate's are in ``agents/policies/README.md``; the slow tests
+``tests/agents/test_agent_acceptance.py`` assert the estimate and the policy's target).
 
 For the reference plant (``configs/propulsion/ropax_twin_screw.yaml``) the shaft generators
 carry the 1 MW hotel load (0.5 MW each) at zero command, so a 1.8 MW machine has

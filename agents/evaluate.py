@@ -11,9 +11,10 @@ metric                      unit   definition
 power_std_port / _stbd      MW     standard deviation of the engine brake power
 power_mean_port / _stbd     MW     mean brake power
 fuel                        kg     fuel burnt by both engines
-fuel_equivalent             kg     fuel + battery energy drawn x calm-water SFOC / eta_gen
-                                   - energy stored x calm-water SFOC x eta_motor (as the
-                                   reward's fuel part)
+fuel_equivalent             kg     fuel + the fuel equivalent of the battery's terminal
+                                   energy (physics.hybrid.fuel_equivalent, the reward's
+                                   definition: drawn x calm SFOC / eta_gen, stored x calm
+                                   SFOC x eta_motor)
 rpm_std_port / _stbd        rpm    standard deviation of the engine speed
 soc_min / soc_max           -      extremes of the battery state of charge
 soc_range                   -      soc_max - soc_min
@@ -62,6 +63,8 @@ from typing import Any
 
 import numpy as np
 
+from physics.constants import KNOT, RPM
+
 __all__ = ["EVAL_SCENARIOS", "PolicySpec", "policy_spec", "unique_labels", "run_episodes",
            "episode_metrics", "summarise", "evaluate_policies", "write_tables",
            "comparison_figures", "METRICS"]
@@ -96,8 +99,19 @@ METRICS = {  # name: (unit, description)
 }
 """The table's metrics (see the module docstring)."""
 
-_KN = 3600.0 / 1852.0
-_RPM = 60.0 / (2.0 * math.pi)
+OVERLOAD_LIMIT = 1.1
+"""Engine overload limit of the violation count, a share of MCR (110 %, ISO 3046-1)."""
+
+HISTORY_INFOS = {
+    "time": ("time",),
+    "power": ("brake_power_port", "brake_power_stbd"),
+    "speed": ("engine_speed_port", "engine_speed_stbd"),
+    "soc": ("soc",),
+    "ship_speed": ("ship_speed",),
+    "roll": ("roll",),
+}
+"""The histories of :func:`run_episodes` read from the env's infos (:data:`ship_env.infos.INFOS`,
+whose units they keep): history key -> info entries (two: port, starboard)."""
 
 
 EVALUATION_ENV_FIELDS = ("scenario", "episode_length", "fidelity", "hs_range",
@@ -211,8 +225,6 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     is not part of the evaluation). ``fidelity`` and ``settle`` set the plant (None: the env
     defaults), the same for every policy; the policy's own env settings do not change them.
     """
-    from physics.plant import layout as L
-    from ship_env import kernels as K
     from ship_env.vector import ShipPropulsionVectorEnv
 
     env = dict(spec.env)
@@ -227,12 +239,8 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
                                    max_episode_steps=n_steps + 1, **{k: v for k, v in
                                                                      env.items()
                                                                      if v is not None})
-    batch = venv._batch
-    k_eq = float(batch.rp[K.R_FUEL_EQ])          # kg of fuel per J of battery energy drawn
-    k_eq_chg = float(batch.rp[K.R_FUEL_EQ_CHG])  # kg of fuel per J stored (as the reward)
-    col_stored = L.O_BATTERY + L.B_STORED
-    p_limit = 1.1 * float(batch.rp[K.R_P_MCR])   # overload limit, ISO 3046-1 [W]
-    p_mcr = float(batch.rp[K.R_P_MCR])
+    p_mcr = venv.plant_facts.rated_power
+    p_limit = OVERLOAD_LIMIT * p_mcr
     policy = spec.factory(venv)
     obs, _ = venv.reset(seed=seeds)
     n = len(seeds)
@@ -246,7 +254,6 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     h["alive"] = np.zeros((n_steps, n), bool)
     ended = np.zeros(n, bool)
     start = np.ones(n, bool)
-    batt_prev = None
     for k in range(n_steps):
         action, _ = policy.predict(obs, episode_start=start) if start.any() \
             else policy.predict(obs)
@@ -254,25 +261,14 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
         obs, _, term, _, info = venv.step(action)
         alive = ~ended
         h["alive"][k] = alive
-        h["time"][k] = info["time"]
-        h["power"][k] = np.stack([info["brake_power_port"], info["brake_power_stbd"]], axis=1)
-        h["speed"][k] = np.stack([info["engine_speed_port"], info["engine_speed_stbd"]],
-                                 axis=1)
-        h["soc"][k] = info["soc"]
-        h["ship_speed"][k] = info["ship_speed"]
-        h["roll"][k] = info["roll"]
+        for key, names in HISTORY_INFOS.items():
+            h[key][k] = info[names[0]] if len(names) == 1 else \
+                np.stack([info[nm] for nm in names], axis=1)
         if ended.any():     # the ended ships run a new episode: not recorded
             for key in _MASKED:
                 h[key][k, ended] = np.nan
         h["fuel"][k] = np.where(alive, info["fuel_kg"], 0.0)
-        stored = batch.outs[:, col_stored].copy()
-        if batt_prev is not None:
-            drawn = batt_prev - stored      # J: > 0 drawn from the battery, < 0 stored
-            h["fuel_eq"][k] = h["fuel"][k] + np.where(
-                alive, drawn * np.where(drawn > 0.0, k_eq, k_eq_chg), 0.0)
-        else:
-            h["fuel_eq"][k] = h["fuel"][k]
-        batt_prev = stored
+        h["fuel_eq"][k] = h["fuel"][k] + np.where(alive, info["battery_fuel_kg"], 0.0)
         pk = h["power"][k]
         h["above_mcr"][k] = alive & (pk.max(axis=1) > p_mcr)
         h["over_limit"][k] = alive & (pk.max(axis=1) > p_limit)
@@ -347,7 +343,7 @@ def _statistics(h: dict[str, np.ndarray], k0: int, rows) -> dict[str, np.ndarray
         return h[key][k0:][rows]
 
     p = sel("power") / 1e6
-    rpm = sel("speed") * _RPM
+    rpm = sel("speed") / RPM
     soc = sel("soc")
     return {
         "power_std_port": p[:, :, 0].std(axis=0), "power_std_stbd": p[:, :, 1].std(axis=0),
@@ -357,7 +353,7 @@ def _statistics(h: dict[str, np.ndarray], k0: int, rows) -> dict[str, np.ndarray
         "soc_min": soc.min(axis=0), "soc_max": soc.max(axis=0),
         "soc_range": soc.max(axis=0) - soc.min(axis=0),
         "above_mcr": 100.0 * sel("above_mcr").mean(axis=0),
-        "mean_speed": sel("ship_speed").mean(axis=0) * _KN,
+        "mean_speed": sel("ship_speed").mean(axis=0) / KNOT,
         "max_roll": np.degrees(np.abs(sel("roll")).max(axis=0)),
     }
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from physics.config.hull import ShipConfig
 from physics.config.loader import load
+from physics.constants import RHO_SEAWATER, G
 from physics.hull import panel_kernels as pk
 from physics.hull.hydrostatics import pose_for_draft
 from physics.hull.ropax import ropax_hull
@@ -34,7 +35,7 @@ def bench(mesh, cg, repeats=2000):
     pk.transform_vertices(vb, pose, ve)
     eta = 2.0 * np.cos(2 * np.pi / 180.0 * ve[:, 0])  # a 4 m high, 180 m long wave
     k = pk.clip_panels(ve, faces, eta, pts, w, ep)
-    p[:k] = -1025 * 9.81 * pts[:k, 2] + 1000.0 * np.cos(pts[:k, 0] / 30.0)
+    p[:k] = -RHO_SEAWATER * G * pts[:k, 2] + 1000.0 * np.cos(pts[:k, 0] / 30.0)
     pk.integrate_pressure(pts, w, p, k, pose[:3], f, m)  # compile
     times = {"transform": [], "clip": [], "integrate": [], "total": []}
     for _ in range(repeats):

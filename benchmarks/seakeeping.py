@@ -16,7 +16,8 @@ import numpy as np
 
 from physics.config import SeaStateConfig, from_mapping, load
 from physics.config.hull import ShipConfig
-from physics.config.seakeeping import KNOT, SeakeepingConfig
+from physics.config.seakeeping import SeakeepingConfig
+from physics.constants import KNOT, RHO_SEAWATER, G
 from physics.hull.ropax import ropax_hull
 from physics.seakeeping import layout as L
 from physics.seakeeping.dynamics_kernels import diffraction_force, resistance, rhs
@@ -50,7 +51,7 @@ def bench_mesh(label, mesh, ship, sk, sea, u, duration):
     pose = sm.state[:6].copy()
     t_fk = per_call(lambda: froude_krylov_force(
         m.verts, m.faces, m.edges, m.face_edges, pose, 10.0, s_.amp, s_.omega, s_.k, s_.phase,
-        s_.j0, s_.dk, s_.cmu, s_.smu, 1025.0, 9.81, scr.fk, scr.f3, scr.m3))
+        s_.j0, s_.dk, s_.cmu, s_.smu, RHO_SEAWATER, G, scr.fk, scr.f3, scr.m3))
     out6 = np.zeros(6)
     t_dif = per_call(lambda: diffraction_force(s_.dif_cos, s_.dif_sin, s_.omega, s_.kx,
                                                s_.ky, 10.0, 0.0, 0.0, out6))

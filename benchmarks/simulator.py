@@ -6,8 +6,8 @@ everything at 0.1 s (the scenario default) and with the multi-rate step (motions
 of 0.5 s, the propulsion chain in 5 sub-steps of 0.1 s: ``fidelity.motion_dt``,
 ``propulsion_substeps``); also the coarse training fidelity (mesh_scale 0.5, 40 components,
 mean-value engine, multi-rate) used by the environments. Each line times ``Simulator.run`` of
-DURATION simulated seconds (600 s, the length of the evaluation runs; the run's setup, about
-6 ms, and its Dataset included) three times after a short compile-and-settle run in the same
+DURATION simulated seconds (600 s, the length of the evaluation runs; the run's setup and
+its Dataset included) three times after a short compile-and-settle run in the same
 process, and shows the best: on a shared machine other tenants only ever slow a run down.
 """
 

@@ -13,14 +13,15 @@ import time
 import numpy as np
 
 from physics.config import SeaStateConfig, from_mapping
-from physics.waves import RHO_SEA, G, dynamic_pressure, realise
+from physics.constants import RHO_SEAWATER, G
+from physics.waves import dynamic_pressure, realise
 from physics.waves.grid_kernels import (
     component_phasors,
     grid_elevation_pressure,
 )
 
 
-def numpy_pressure(c, pts, t, rho=1025.0):
+def numpy_pressure(c, pts, t, rho=RHO_SEAWATER):
     """Vectorised NumPy deep-water dynamic pressure at points (P, 3) and one time t."""
     th = (c.wavenumber * (pts[:, 0, None] * np.cos(c.direction) + pts[:, 1, None]
                           * np.sin(c.direction)) - c.omega * t + c.phase)
@@ -68,7 +69,7 @@ def main():
     def grid_block_eval():
         component_phasors(grid.amplitude, grid.omega, grid.wavenumber, grid.phase, -1.0, 12.3,
                           0.0, c_re, c_im)
-        grid_elevation_pressure(x, y, z, j0, dk, -1.0, 0.0, c_re, c_im, RHO_SEA * G, 0, eta,
+        grid_elevation_pressure(x, y, z, j0, dk, -1.0, 0.0, c_re, c_im, RHO_SEAWATER * G, 0, eta,
                                 p, work)
 
     r_block = rate(grid_block_eval)

@@ -10,9 +10,8 @@ it exceeds :data:`SERIES_LIMIT`, so they hold for any input.
 Truncation errors for |x| <= 1 (first omitted term): cos x, degree 18: 1/20! = 4e-19;
 sin x, degree 19: 1/21! = 2e-20; exp x as the square of the degree-15 series of exp(x / 2):
 2 (1/2)^16/16! = 1.5e-18 relative. Measured against ``math`` on 200,000 arguments in [-1, 1]:
-within 1 ulp (cos, sin) and 3 ulp (exp) (``tests/physics/test_series_kernels.py``); on
-1,481 arguments below 0.2, the array functions (check included) took 5.6 us against the
-library's 10.4 us (cos and sin) and 9.3 us (exp).
+within 1 ulp (cos, sin) and 3 ulp (exp) (``tests/physics/test_series_kernels.py``). The
+timing against the library functions, measured once, is in ``docs/performance.md``.
 """
 
 from __future__ import annotations
@@ -79,7 +78,7 @@ def _largest(x, n):
 
 
 # the series loops are functions of their own: inlined after the check loop, LLVM did not
-# vectorise them (10 x slower, measured)
+# vectorise them (docs/performance.md)
 @njit
 def cis_array(x, n, c_out, s_out):
     """Cos and sin of ``x[:n]`` into ``c_out``, ``s_out`` (series if all |x| <= the limit)."""

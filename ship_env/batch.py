@@ -12,7 +12,9 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -22,18 +24,38 @@ from physics.config.base import from_mapping
 from physics.config.loader import load
 from physics.config.scenario import ScenarioConfig
 from physics.hybrid import hybrid_kernels as HK
+from physics.hybrid.fuel_equivalent import FuelEquivalent, fuel_equivalent_factors
 from physics.hybrid.hybrid_kernels import command_range
 from physics.plant import layout as L
+from physics.plant.signals import column
 from ship_env import kernels as K
 from ship_env.config import TRAINING_FIDELITY, EnvConfig
+from ship_env.infos import INFOS, REWARD_PARTS
 from ship_env.plant import settled_plant
 from ship_env.spaces import WAVE_SCALE, action_names, action_scale, observation_arrays
 
-__all__ = ["ShipBatch", "resolve_config", "REWARD_PARTS"]
+__all__ = ["ShipBatch", "PlantFacts", "resolve_config", "REWARD_PARTS"]
 
-REWARD_PARTS = ("load", "fuel", "soc", "limits")
-"""Names of the reward parts, in the order they are added (``info["reward_<name>"]``)."""
-_PART_COLS = (K.A_LOAD, K.A_FUEL, K.A_SOC, K.A_LIMITS)
+
+@dataclass(frozen=True)
+class PlantFacts:
+    """What a controller may know of the plant behind an env (its nameplate and start).
+
+    Baselines and evaluations read these instead of the env's internal arrays.
+    """
+
+    rated_power: float             # engine rated brake power, MCR [W]
+    engine_rated_speed: float      # [rad/s]
+    setpoint_speed: float          # governor base setpoint, the calm-water engine speed [rad/s]
+    machine_rated_torque: float    # PTO/PTI machine rated torque [N m]
+    machine_speed_ratio: float     # machine speed / engine speed [-]
+    machine_action: str            # the env's machine_action ("rated", "available", ...)
+    torque_per_action: float       # machine torque of action 1 with "rated" [N m] (else nan)
+    control_interval: float        # [s]
+    fuel_equivalent: FuelEquivalent  # fuel per J of battery energy drawn / stored [kg/J]
+    observation_scales: Mapping[str, float]  # output change of observation +1, per name
+    #                                          (the output's unit; wave preview in m)
+
 
 
 def resolve_config(scenario: str | Path | ScenarioConfig | None = None,
@@ -135,7 +157,7 @@ class ShipBatch:
         self._machine_ratio = float(machine.speed_ratio)
         rc = cfg.reward
         out0 = plant.out
-        fuel_ref = (out0[L.O_SIDE + L.S_FUEL_USED] + out0[L.O_SIDE + L.N_SIDE + L.S_FUEL_USED])
+        fuel_ref = out0[column("fuel_used", 0)] + out0[column("fuel_used", 1)]
         rp = np.zeros(K.N_R)
         rp[K.R_W_LOAD] = rc.load
         rp[K.R_W_FUEL] = rc.fuel
@@ -145,7 +167,7 @@ class ShipBatch:
         rp[K.R_LOAD_SCALE] = rc.load_scale * p_mcr
         rp[K.R_ALPHA] = min(1.0, dt / rc.load_time_constant)
         rp[K.R_FUEL_REF] = fuel_ref
-        rp[K.R_SOC_TARGET] = out0[L.O_BATTERY + L.B_SOC] if rc.soc_target is None \
+        rp[K.R_SOC_TARGET] = out0[L.B_SOC] if rc.soc_target is None \
             else rc.soc_target
         rp[K.R_SOC_HALF] = 0.5 * (battery.soc_max - battery.soc_min)
         lo, hi = (battery.soc_min, battery.soc_max) if cfg.soc_limits is None \
@@ -155,27 +177,26 @@ class ShipBatch:
         rp[K.R_P_MCR] = p_mcr
         rp[K.R_Q_MACHINE] = machine.rated_torque
         rp[K.R_TERM_SOC] = 1.0 if cfg.terminate_on_soc else 0.0
-        # equivalence factors of battery energy: calm-water specific fuel of the engines per
-        # joule of brake energy, over the generator efficiency for energy drawn (what the PTO
-        # must put back), times the motor efficiency for energy stored (what the PTI saves)
-        p_calm = (out0[L.O_SIDE + L.S_ENGINE_POWER]
-                  + out0[L.O_SIDE + L.N_SIDE + L.S_ENGINE_POWER])
-        sfoc = fuel_ref / (dt * p_calm)
-        rp[K.R_FUEL_EQ] = sfoc / machine.efficiency_generator
-        rp[K.R_FUEL_EQ_CHG] = sfoc * machine.efficiency_motor
-        rp[K.R_PROP_REF] = sum(out0[L.O_SIDE + s * L.N_SIDE + L.S_PROP_ENERGY]
-                               for s in range(2))
+        # fuel equivalent of battery energy (physics.hybrid.fuel_equivalent) at the
+        # calm-water specific fuel of the engines per joule of brake energy
+        p_calm = out0[column("engine_power", 0)] + out0[column("engine_power", 1)]
+        self.fuel_equivalent = fuel_equivalent_factors(
+            fuel_ref / (dt * p_calm), machine.efficiency_generator, machine.efficiency_motor)
+        rp[K.R_FUEL_EQ] = self.fuel_equivalent.draw
+        rp[K.R_FUEL_EQ_CHG] = self.fuel_equivalent.store
+        rp[K.R_PROP_REF] = out0[column("propeller_energy", 0)] \
+            + out0[column("propeller_energy", 1)]
         self.rp = rp
-        nc = b.n_components
         z = np.zeros
-        self.states = np.tile(plant.state, (n, 1))
-        self.memories = np.tile(plant.memory, (n, 1))
-        self.controls = z((n, L.N_CONTROLS))
-        self.outs = np.tile(plant.out, (n, 1))
-        self.aux = z((n, K.N_AUX))
-        self.accs = z((n, K.N_ACC))
-        self.obs = z((n, self.n_obs))
-        self.pv = (z((n, nc)), z((n, nc)), z((n, m)), z((n, m)), z((n, m)), z((n, 10, max(m, 1))))
+        self.arrays = K.BatchArrays(
+            states=np.tile(plant.state, (n, 1)), memories=np.tile(plant.memory, (n, 1)),
+            controls=z((n, L.N_CONTROLS)), outs=np.tile(plant.out, (n, 1)),
+            aux=z((n, K.N_AUX)), accs=z((n, K.N_ACC)), obs=z((n, self.n_obs)))
+        self.states, self.memories, self.controls = self.arrays[:3]
+        self.outs, self.aux, self.accs, self.obs = self.arrays[3:]
+        self.spec = K.ObservationSpec(self.src, self.ref, self.mref, self.scale,
+                                      float(cfg.obs_clip), self.preview)
+        self.scratch = K.observation_scratch(n, b.n_components, m)
         self.ships = typed.List()
         self.sea_seed = np.zeros(n, np.int64)
         self.hs = np.zeros(n)
@@ -189,6 +210,19 @@ class ShipBatch:
             self._models = typed.List()
             for _ in range(n):
                 self._models.append(self.model)
+
+        b = self.plant.builder
+        self.facts = PlantFacts(
+            rated_power=p_mcr, engine_rated_speed=float(b.engine.rated_speed),
+            setpoint_speed=float(b.op.engine_speed),
+            machine_rated_torque=float(machine.rated_torque),
+            machine_speed_ratio=float(machine.speed_ratio), machine_action=cfg.machine_action,
+            torque_per_action=(float(self.act_scale[0]) if cfg.machine_action == "rated"
+                               and cfg.action_mode != "setpoint" else math.nan),
+            control_interval=float(cfg.control_interval),
+            fuel_equivalent=self.fuel_equivalent,
+            observation_scales=MappingProxyType(dict(zip(self.obs_names, map(float, self.scale),
+                                                         strict=True))))
 
     # ------------------------------------------------------------------------------------------
     @property
@@ -223,20 +257,18 @@ class ShipBatch:
         self.outs[i] = self.plant.out
         self.controls[i] = 0.0
         self.accs[i] = 0.0
+        out0 = self.plant.out
         for side in range(2):
-            o = L.O_SIDE + side * L.N_SIDE
-            self.aux[i, K.X_P_MEAN + side] = self.plant.out[o + L.S_ENGINE_POWER]
-            self.aux[i, K.X_W_MEAN + side] = self.plant.out[o + L.S_ENGINE_SPEED]
-            self.aux[i, K.X_Q_MEAN + side] = self.plant.out[o + L.S_PROP_TORQUE]
+            self.aux[i, K.X_P_MEAN + side] = out0[column("engine_power", side)]
+            self.aux[i, K.X_W_MEAN + side] = out0[column("engine_rpm", side)]
+            self.aux[i, K.X_Q_MEAN + side] = out0[column("propeller_torque", side)]
         self.clipped[i] = False
         mask = np.zeros(self.n, bool)
         mask[i] = True
         self._observe(mask)
 
     def _observe(self, mask: np.ndarray) -> None:
-        K.batch_observe(self.model, self.ships, self.states, self.outs, self.aux,
-                        mask, self.src, self.ref, self.mref, self.scale, self.cfg.obs_clip,
-                        self.preview, *self.pv, self.obs)
+        K.batch_observe(self.model, self.ships, self.arrays, mask, self.spec, self.scratch)
 
     def set_actions(self, actions: Any, mask: np.ndarray, *, single: bool = False) -> None:
         """Validate ``actions`` (n, n_act) in [-1, 1] and write the controls of ``mask``.
@@ -283,12 +315,11 @@ class ShipBatch:
         margin = self.cfg.available_speed_margin
         per_action = float(self.act_scale[0])          # N m of action 1 ("rated")
         for i in np.flatnonzero(mask):
-            soc = float(self.outs[i, L.O_BATTERY + L.B_SOC])
+            soc = float(self.outs[i, L.B_SOC])
             for s in range(2):
                 col = L.C_MACHINE + s
                 v = self.controls[i, col] / per_action      # the clipped action
-                w = float(self.outs[i, L.O_SIDE + s * L.N_SIDE + L.S_ENGINE_SPEED]) \
-                    * self._machine_ratio
+                w = float(self.outs[i, column("engine_rpm", s)]) * self._machine_ratio
                 low, high = command_range(params, w, soc)
                 if margin > 0.0:
                     for f in (1.0 - margin, 1.0 + margin):
@@ -299,15 +330,11 @@ class ShipBatch:
     def step(self, mask: np.ndarray) -> None:
         """Advance the ships of ``mask`` by one control interval."""
         if self.parallel:
-            K.batch_interval_parallel(
-                self._models, self.ships, self.states, self.memories, self.controls, mask,
-                self.n_sub, self.rp, self.aux, self.outs, self.accs, self.src, self.ref,
-                self.mref, self.scale, self.cfg.obs_clip, self.preview, *self.pv, self.obs)
+            K.batch_interval_parallel(self._models, self.ships, self.arrays, mask, self.n_sub,
+                                      self.rp, self.spec, self.scratch)
             return
-        K.batch_interval(self.model, self.ships, self.states, self.memories,
-                         self.controls, mask, self.n_sub, self.rp, self.aux, self.outs,
-                         self.accs, self.src, self.ref, self.mref, self.scale,
-                         self.cfg.obs_clip, self.preview, *self.pv, self.obs)
+        K.batch_interval(self.model, self.ships, self.arrays, mask, self.n_sub, self.rp,
+                         self.spec, self.scratch)
 
     def reward(self, i: int) -> float:
         """Reward of ship ``i``'s last interval."""
@@ -326,37 +353,23 @@ class ShipBatch:
         return self.accs[:, K.A_TERMINATED] != 0.0
 
     def _info_table(self) -> list[tuple[str, np.ndarray, int | None, type]]:
-        """The info entries: (name, array, column or None, float / int / bool), in info order.
+        """The info entries of :data:`ship_env.infos.INFOS`: (name, array, column, kind).
 
-        Entry ``name`` of ship ``i`` is ``kind(array[i, column])`` (``array[i]`` without a
-        column); bool means "non-zero".
+        In info order. Entry ``name`` of ship ``i`` is ``kind(array[i, column])``
+        (``array[i]`` without a column); bool means "non-zero".
         """
-        o, acc = self.outs, self.accs
-        side2 = L.O_SIDE + L.N_SIDE
-        table = [(f"reward_{name}", acc, col, float)
-                 for name, col in zip(REWARD_PARTS, _PART_COLS, strict=True)]
-        table += [
-            ("time", self.states, self.plant.builder.idx[L.I_TIME], float),
-            ("sea_seed", self.sea_seed, None, int),
-            ("hs", self.hs, None, float),
-            ("status", o, L.O_STATUS, int),
-            ("fuel_kg", acc, K.A_FUEL_KG, float),
-            ("brake_power_port", o, L.O_SIDE + L.S_ENGINE_POWER, float),
-            ("brake_power_stbd", o, side2 + L.S_ENGINE_POWER, float),
-            ("mean_brake_power_port", acc, K.A_POWER, float),
-            ("mean_brake_power_stbd", acc, K.A_POWER + 1, float),
-            ("engine_speed_port", o, L.O_SIDE + L.S_ENGINE_SPEED, float),
-            ("engine_speed_stbd", o, side2 + L.S_ENGINE_SPEED, float),
-            ("ship_speed", o, L.O_U, float),
-            ("roll", o, L.O_ROLL, float),
-            ("soc", o, L.O_BATTERY + L.B_SOC, float),
-            ("h_over_r_port", o, L.O_SIDE + L.S_H_OVER_R, float),
-            ("h_over_r_stbd", o, side2 + L.S_H_OVER_R, float),
-            ("overload", acc, K.A_OVERLOAD, float),
-            ("curtailment", acc, K.A_CURTAIL, float),
-            ("soc_out_of_range", acc, K.A_SOC_OUT, bool),
-            ("action_clipped", self.clipped, None, bool),
-        ]
+        ship = {"time": (self.states, self.plant.builder.idx[L.I_TIME]),
+                "sea_seed": (self.sea_seed, None), "hs": (self.hs, None),
+                "action_clipped": (self.clipped, None)}
+        table = []
+        for e in INFOS:
+            if e.source == "output":
+                a, c = self.outs, column(e.key, e.side)
+            elif e.source == "interval":
+                a, c = self.accs, e.key
+            else:
+                a, c = ship[e.key]
+            table.append((e.name, a, c, e.kind))
         return table
 
     def info(self, i: int, *, reset: bool = False) -> dict[str, Any]:

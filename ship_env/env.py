@@ -11,9 +11,10 @@ from gymnasium import spaces
 from physics.config.scenario import FidelityConfig, ScenarioConfig
 from physics.plant import layout as L
 from physics.seakeeping import layout as SL
-from ship_env.batch import REWARD_PARTS, ShipBatch, resolve_config
+from ship_env.batch import REWARD_PARTS, PlantFacts, ShipBatch, resolve_config
 from ship_env.config import RewardConfig, as_tuple
 from ship_env.render import Dashboard
+from ship_env.spaces import observation_table
 
 __all__ = ["ShipPropulsionEnv"]
 
@@ -47,8 +48,7 @@ class ShipPropulsionEnv(gym.Env):
          setpoint; action 1 = ``max_setpoint_offset`` x engine rated speed. The offset
          passes the governor's setpoint-rate limiter (0.75 rpm/s in the reference engine):
          a step of action 1 (15.4 rpm) is reached by the setpoint after about 20 s, and
-         the engine follows as far as its torque limit allows (+9.0 rpm after 30 s in
-         calm water at the 24 kn setting, measured 2026-12-17).
+         the engine follows as far as its torque limit allows.
     mode ``both`` (n = 4)              [torque port, torque stbd, offset port, offset stbd]
     ===  ===========================  =============================================  ========
 
@@ -61,34 +61,11 @@ class ShipPropulsionEnv(gym.Env):
     state. ``observations`` selects a subset (in this order); ``wave_preview`` appends the
     incident-wave elevation at the given distances ahead of the bow (a wave radar).
 
-    ===  ======================  ========  =========  ========================  =====
-    idx  name                    unit      reference  scale                     note
-    ===  ======================  ========  =========  ========================  =====
-    0    engine_speed_port       rad/s     settled    0.05 x settled
-    1    fuel_rack_port          -         settled    0.2
-    2    brake_power_port        W         settled    0.2 x MCR (12 MW)
-    3    charge_air_port         Pa        settled    0.2 x settled             abs.
-    4    tc_speed_port           rad/s     settled    0.1 x settled
-    5    machine_torque_port     N m       0          rated torque              PTI > 0
-    6    shaft_torque_port       N m       settled    0.1 x settled             torque meter
-    7    brake_power_fluct._port W         mean       0.05 x MCR                (1)
-    8    engine_speed_fluct._port rad/s    mean       0.01 x settled            (1)
-    9    shaft_torque_fluct._port N m      mean       0.05 x settled            (1)
-    10-19 (the same, starboard)  ``*_stbd``
-    20   soc                     -         settled    0.35
-    21   ship_speed              m/s       settled    0.1 x settled
-    22   heave                   m         settled    2 m                       CG
-    23   roll                    rad       0          0.2 rad
-    24   pitch                   rad       0          0.05 rad                  bow down
-    25   heave_velocity          m/s       0          2 m/s                     earth
-    26   roll_rate               rad/s     0          0.1 rad/s
-    27   pitch_rate              rad/s     0          0.05 rad/s
-    28+  wave_preview_<d>m       m         0          3 m                       optional
-    ===  ======================  ========  =========  ========================  =====
+    {observation_table}
 
-    (1) ``brake_power_fluctuation_<side>``, ``engine_speed_fluctuation_<side>``,
-    ``shaft_torque_fluctuation_<side>``: the measurement minus its moving mean (reference
-    "mean"; time constant ``reward.load_time_constant``, 30 s, the one the load part measures
+    (table: :data:`ship_env.spaces.OBSERVATIONS`, the outputs' units; MCR = engine rated
+    power). Reference "mean" (the ``*_fluctuation_<side>`` entries): the measurement minus its
+    moving mean (time constant ``reward.load_time_constant``, 30 s, the one the load part measures
     the power fluctuation from), as a ship's automation computes it.
 
     min = -obs_clip, max = obs_clip for every entry (default 10).
@@ -173,6 +150,10 @@ class ShipPropulsionEnv(gym.Env):
     - v0: first version.
     """
 
+    if __doc__:     # None under python -OO
+        __doc__ = __doc__.replace("{observation_table}",
+                                  observation_table().replace("\n", "\n    "))
+
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 4}
 
     def __init__(self, *, scenario: str | Path | ScenarioConfig | None = None,
@@ -237,8 +218,13 @@ class ShipPropulsionEnv(gym.Env):
         return self._batch.plant
 
     @property
+    def plant_facts(self) -> PlantFacts:
+        """The plant's nameplate and start values a controller may use (:class:`PlantFacts`)."""
+        return self._batch.facts
+
+    @property
     def outputs(self) -> np.ndarray:
-        """Plant outputs of the last plant step (``physics.plant.layout.O_*``), read-only."""
+        """Plant outputs of the last plant step, read-only (columns: physics.plant.signals)."""
         v = self._batch.outs[0].view()
         v.flags.writeable = False
         return v

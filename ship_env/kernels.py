@@ -15,23 +15,30 @@ Layouts (per ship):
 
 The ships are held in a :class:`numba.typed.List` of ``(SeaArrays, Scratch, PlantWork)``
 tuples: one compiled kernel serves any batch size (a tuple of N namedtuples would be compiled
-anew for every N, at a cost growing with N).
+anew for every N, at a cost growing with N). The other arguments come in three bundles:
+:class:`BatchArrays` (the per-ship arrays, a leading ship axis), :class:`ObservationSpec` (what
+is observed and how it is scaled, shared) and :class:`ObservationScratch` (work arrays only).
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numba
+import numpy as np
 
 from physics._jit import njit, njit_parallel, prange
+from physics.hybrid.fuel_equivalent import battery_fuel
 from physics.plant import layout as L
 from physics.plant.kernels import plant_step
+from physics.plant.signals import side_column
 from physics.seakeeping import layout as SL
 from physics.waves.grid_kernels import component_phasors, grid_elevation
 
 __all__ = ["batch_interval", "batch_interval_parallel", "batch_observe", "ship_interval",
-           "observe", "apply_actions"]
+           "observe", "apply_actions", "BatchArrays", "ObservationSpec", "ObservationScratch",
+           "observation_scratch"]
 
 # --- reward parameters (rp) ----------------------------------------------------------------------
 R_W_LOAD = 0        # weight of the load-fluctuation part [-]
@@ -74,7 +81,51 @@ A_SOC_OUT = 10      # 1 when the SOC is outside its limits at the end of the int
 A_STEPS = 11        # plant steps done (< n_sub when the plant failed)
 A_STATUS = 12       # plant status code (layout.ST_*)
 A_TERMINATED = 13   # 1: the episode ends (plant failure, or SOC out of range if configured)
-N_ACC = 14
+A_BATTERY_FUEL = 14  # fuel equivalent of the battery's terminal energy over the interval [kg]
+#                     (physics.hybrid.fuel_equivalent; > 0 drawn, < 0 stored)
+N_ACC = 15
+
+
+class BatchArrays(NamedTuple):
+    """The per-ship arrays of a batch, each with a leading ship axis (N, ...)."""
+
+    states: np.ndarray    # (N, n_state) flat plant states
+    memories: np.ndarray  # (N, n_memory) radiation memories
+    controls: np.ndarray  # (N, N_CONTROLS) physical controls
+    outs: np.ndarray      # (N, N_OUTPUTS) last plant outputs
+    aux: np.ndarray       # (N, N_AUX) env-side state X_*
+    accs: np.ndarray      # (N, N_ACC) interval results A_*
+    obs: np.ndarray       # (N, n_obs + n_preview) observations
+
+
+class ObservationSpec(NamedTuple):
+    """What is observed, shared by the ships (see :func:`observe`)."""
+
+    src: np.ndarray       # (n_obs,) int64 output columns
+    ref: np.ndarray       # (n_obs,) fixed references (unit of the output)
+    mref: np.ndarray      # (n_obs,) int64 aux column of the moving-mean reference, or -1
+    scale: np.ndarray     # (n_obs + n_preview,) scales
+    clip: float           # observations are clipped to [-clip, clip]
+    preview: np.ndarray   # (n_preview,) wave-preview distances ahead of the bow [m]
+
+
+class ObservationScratch(NamedTuple):
+    """Work arrays of the wave preview, per ship (only scratch: nothing is read back)."""
+
+    c_re: np.ndarray      # (N, n_components)
+    c_im: np.ndarray      # (N, n_components)
+    px: np.ndarray        # (N, n_preview)
+    py: np.ndarray        # (N, n_preview)
+    eta: np.ndarray       # (N, n_preview)
+    work: np.ndarray      # (N, 10, max(n_preview, 1))
+
+
+def observation_scratch(n: int, n_components: int, n_preview: int) -> ObservationScratch:
+    """Zeroed :class:`ObservationScratch` for ``n`` ships."""
+    z = np.zeros
+    m = n_preview
+    return ObservationScratch(z((n, n_components)), z((n, n_components)), z((n, m)),
+                              z((n, m)), z((n, m)), z((n, 10, max(m, 1))))
 
 
 @njit
@@ -133,13 +184,10 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
         if status != L.ST_OK:
             break
         n_ok += 1
-        # battery energy as fuel: drawn energy costs the fuel that puts it back through the
-        # PTO (SFOC / eta_gen); stored energy is worth the fuel it saves through the PTI
-        # (SFOC x eta_motor), so a charge-discharge cycle costs its losses
-        e_b = out[L.O_BATTERY + L.B_ENERGY]
-        fuel_eq += e_b * (rp[R_FUEL_EQ] if e_b > 0.0 else rp[R_FUEL_EQ_CHG])
+        # battery energy as fuel (physics.hybrid.fuel_equivalent)
+        fuel_eq += battery_fuel(out[L.B_ENERGY], rp[R_FUEL_EQ], rp[R_FUEL_EQ_CHG])
         for side in range(2):
-            o = L.O_SIDE + side * L.N_SIDE
+            o = side_column(0, side)          # the start of this side's output block
             e_prop += out[o + L.S_PROP_ENERGY]
             p = out[o + L.S_ENGINE_POWER]
             d = (p - aux[X_P_MEAN + side]) / rp[R_LOAD_SCALE]
@@ -160,6 +208,7 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
                 p1 += p
     m = 1.0 / max(n_ok, 1)
     acc[A_FUEL_KG] = fuel
+    acc[A_BATTERY_FUEL] = fuel_eq
     acc[A_POWER] = p0 * m
     acc[A_POWER + 1] = p1 * m
     acc[A_OVERLOAD] = over * m
@@ -169,7 +218,7 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
     soc_part = 0.0
     soc_out = 0.0
     if not terminated:
-        soc = out[L.O_BATTERY + L.B_SOC]
+        soc = out[L.B_SOC]
         d = (soc - rp[R_SOC_TARGET]) / rp[R_SOC_HALF]
         soc_part = -rp[R_W_SOC] * d * d
         if soc < rp[R_SOC_MIN] or soc > rp[R_SOC_MAX]:
@@ -194,17 +243,17 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
 
 
 @njit
-def observe(model, sea, state, out, aux, src, ref, mref, scale, clip, preview, c_re, c_im, px,
-            py, eta, work, obs):
+def observe(model, sea, state, out, aux, spec, scratch, i, obs):
     """Scaled, clipped observations of one ship into ``obs`` (n_obs + n_preview,).
 
-    ``src``, ``ref``, ``scale`` (n_obs,) select and scale plant outputs: (out[src] - ref) /
-    scale, or (out[src] - aux[mref]) / scale where ``mref`` >= 0 (a fluctuation about its
-    moving mean in ``aux``); ``preview`` (m,) holds
-    distances ahead of the bow [m] where the incident-wave elevation at the current time is
-    observed (divided by ``scale`` entries n_obs..). ``c_re``, ``c_im`` (n_components,),
-    ``px``, ``py``, ``eta`` (m,) and ``work`` (10, m) are scratch. Non-finite values read 0.
+    ``spec`` (:class:`ObservationSpec`): ``src``, ``ref``, ``scale`` (n_obs,) select and scale
+    plant outputs: (out[src] - ref) / scale, or (out[src] - aux[mref]) / scale where ``mref``
+    >= 0 (a fluctuation about its moving mean in ``aux``); ``preview`` (m,) holds distances
+    ahead of the bow [m] where the incident-wave elevation at the current time is observed
+    (divided by ``scale`` entries n_obs..). ``scratch`` row ``i`` is this ship's work space.
+    Non-finite values read 0.
     """
+    src, ref, mref, scale, clip, preview = spec
     n = src.shape[0]
     for j in range(n):
         r = ref[j] if mref[j] < 0 else aux[mref[j]]
@@ -218,12 +267,15 @@ def observe(model, sea, state, out, aux, src, ref, mref, scale, clip, preview, c
         y0 = state[s0 + SL.S_Y]
         yaw = state[s0 + SL.S_YAW]
         c, s = math.cos(yaw), math.sin(yaw)
+        px, py = scratch.px[i], scratch.py[i]
         for j in range(m):
             r = model.bow_x + preview[j]
             px[j] = x0 + c * r
             py[j] = y0 + s * r
+        c_re, c_im, eta = scratch.c_re[i], scratch.c_im[i], scratch.eta[i]
         component_phasors(sea.amp, sea.omega, sea.k, sea.phase, sea.cmu, t, 0.0, c_re, c_im)
-        grid_elevation(px, py, sea.j0, sea.dk, sea.cmu, sea.smu, c_re, c_im, eta, work)
+        grid_elevation(px, py, sea.j0, sea.dk, sea.cmu, sea.smu, c_re, c_im, eta,
+                       scratch.work[i])
         for j in range(m):
             obs[n + j] = eta[j] / scale[n + j]
     for j in range(n + m):
@@ -237,38 +289,38 @@ def observe(model, sea, state, out, aux, src, ref, mref, scale, clip, preview, c
 
 
 @njit
-def batch_interval(model, ships, states, memories, controls, active, n_sub, rp, aux, outs,
-                   accs, src, ref, mref, scale, clip, preview, c_re, c_im, px, py, eta, work,
-                   obs):
-    """:func:`ship_interval` then :func:`observe` for every ship ``i`` with ``active[i]``.
-
-    ``ships`` is a typed list of (SeaArrays, Scratch, PlantWork); the other per-ship arrays
-    have a leading ship axis (``c_re`` ... ``work`` are the observation scratch).
-    """
-    for i in range(states.shape[0]):
-        if active[i]:
-            sea, scr, pw = ships[i]
-            ship_interval(model, sea, scr, pw, states[i], memories[i], controls[i], n_sub, rp,
-                          aux[i], outs[i], accs[i])
-            observe(model, sea, states[i], outs[i], aux[i], src, ref, mref, scale, clip, preview,
-                    c_re[i], c_im[i], px[i], py[i], eta[i], work[i], obs[i])
+def _interval_and_observe(model, ships, a, i, n_sub, rp, spec, scratch):
+    """:func:`ship_interval` then :func:`observe` for ship ``i`` of ``ships`` / ``a``."""
+    sea, scr, pw = ships[i]
+    ship_interval(model, sea, scr, pw, a.states[i], a.memories[i], a.controls[i], n_sub, rp,
+                  a.aux[i], a.outs[i], a.accs[i])
+    observe(model, sea, a.states[i], a.outs[i], a.aux[i], spec, scratch, i, a.obs[i])
 
 
 @njit
-def batch_observe(model, ships, states, outs, aux, active, src, ref, mref, scale, clip, preview,
-                  c_re, c_im, px, py, eta, work, obs):
-    """:func:`observe` for every ship ``i`` with ``active[i]`` (used at reset)."""
-    for i in range(states.shape[0]):
+def batch_interval(model, ships, arrays, active, n_sub, rp, spec, scratch):
+    """:func:`ship_interval` then :func:`observe` for every ship ``i`` with ``active[i]``.
+
+    ``ships`` is a typed list of (SeaArrays, Scratch, PlantWork); ``arrays`` the
+    :class:`BatchArrays`, ``spec`` the :class:`ObservationSpec`, ``scratch`` the
+    :class:`ObservationScratch`.
+    """
+    for i in range(arrays.states.shape[0]):
         if active[i]:
-            sea = ships[i][0]
-            observe(model, sea, states[i], outs[i], aux[i], src, ref, mref, scale, clip, preview,
-                    c_re[i], c_im[i], px[i], py[i], eta[i], work[i], obs[i])
+            _interval_and_observe(model, ships, arrays, i, n_sub, rp, spec, scratch)
+
+
+@njit
+def batch_observe(model, ships, arrays, active, spec, scratch):
+    """:func:`observe` for every ship ``i`` with ``active[i]`` (used at reset)."""
+    for i in range(arrays.states.shape[0]):
+        if active[i]:
+            observe(model, ships[i][0], arrays.states[i], arrays.outs[i], arrays.aux[i], spec,
+                    scratch, i, arrays.obs[i])
 
 
 @njit_parallel
-def batch_interval_parallel(models, ships, states, memories, controls, active, n_sub, rp, aux,
-                            outs, accs, src, ref, mref, scale, clip, preview, c_re, c_im, px,
-                            py, eta, work, obs):
+def batch_interval_parallel(models, ships, arrays, active, n_sub, rp, spec, scratch):
     """:func:`batch_interval` with the ships in numba's parallel threads (``prange``).
 
     ``models`` is a typed list holding the (shared) PlantModel once per ship: numba's parfor
@@ -276,12 +328,9 @@ def batch_interval_parallel(models, ships, states, memories, controls, active, n
     typed list inside it. Each ship touches only its own rows, so the result equals the
     serial kernel's bit for bit.
     """
-    for i in prange(states.shape[0]):
+    # the bundles are only handed on to a function inside the loop: numba 0.68's parfor
+    # loses a store written through a captured namedtuple's member in the loop body itself
+    for i in prange(arrays.states.shape[0]):
         if active[i]:
             j = numba.int64(i)      # prange's index is uint64; typed lists take int64
-            model = models[j]
-            sea, scr, pw = ships[j]
-            ship_interval(model, sea, scr, pw, states[i], memories[i], controls[i], n_sub, rp,
-                          aux[i], outs[i], accs[i])
-            observe(model, sea, states[i], outs[i], aux[i], src, ref, mref, scale, clip, preview,
-                    c_re[i], c_im[i], px[i], py[i], eta[i], work[i], obs[i])
+            _interval_and_observe(models[j], ships, arrays, j, n_sub, rp, spec, scratch)

@@ -1,71 +1,138 @@
 """Observation table and action scaling of the ship environments.
 
-Observations are measured quantities of the plant outputs (:mod:`physics.plant.layout`), each
-scaled as ``(value - reference) / scale`` to order one, then clipped to ``[-clip, clip]``.
-References are the calm-water settled values (or zero); scales are stated in
-:data:`OBSERVATIONS`. An optional wave-radar preview adds the incident-wave elevation at
+Observations are measured quantities of the plant outputs (the signals of
+:mod:`physics.plant.signals`, named there), each scaled as ``(value - reference) / scale`` to
+order one, then clipped to ``[-clip, clip]``. :data:`OBSERVATIONS` is the one table of them:
+the env's docstring shows it (:func:`observation_table`), and adding an observation is one
+entry there. An optional wave-radar preview adds the incident-wave elevation at
 given distances ahead of the bow, divided by :data:`WAVE_SCALE`.
 """
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
-from physics.plant import layout as L
+from physics.plant.signals import SIDE_LABELS, column, control_column, is_per_side
+from physics.plant.signals import signal as plant_signal
 from ship_env import kernels as K
 
-__all__ = ["OBSERVATIONS", "WAVE_SCALE", "observation_arrays", "action_scale", "action_names"]
+__all__ = ["Observation", "OBSERVATIONS", "WAVE_SCALE", "observation_arrays", "action_scale",
+           "action_names", "observation_table"]
 
 WAVE_SCALE = 3.0
 """Scale of the wave-preview observations [m]."""
 
+_REFERENCES = ("settled", "zero", "mean")
+_SCALES = ("settled", "mcr", "machine", "abs")
+_SCALE_TEXT = {"settled": "{f:g} x settled", "mcr": "{f:g} x MCR", "machine": "{f:g} x rated "
+               "torque", "abs": "{f:g} {unit}"}
 
-def _side(col: int, side: int) -> int:
-    return L.O_SIDE + side * L.N_SIDE + col
+
+class Observation(NamedTuple):
+    """One observation: a plant output (:mod:`physics.plant.signals`), referenced and scaled.
+
+    The observation is ``(output - reference) / scale``. ``reference``: "settled" (the
+    calm-water settled output), "zero", or "mean" (the moving mean the env keeps of that
+    output, time constant of the reward's load part; its column of the env's aux state is
+    ``mean_column``). ``scale``: "settled" (``factor`` x |settled value|), "mcr" (``factor``
+    x engine rated power), "machine" (``factor`` x machine rated torque) or "abs" (``factor``
+    itself, in the output's unit). ``description`` defaults to the output's.
+    """
+
+    signal: str
+    side: int | None
+    reference: str
+    scale: str
+    factor: float
+    description: str = ""
+    mean_column: int = -1
+    note: str = ""
+
+    @property
+    def column(self) -> int:
+        """Column of the plant output vector."""
+        return column(self.signal, self.side)
+
+    @property
+    def unit(self) -> str:
+        """SI unit of the output (the observation itself is dimensionless)."""
+        return plant_signal(self.signal).unit
+
+    @property
+    def text(self) -> str:
+        """What the observation measures."""
+        return self.description or plant_signal(self.signal).description
 
 
-# name: (output column, reference kind, scale kind, scale factor, unit, description)
-# reference kinds: "settled" (calm-water settled output), "zero", or ("mean", aux column): the
-# moving mean (time constant of the reward's load part, 30 s) the env keeps of that output;
-# scale kinds: "settled" (factor x |settled value|), "mcr" (factor x engine rated power),
-# "machine" (factor x machine rated torque), "abs" (the factor itself, in the unit).
-OBSERVATIONS: dict[str, tuple[int, str, str, float, str, str]] = {}
-for _s, _n in ((0, "port"), (1, "stbd")):
-    OBSERVATIONS.update({
-        f"engine_speed_{_n}": (_side(L.S_ENGINE_SPEED, _s), "settled", "settled", 0.05, "rad/s",
-                               "engine speed"),
-        f"fuel_rack_{_n}": (_side(L.S_RACK, _s), "settled", "abs", 0.2, "-",
-                            "governor fuel rack"),
-        f"brake_power_{_n}": (_side(L.S_ENGINE_POWER, _s), "settled", "mcr", 0.2, "W",
-                              "engine brake power"),
-        f"charge_air_{_n}": (_side(L.S_P_CHARGE, _s), "settled", "settled", 0.2, "Pa",
-                             "charge-air pressure (absolute)"),
-        f"tc_speed_{_n}": (_side(L.S_TC_SPEED, _s), "settled", "settled", 0.1, "rad/s",
-                           "turbocharger speed"),
-        f"machine_torque_{_n}": (_side(L.S_MACHINE_TORQUE, _s), "zero", "machine", 1.0, "N m",
-                                 "PTO/PTI machine torque delivered (PTI > 0)"),
-        f"shaft_torque_{_n}": (_side(L.S_PROP_TORQUE, _s), "settled", "settled", 0.1, "N m",
+def _side_observations(side: int) -> dict[str, Observation]:
+    n = SIDE_LABELS[side]
+    o = Observation
+    return {
+        f"engine_speed_{n}": o("engine_rpm", side, "settled", "settled", 0.05),
+        f"fuel_rack_{n}": o("fuel_rack", side, "settled", "abs", 0.2),
+        f"brake_power_{n}": o("engine_power", side, "settled", "mcr", 0.2),
+        f"charge_air_{n}": o("charge_air_pressure", side, "settled", "settled", 0.2),
+        f"tc_speed_{n}": o("turbocharger_rpm", side, "settled", "settled", 0.1),
+        f"machine_torque_{n}": o("machine_torque", side, "zero", "machine", 1.0),
+        f"shaft_torque_{n}": o("propeller_torque", side, "settled", "settled", 0.1,
                                "propeller shaft torque (shaft torque meter)"),
-        f"brake_power_fluctuation_{_n}": (
-            _side(L.S_ENGINE_POWER, _s), ("mean", K.X_P_MEAN + _s), "mcr", 0.05, "W",
-            "brake power minus its moving mean (the load part's fluctuation)"),
-        f"engine_speed_fluctuation_{_n}": (
-            _side(L.S_ENGINE_SPEED, _s), ("mean", K.X_W_MEAN + _s), "settled", 0.01, "rad/s",
-            "engine speed minus its moving mean"),
-        f"shaft_torque_fluctuation_{_n}": (
-            _side(L.S_PROP_TORQUE, _s), ("mean", K.X_Q_MEAN + _s), "settled", 0.05, "N m",
-            "propeller shaft torque minus its moving mean"),
-    })
+        f"brake_power_fluctuation_{n}": o(
+            "engine_power", side, "mean", "mcr", 0.05,
+            "brake power minus its moving mean (the load part's fluctuation)", K.X_P_MEAN + side),
+        f"engine_speed_fluctuation_{n}": o(
+            "engine_rpm", side, "mean", "settled", 0.01, "engine speed minus its moving mean",
+            K.X_W_MEAN + side),
+        f"shaft_torque_fluctuation_{n}": o(
+            "propeller_torque", side, "mean", "settled", 0.05,
+            "propeller shaft torque minus its moving mean", K.X_Q_MEAN + side),
+    }
+
+
+OBSERVATIONS: dict[str, Observation] = {**_side_observations(0), **_side_observations(1)}
+"""Every observation the env offers, in the default order (``observations`` selects)."""
 OBSERVATIONS.update({
-    "soc": (L.O_BATTERY + L.B_SOC, "settled", "abs", 0.35, "-", "battery state of charge"),
-    "ship_speed": (L.O_U, "settled", "settled", 0.1, "m/s", "ship speed (surge)"),
-    "heave": (L.O_Z, "settled", "abs", 2.0, "m", "heave of the CG from its calm-water level"),
-    "roll": (L.O_ROLL, "zero", "abs", 0.2, "rad", "roll angle"),
-    "pitch": (L.O_PITCH, "zero", "abs", 0.05, "rad", "pitch angle"),
-    "heave_velocity": (L.O_W_HEAVE, "zero", "abs", 2.0, "m/s", "earth-frame heave velocity"),
-    "roll_rate": (L.O_P, "zero", "abs", 0.1, "rad/s", "roll rate"),
-    "pitch_rate": (L.O_Q, "zero", "abs", 0.05, "rad/s", "pitch rate"),
+    "soc": Observation("soc", None, "settled", "abs", 0.35),
+    "ship_speed": Observation("speed", None, "settled", "settled", 0.1),
+    "heave": Observation("heave", None, "settled", "abs", 2.0,
+                         "heave of the CG from its calm-water level"),
+    "roll": Observation("roll", None, "zero", "abs", 0.2),
+    "pitch": Observation("pitch", None, "zero", "abs", 0.05),
+    "heave_velocity": Observation("heave_velocity", None, "zero", "abs", 2.0),
+    "roll_rate": Observation("roll_rate", None, "zero", "abs", 0.1),
+    "pitch_rate": Observation("pitch_rate", None, "zero", "abs", 0.05),
 })
+
+
+def _check_table() -> None:
+    """Refuse an inconsistent table at import (a programming error, not user input)."""
+    for name, ob in OBSERVATIONS.items():
+        per_side = is_per_side(ob.signal)
+        if per_side != (ob.side is not None) or ob.reference not in _REFERENCES \
+                or ob.scale not in _SCALES or (ob.reference == "mean") != (ob.mean_column >= 0) \
+                or not ob.factor > 0:
+            raise RuntimeError(f"observation {name!r}: inconsistent entry {ob}")
+
+
+_check_table()
+
+
+def observation_table() -> str:
+    """The observation table as reStructuredText (the env's docstring shows it)."""
+    rows = [("idx", "name", "unit", "reference", "scale", "measures")]
+    for i, (name, ob) in enumerate(OBSERVATIONS.items()):
+        rows.append((str(i), name, ob.unit, ob.reference,
+                     _SCALE_TEXT[ob.scale].format(f=ob.factor, unit=ob.unit).rstrip(" -"), ob.text))
+    rows.append((f"{len(OBSERVATIONS)}+", "wave_preview_<d>m", "m", "zero", f"{WAVE_SCALE:g} m",
+                 "incident-wave elevation d m ahead of the bow (``wave_preview``)"))
+    widths = [max(len(r[k]) for r in rows) for k in range(len(rows[0]))]
+    rule = "  ".join("=" * w for w in widths)
+    lines = [rule, "  ".join(c.ljust(w) for c, w in zip(rows[0], widths, strict=True)), rule]
+    lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip()
+              for r in rows[1:]]
+    lines.append(rule)
+    return "\n".join(lines)
 
 
 def observation_arrays(names, settled_out: np.ndarray, rated_power: float,
@@ -95,18 +162,19 @@ def observation_arrays(names, settled_out: np.ndarray, rated_power: float,
         if name not in OBSERVATIONS:
             raise ValueError(f"observations: unknown name {name!r}; allowed: "
                              + ", ".join(OBSERVATIONS))
-        col, ref_kind, scale_kind, factor, _unit, _doc = OBSERVATIONS[name]
+        ob = OBSERVATIONS[name]
+        col = ob.column
         src.append(col)
-        ref.append(0.0 if ref_kind == "zero" else settled_out[col])
-        mref.append(ref_kind[1] if isinstance(ref_kind, tuple) else -1)
-        if scale_kind == "settled":
-            s = factor * abs(settled_out[col])
-        elif scale_kind == "mcr":
-            s = factor * rated_power
-        elif scale_kind == "machine":
-            s = factor * machine_torque
+        ref.append(0.0 if ob.reference == "zero" else settled_out[col])
+        mref.append(ob.mean_column)
+        if ob.scale == "settled":
+            s = ob.factor * abs(settled_out[col])
+        elif ob.scale == "mcr":
+            s = ob.factor * rated_power
+        elif ob.scale == "machine":
+            s = ob.factor * machine_torque
         else:
-            s = factor
+            s = ob.factor
         if not s > 0:
             raise ValueError(f"observation {name!r}: scale {s!r} is not positive")
         scale.append(s)
@@ -128,9 +196,9 @@ def action_scale(mode: str, machine_torque: float, setpoint_offset: float):
     """
     cols, scale = [], []
     if mode in ("pto_pti", "both"):
-        cols += [L.C_MACHINE, L.C_MACHINE + 1]
+        cols += [control_column("machine_torque", 0), control_column("machine_torque", 1)]
         scale += [machine_torque, machine_torque]
     if mode in ("setpoint", "both"):
-        cols += [L.C_SETPOINT, L.C_SETPOINT + 1]
+        cols += [control_column("setpoint_offset", 0), control_column("setpoint_offset", 1)]
         scale += [setpoint_offset, setpoint_offset]
     return np.array(cols, np.int64), np.array(scale, float)

@@ -110,6 +110,11 @@ class ShipPropulsionVectorEnv(VectorEnv):
         return self._batch.obs_names
 
     @property
+    def plant_facts(self):
+        """The plant's nameplate and start values (:class:`ship_env.batch.PlantFacts`)."""
+        return self._batch.facts
+
+    @property
     def reward_parts(self) -> tuple[str, ...]:
         """Names of the reward parts, in the order they are added."""
         return ShipPropulsionEnv.reward_parts.fget(self)

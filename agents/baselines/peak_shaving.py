@@ -132,8 +132,6 @@ class PeakShavingPolicy:
             If the env's ``machine_action`` is not ``'rated'`` (the torque of action 1 is then
             no fixed torque; see the module docstring), or for the checks of the constructor.
         """
-        from ship_env.spaces import OBSERVATIONS
-
         core = env.unwrapped
         cfg = core.config
         if cfg.machine_action != "rated":
@@ -142,14 +140,14 @@ class PeakShavingPolicy:
                              "'rated' (action 1 = max_machine_torque x the rated torque); "
                              "with 'available' or 'tracking' action 1 is a fraction of a "
                              "range that varies with shaft speed and SOC")
-        batch = core._batch
-        b = batch.plant.builder
-        machine = batch.scenario.propulsion.machine
-        factor = OBSERVATIONS["brake_power_port"][3]
+        facts = core.plant_facts
+        if "brake_power_port" not in facts.observation_scales:
+            raise ValueError("PeakShavingPolicy needs the observation 'brake_power_port' "
+                             f"(and its stbd, engine speed and soc); observed: "
+                             f"{', '.join(core.observation_names)}")
         return cls(core.observation_names, cfg.action_mode, cfg.control_interval,
-                   factor * b.engine.cfg.geometry.rated_power,
-                   cfg.max_machine_torque * machine.rated_torque,
-                   machine.speed_ratio * b.op.engine_speed, **kwargs)
+                   facts.observation_scales["brake_power_port"], facts.torque_per_action,
+                   facts.machine_speed_ratio * facts.setpoint_speed, **kwargs)
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         """(action, state) for one observation (n_obs,) or a batch (n_env, n_obs).

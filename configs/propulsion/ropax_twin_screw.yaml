@@ -1,4 +1,4 @@
-# Propulsion plant of the reference twin-screw ro-pax ferry (DESIGN.md): two 12 MW four-stroke
+# Propulsion plant of the reference twin-screw ro-pax ferry (README.md): two 12 MW four-stroke
 # medium-speed engines (12 cylinders x 1,000 kW, 514 rpm) through reduction gears to two
 # fixed-pitch Wageningen B4-70 screws; a 1.8 MW PTO/PTI machine on each gearbox; one battery.
 #
@@ -26,7 +26,6 @@ propeller:
   reynolds_correction: true
   water_density: 1025.0       # kg/m^3
   kinematic_viscosity: 1.19e-6  # m^2/s, 15 degC sea water
-  gravity: 9.81
   inertia: 33000.0            # kg m^2, ~19 t screw, radius of gyration ~0.25 D
   entrained_water_fraction: 0.25
   ventilation:

@@ -4,10 +4,10 @@ tz: 12.5           # [s]
 gamma: 3.3         # [-]
 heading_deg: 180   # [deg]
 discretisation:
-  # The coupled simulator (physics.plant) and the envs (ship_env) realise this sea on the
-  # equal wavenumber grid (method wavenumber_grid, m2_fraction null; the grid the fast
-  # Froude-Krylov sums need; README "The physics, in short") whatever `method` says;
-  # `method` applies to physics.waves.realise used directly.
+  # Equal wavenumber grid k_j = j dk (m2_fraction is not applied to it): the grid the fast
+  # Froude-Krylov sums of the coupled simulator (physics.plant) and the envs (ship_env) need,
+  # and the only method a scenario accepts (README "The physics, in short");
+  # random_in_bins is for wave statistics with physics.waves alone.
   n_components: 100
-  method: random_in_bins
+  method: wavenumber_grid
   energy_fraction: 0.995

@@ -6,9 +6,9 @@ heading_deg: 180   # mean heading [deg]
 spreading:
   s: 10.0          # spreading exponent [-]
 discretisation:
-  # The coupled simulator (physics.plant) and the envs (ship_env) realise this sea on the
-  # equal wavenumber grid (method wavenumber_grid, m2_fraction null; the grid the fast
-  # Froude-Krylov sums need; README "The physics, in short") whatever `method` says;
-  # `method` applies to physics.waves.realise used directly.
+  # For physics.waves and `shipsim waves` only: the coupled simulator needs a long-crested
+  # sea on the wavenumber grid, so a scenario cannot use this file (a scenario refuses
+  # random_in_bins on load). random_in_bins: frequencies drawn in equal log-frequency bins,
+  # the discretisation for wave statistics.
   n_components: 200
   method: random_in_bins

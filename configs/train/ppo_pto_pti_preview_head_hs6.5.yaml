@@ -1,10 +1,16 @@
-# PPO on the PTO/PTI torque with a wave-radar preview: the incident-wave elevation 0, 60 and 120
-# m ahead of the bow joins the observations. Trained on the same mix of operating points as the
-# shipped ppo_pto_pti_head_hs6.5.yaml of its time (24 kn head seas with Hs from [3, 7.5] m and
-# Hs 6.5 m, and the 18 kn parametric-roll case); trained at the head-sea point alone on the
-# current physics it reached only -21.6 % brake-power std against the PI (peak shaving -18.3 %).
-# Measured (1,201,152 steps in 1,105 s, 20 held-out seeds of Hs 6.5 m): -34.2 % against the PI
-# for the best checkpoint (-29.8 % final), fuel 713.0 against 708.6 kg. Not shipped.
+# PPO on the torque of both PTO/PTI shaft machines with a wave-radar preview: the
+# incident-wave elevation 0, 60 and 120 m ahead of the bow joins the observations
+# (env wave_preview). Trained on the mix of operating points of ppo_pto_pti_head_hs6.5.yaml,
+# 4 ships each: 24 kn head seas Tz 12.5 s with Hs drawn from [3, 7.5] m, Hs 6.5 m, and the
+# 18 kn parametric-roll case (Hs 4.5 m, Tz 9.0 s). Otherwise the env defaults: an action of 1
+# is the machine's rated torque (machine_action "rated"), the load part of the reward is about
+# a 30 s moving mean, and the learning rate is constant. No shipped policy is trained with it.
+# Evaluation during training: 6 ships on fixed seeds (900000 + i), 2 per scenario.
+#
+# Run: shipsim train train/ppo_pto_pti_preview_head_hs6.5.yaml
+#   (writes runs/ppo_pto_pti_preview_head_hs6.5/)
+# Evaluate: shipsim evaluate --policies pi peak_shaving runs/ppo_pto_pti_preview_head_hs6.5/best
+# Earlier results of this variant: docs/experiments.md.
 name: ppo_pto_pti_preview_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0

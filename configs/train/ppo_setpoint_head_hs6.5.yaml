@@ -1,10 +1,17 @@
-# PPO on the governor speed-setpoint offsets (no PTO/PTI torque), head seas Tz 12.5 s.
+# The shipped setpoint policy (agents/policies/ppo_setpoint_head_hs6.5; its final/ checkpoint):
+# PPO on the two governor speed-setpoint offsets, no PTO/PTI torque. An action of 1 moves a
+# governor's setpoint by 3 % of the rated speed (ship_env max_setpoint_offset); the governor's
+# setpoint-rate limiter applies. Setpoint changes act through the governor and the shaft
+# inertia and cannot store energy, so this agent is not expected to smooth the load as well as
+# the shaft machines do; it is evaluated the same way.
 #
-# Action 1 moves a governor's setpoint by 3 % of the rated speed (ship_env max_setpoint_offset);
-# the setpoint-rate limiter of the governor applies. The same seas, reward and evaluation as
-# ppo_pto_pti_head_hs6.5.yaml. Setpoint changes act through the governor and the shaft inertia
-# and cannot store energy, so this agent is not expected to smooth the load as well as the
-# shaft machines do; it is evaluated the same way (see the README).
+# Trained at one operating point: 8 ships in head seas Tz 12.5 s at the 24 kn setting with Hs
+# drawn from [3, 7.5] m, new sea realisations every episode, the env's default reward (load
+# part about a 30 s moving mean); evaluation during training: 4 ships on fixed seeds
+# (900000 + i).
+#
+# Run: shipsim train train/ppo_setpoint_head_hs6.5.yaml   (writes runs/ppo_setpoint_head_hs6.5/)
+# Results: agents/policies/README.md.
 name: ppo_setpoint_head_hs6.5
 algorithm: ppo
 env_id: ShipPropulsion-v0

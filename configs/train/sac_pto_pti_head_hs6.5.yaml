@@ -1,9 +1,16 @@
-# SAC on the PTO/PTI torque of both shaft machines, head seas Tz 12.5 s (as the PPO config).
+# SAC on the torque of both PTO/PTI shaft machines: the off-policy alternative to the PPO
+# configs (no shipped policy is trained with it). The machines are rated at 15 % of the engine
+# MCR (configs/propulsion); an action of 1 is the full rating (machine_action "rated", the
+# default: the machine's and the battery's limits may curtail it). The env's default reward
+# (load part about a 30 s moving mean).
 #
-# The seas of every training episode are new realisations (the env's generator), with Hs drawn
-# from [3, 7.5] m so that the policy also meets milder and rougher seas than the Hs 6.5 m it is
-# judged on. The machines are rated at 15 % of the engine MCR (configs/propulsion); action 1 is
-# the full rating. Evaluation during training: 4 ships on fixed seeds (900000 + i).
+# Trained at one operating point: 8 ships in head seas Tz 12.5 s at the 24 kn setting with Hs
+# drawn from [3, 7.5] m, so that the policy also meets milder and rougher seas than the
+# Hs 6.5 m it is judged on; new sea realisations every episode; evaluation during training:
+# 4 ships on fixed seeds (900000 + i).
+#
+# Run: shipsim train train/sac_pto_pti_head_hs6.5.yaml   (writes runs/sac_pto_pti_head_hs6.5/)
+# Evaluate: shipsim evaluate --policies pi peak_shaving runs/sac_pto_pti_head_hs6.5/best
 name: sac_pto_pti_head_hs6.5
 algorithm: sac
 env_id: ShipPropulsion-v0

@@ -43,6 +43,7 @@ class ConfigError(ValueError):
     def __init__(self, message: str, *, file: str | Path | None = None, key: str = ""):
         self.file = None if file is None else str(file)
         self.key = key
+        self.message = message
         where = f"{self.file}: " if self.file else ""
         at = f"'{key}': " if key else ""
         super().__init__(f"{where}{at}{message}")
@@ -236,7 +237,9 @@ def from_mapping(cls: type, data: Mapping[str, Any], *, file: Any = None, key: s
         For an unknown key, a missing key, a wrong type or an out-of-range value. After the fields
         are checked, the class's optional ``_validate(self)`` hook may raise
         :class:`ValueError` for constraints between fields; it is re-raised as a
-        :class:`ConfigError` with the file and key path.
+        :class:`ConfigError` with the file and key path. The hook may also raise a
+        :class:`ConfigError` without a file whose ``key`` is relative to the section (a value
+        deeper in it); it is re-raised with the file and the full key path.
     """
     if not isinstance(data, Mapping):
         raise ConfigError(f"expected a mapping, got {data!r}", file=file, key=key)
@@ -268,8 +271,11 @@ def from_mapping(cls: type, data: Mapping[str, Any], *, file: Any = None, key: s
     if check is not None:
         try:
             check()
-        except ConfigError:
-            raise
+        except ConfigError as exc:
+            if exc.file is not None:
+                raise
+            raise ConfigError(exc.message, file=file,
+                              key=f"{prefix}{exc.key}" if exc.key else key) from None
         except ValueError as exc:
             raise ConfigError(str(exc), file=file, key=key) from None
     return obj

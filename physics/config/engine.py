@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 from physics.config.base import param
 from physics.config.governor import GovernorConfig
+from physics.constants import BAR, KWH, RPM
 
 __all__ = [
     "GeometryConfig", "FuelConfig", "ValveConfig", "CombustionConfig", "HeatTransferConfig",
@@ -50,7 +51,7 @@ COMPRESSOR_FLOW_COEFF_RANGE = (0.005, 0.5)
 """Plausible design flow coefficient m / (rho_0 U_2 D_2^2) of a centrifugal compressor [-]
 (real stages about 0.02-0.16)."""
 
-_SFOC_REF_KG_PER_J = 185.0e-3 / 3.6e6
+_SFOC_REF_KG_PER_J = 185.0e-3 / KWH
 """Reference SFOC that defines the rated fuel per cycle, 185 g/kWh [kg/J] (the same as
 ``physics.engine.params._SFOC_REF``)."""
 
@@ -84,7 +85,7 @@ class GeometryConfig:
                 "number of degrees; allowed: "
                 + ", ".join(str(n) for n in FIRING_CYLINDER_COUNTS) + " [-]")
         lo, hi = BMEP_RANGE_BAR
-        bmep = self.rated_bmep * 1e-5
+        bmep = self.rated_bmep / BAR
         if not lo <= bmep <= hi:
             raise ValueError(
                 f"rated_power = {self.rated_power:g} [W] gives a brake mean effective pressure of "
@@ -94,7 +95,7 @@ class GeometryConfig:
                 f"<= {self._power_at(hi):.4g} [W] (is rated_power in W, the speed in rpm?)")
 
     def _power_at(self, bmep_bar: float) -> float:
-        return bmep_bar * 1e5 * self.n_cylinders * self.displacement * self.rated_speed_rpm / 120.0
+        return bmep_bar * BAR * self.n_cylinders * self.displacement * self.rated_speed_rpm / 120.0
 
     @property
     def rated_bmep(self) -> float:
@@ -116,7 +117,7 @@ class GeometryConfig:
     @property
     def rated_speed(self) -> float:
         """Rated speed [rad/s]."""
-        return self.rated_speed_rpm * math.pi / 30.0
+        return self.rated_speed_rpm * RPM
 
     @property
     def displacement(self) -> float:
@@ -280,7 +281,7 @@ class CompressorConfig:
     @property
     def design_tip_diameter(self) -> float:
         """Impeller tip diameter implied by the scaling point (an estimate) [m]."""
-        return 2.0 * self._design_tip_speed / (self.design_speed_rpm * math.pi / 30.0)
+        return 2.0 * self._design_tip_speed / (self.design_speed_rpm * RPM)
 
     @property
     def design_flow_coefficient(self) -> float:
@@ -419,7 +420,7 @@ class EngineConfig:
                 f"i.e. {lo * rated_fuel:.4g} <= full_rack_fuel <= {hi * rated_fuel:.4g} [kg]")
         f = self.friction
         cm = g.rated_piston_speed
-        fmep = (f.a + f.b * cm + f.c * cm * cm) * 1e-5
+        fmep = (f.a + f.b * cm + f.c * cm * cm) / BAR
         lo, hi = FMEP_RANGE_BAR
         if not lo <= fmep <= hi:
             raise ValueError(

@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 
 from physics.config.base import param
+from physics.constants import RHO_SEAWATER
 
 __all__ = ["HullFormConfig", "MeshResolutionConfig", "MassConfig", "HydroDatabaseConfig",
            "ShipConfig"]
@@ -186,12 +187,10 @@ class HydroDatabaseConfig:
 class ShipConfig:
     """A ship: hull form, panel mesh resolution, mass properties and hydro-database settings.
 
-    ``gravity`` enters the hydrostatics, the Froude-Krylov pressure and the BEM database,
-    whereas the waves' dispersion relation omega^2 = g k uses the fixed standard gravity
-    :data:`physics.waves.realisation.G` = 9.80665 m/s^2. The default 9.81 m/s^2 differs from it
-    by 3.4e-4 (kept: published results depend on it); a larger mismatch would make the
-    incident wave and the ship's wave forces disagree on the wavelength of a frequency, so
-    gravity is limited to 9.797..9.816 m/s^2, i.e. within 0.1 % of G.
+    There is no gravity key: the hydrostatics, the Froude-Krylov pressure, the BEM database and
+    the waves' dispersion relation omega^2 = g k all use the one constant
+    :data:`physics.constants.G` = 9.81 m/s^2, so that the incident wave and the ship's wave
+    forces agree on the wavelength of a frequency.
     """
 
     hull: HullFormConfig = param(doc="hull form")
@@ -199,9 +198,5 @@ class ShipConfig:
     name: str = param("ship", doc="label of the ship")
     mesh: MeshResolutionConfig = param(MeshResolutionConfig(), doc="default panel resolution")
     hydro: HydroDatabaseConfig = param(HydroDatabaseConfig(), doc="hydro database settings")
-    water_density: float = param(1025.0, unit="kg/m^3", ge=990.0, le=1035.0,
+    water_density: float = param(RHO_SEAWATER, unit="kg/m^3", ge=990.0, le=1035.0,
                                  doc="sea-water density")
-    gravity: float = param(9.81, unit="m/s^2", ge=9.797, le=9.816,
-                           doc="gravitational acceleration of the hull, Froude-Krylov and BEM "
-                               "forces (within 0.1 % of the waves' dispersion constant "
-                               "physics.waves.realisation.G = 9.80665 m/s^2)")

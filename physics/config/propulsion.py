@@ -8,19 +8,15 @@ one section of each kind; the starboard propeller is the port one mirrored (y ->
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from physics.config.base import param
+from physics.constants import KNOT, KWH, RHO_SEAWATER, RPM
 
 __all__ = [
     "VentilationConfig", "PropellerConfig", "ShaftLineConfig", "ShaftMachineConfig",
     "BatteryConfig", "HotelLoadConfig", "PropulsionConfig",
 ]
-
-KNOT = 1852.0 / 3600.0
-"""one knot [m/s]"""
-
 
 @dataclass(frozen=True, kw_only=True)
 class VentilationConfig:
@@ -56,10 +52,9 @@ class PropellerConfig:
                                                 "correction at the design point's Re (which "
                                                 "must lie in 2e6..2e9: set false for a small "
                                                 "or slow screw)")
-    water_density: float = param(1025.0, unit="kg/m^3", ge=990.0, le=1050.0, doc="sea water")
+    water_density: float = param(RHO_SEAWATER, unit="kg/m^3", ge=990.0, le=1050.0, doc="sea water")
     kinematic_viscosity: float = param(1.19e-6, unit="m^2/s", gt=0.0, le=2.0e-6,
                                        doc="sea water at 15 degC (ITTC 7.5-02-01-03)")
-    gravity: float = param(9.81, unit="m/s^2", gt=9.7, lt=9.9, doc="gravitational acceleration")
     inertia: float = param(unit="kg m^2", gt=0.0, doc="polar moment of inertia of the dry screw")
     entrained_water_fraction: float = param(
         0.25, unit="-", ge=0.0, le=1.0,
@@ -126,7 +121,7 @@ class ShaftLineConfig:
     @property
     def engine_rated_speed(self) -> float:
         """Engine speed at MCR [rad/s]."""
-        return self.engine_rated_rpm * math.pi / 30.0
+        return self.engine_rated_rpm * RPM
 
     @property
     def propeller_rated_rpm(self) -> float:
@@ -199,7 +194,7 @@ class BatteryConfig:
     @property
     def capacity(self) -> float:
         """Stored energy between SOC 0 and 1 [J]."""
-        return self.capacity_kwh * 3.6e6
+        return self.capacity_kwh * KWH
 
     @property
     def charge_capacity(self) -> float:

@@ -20,14 +20,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from physics.config.base import param
+from physics.config.base import ConfigError, param
 from physics.config.engine import EngineConfig
 from physics.config.hull import ShipConfig
 from physics.config.propulsion import PropulsionConfig
 from physics.config.sea import SeaStateConfig
-from physics.config.seakeeping import KNOT, SeakeepingConfig
+from physics.config.seakeeping import SeakeepingConfig
+from physics.constants import KNOT
 
-__all__ = ["SetpointRampConfig", "FidelityConfig", "ScenarioConfig"]
+__all__ = ["SetpointRampConfig", "FidelityConfig", "ScenarioConfig", "SIMULATOR_DISCRETISATIONS"]
+
+SIMULATOR_DISCRETISATIONS = ("wavenumber_grid",)
+"""The ``sea_state.discretisation.method`` values a coupled simulation accepts (others are
+refused on load: the seakeeping kernels need the sea on an equal wavenumber grid)."""
 
 
 @dataclass(frozen=True)
@@ -64,7 +69,12 @@ class FidelityConfig:
 
 @dataclass(frozen=True)
 class ScenarioConfig:
-    """One coupled simulation: ship, plant, sea, operating point, duration and seed."""
+    """One coupled simulation: ship, plant, sea, operating point, duration and seed.
+
+    The sea state must use ``discretisation.method: wavenumber_grid`` (see
+    :data:`SIMULATOR_DISCRETISATIONS`); any other method is refused on load with a
+    :class:`~physics.config.ConfigError` naming ``sea_state.discretisation.method``.
+    """
 
     name: str = param(doc="label of the scenario")
     ship: ShipConfig = param(doc="hull, mass and hydrodynamic database settings")
@@ -87,6 +97,16 @@ class ScenarioConfig:
                                         "seed for parametric roll in exact head seas)")
 
     def _validate(self) -> None:
+        # the coupled model's Froude-Krylov and diffraction kernels sum the sea by recurrence
+        # over an equal wavenumber grid: the only discretisation the simulator can run
+        method = self.sea_state.discretisation.method
+        if method not in SIMULATOR_DISCRETISATIONS:
+            raise ConfigError(
+                f"not an allowed choice for a coupled simulation: got {method!r} [-]; allowed: "
+                + ", ".join(repr(m) for m in SIMULATOR_DISCRETISATIONS) + " [-] (the "
+                "simulator's wave kernels need the equal wavenumber grid; write "
+                "'method: wavenumber_grid' in the sea state's discretisation section)",
+                key="sea_state.discretisation.method")
         # the shaft line's engine rating (the propeller's design Reynolds number, the machine
         # sizes) must be the engine's own
         sl, geo = self.propulsion.shaft_line, self.engine.geometry

@@ -20,20 +20,39 @@ class SpreadingConfig:
 
 @dataclass(frozen=True)
 class WaveDiscretisationConfig:
-    """How the continuous spectrum is turned into a finite sum of regular components."""
+    """How the continuous spectrum is turned into a finite sum of regular components.
+
+    ``method`` (both are honoured by :func:`physics.waves.realise`; details in
+    :mod:`physics.waves.realisation`):
+
+    ``random_in_bins``
+        N bins of equal width in log(omega) over the range holding ``energy_fraction`` of m0
+        (its upper end raised to hold ``m2_fraction`` of m2), one frequency drawn uniformly
+        inside each bin, each amplitude from the bin's mean spectral density: the
+        discretisation for wave statistics (``shipsim waves``, :mod:`physics.waves` used
+        directly). The coupled simulator refuses it.
+    ``wavenumber_grid``
+        Wavenumbers on an equal grid k_j = j dk over the m0 range (``m2_fraction`` is not
+        applied), omega_j from the dispersion relation: the grid the seakeeping model's
+        Froude-Krylov and diffraction kernels sum by recurrence, and so the only method a
+        coupled simulation (:class:`physics.config.scenario.ScenarioConfig`, the simulator and the
+        environments) accepts; the shipped long-crested sea states use it.
+    """
 
     n_components: int = param(100, unit="-", ge=1, le=5000, doc="number of wave components")
     method: str = param(
         "random_in_bins", choices=("random_in_bins", "wavenumber_grid"),
-        doc="frequencies drawn at random inside equal frequency bins (statistics), or "
-            "wavenumbers on an equal grid k_j = j dk (fast recurrence in the force kernels)",
+        doc="frequencies drawn at random inside equal log-frequency bins (statistics), or "
+            "wavenumbers on an equal grid k_j = j dk (the coupled simulator's only method: "
+            "fast recurrence in the force kernels)",
     )
     energy_fraction: float = param(0.995, unit="-", ge=0.9, lt=1.0,
                                    doc="share of the spectral energy m0 the frequency range holds")
     m2_fraction: float | None = param(
         0.98, unit="-", ge=0.5, lt=1.0,
         doc="share of the second moment m2 the range also holds (raises the upper bound so "
-            "that Tz is reproduced; random_in_bins only; null = m0 criterion alone)",
+            "that Tz is reproduced; random_in_bins only, not applied by wavenumber_grid; "
+            "null = m0 criterion alone)",
     )
 
 

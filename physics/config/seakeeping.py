@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from physics.config.base import param
+from physics.constants import KNOT
 
 __all__ = [
     "IntegratorConfig",
@@ -16,11 +17,7 @@ __all__ = [
     "ResistanceConfig",
     "AutopilotConfig",
     "SeakeepingConfig",
-    "KNOT",
 ]
-
-KNOT = 1852.0 / 3600.0
-"""One knot [m/s]."""
 
 
 @dataclass(frozen=True)

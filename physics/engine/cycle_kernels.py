@@ -256,10 +256,10 @@ def _burn(params, state, b, idx):
     The Wiebe share burnt between the crank angles ``max(idx, soc)`` and ``idx + 1`` after the
     latched start ``soc``: the step that holds a start between whole degrees burns the share
     from the start to the next whole degree, so the whole latched charge burns over the cycle
-    (to round-off) for any start. Until 2026-12-17 that share was never injected (up to 0.63 %
-    of the charge, by where the start fell within its degree; 0.07-0.37 % at the steady states
-    of the default engine along the propeller law); the packaged mean-value maps were
-    regenerated with the correction. The fuel-rate and SFOC
+    (to round-off) for any start (left out, that share would be up to 0.63 % of the charge, by
+    where the start falls within its degree; ``tests/physics/test_engine_kernels.py`` checks
+    that the burnt charge is the latched one); the packaged mean-value maps are generated with
+    this accounting. The fuel-rate and SFOC
     outputs are those of the commanded fuel; the energy and mass accumulators count the fuel
     that burns.
     """

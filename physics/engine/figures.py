@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
 
+from physics.constants import BAR, RPM
+
 __all__ = ["steady_figure", "governor_ramp_figure", "load_step_figure"]
-
-RPM = 30.0 / math.pi
-
 
 def _plt():
     import matplotlib
@@ -30,7 +28,7 @@ def steady_figure(points, path: str | Path, mv_points=None) -> Path:
     fig, ax = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
     series = [
         (ax[0, 0], "sfoc", 1.0, "SFOC [g/kWh]", "sfoc_g_kwh"),
-        (ax[0, 1], "p_im", 1e-5, "charge-air pressure [bar abs]", "charge_air_bar_abs"),
+        (ax[0, 1], "p_im", 1.0 / BAR, "charge-air pressure [bar abs]", "charge_air_bar_abs"),
         (ax[1, 0], "t_exh", 1.0, "exhaust temperature [deg C]", "exhaust_cylinder_outlet_c"),
         (ax[1, 1], "afr", 1.0, "air-fuel ratio [-]", "air_fuel_ratio"),
     ]
@@ -73,8 +71,8 @@ def governor_ramp_figure(result, path: str | Path) -> Path:
     plt = _plt()
     fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     t = result["t"]
-    ax[0].plot(t, result["setpoint"] * RPM, "--", label="setpoint (rate-limited)")
-    ax[0].plot(t, result["omega"] * RPM, label="engine speed")
+    ax[0].plot(t, result["setpoint"] / RPM, "--", label="setpoint (rate-limited)")
+    ax[0].plot(t, result["omega"] / RPM, label="engine speed")
     ax[0].set_ylabel("speed [rpm]")
     ax[0].legend()
     ax[0].grid(True, alpha=0.3)
@@ -99,12 +97,12 @@ def load_step_figure(results: dict, path: str | Path) -> Path:
     fig, ax = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     for name, r in results.items():
         t = r["t"]
-        ax[0].plot(t, r["omega"] * RPM, label=name)
+        ax[0].plot(t, r["omega"] / RPM, label=name)
         k = 24 if name == "cycle" else 1  # cycle model: mean over one cycle
         rack = np.convolve(r["rack"], np.ones(k) / k, mode="valid")
         ax[1].plot(t[k - 1:], rack, label=f"rack, {name}")
         ax[1].plot(t, r["rack_max"], ":", label=f"limit, {name}")
-        ax[2].plot(t, r["p_im"] * 1e-5, label=name)
+        ax[2].plot(t, r["p_im"] / BAR, label=name)
     ax[0].set_ylabel("speed [rpm]")
     ax[1].set_ylabel("rack [-]")
     ax[2].set_ylabel("charge air [bar abs]")

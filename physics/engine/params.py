@@ -8,12 +8,13 @@ from pathlib import Path
 import numpy as np
 
 from physics.config.engine import FIRING_CYLINDER_COUNTS, EngineConfig
+from physics.constants import KWH, RPM
 from physics.engine import layout as L
 from physics.engine import tables, turbomaps
 
 __all__ = ["build_engine_params", "rated_fuel_per_cycle", "default_map_path", "load_mv_maps"]
 
-_SFOC_REF = 185.0e-3 / 3.6e6
+_SFOC_REF = 185.0e-3 / KWH
 """Reference SFOC of the class at rated power, 185 g/kWh in kg/J: fixes the rated fuel per
 cycle that scales the combustion duration (a reference, not a result)."""
 
@@ -131,7 +132,7 @@ def _fill_turbocharger(p, cfg, base_dir):
     p[L.T_C_SURGE:L.T_C_SURGE + L.N_CN] = turbomaps.surge_flows(flow, surge_k)
     p[L.P_C_FLOW_D] = comp.design_corrected_flow
     p[L.P_C_HEAD_D] = comp.design_pressure_ratio ** turbomaps.K_COMP - 1.0
-    omega_d = comp.design_speed_rpm * math.pi / 30.0
+    omega_d = comp.design_speed_rpm * RPM
     p[L.P_C_SPEED_D] = omega_d
     p[L.P_C_ETA_MAX] = comp.peak_efficiency
     tflow, teta = turbomaps.generic_turbine_map(turb.design_pressure_ratio)

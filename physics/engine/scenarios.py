@@ -16,6 +16,7 @@ import math
 
 import numpy as np
 
+from physics.constants import RPM
 from physics.engine import layout as L
 from physics.engine.model import Engine
 from physics.engine.testbed import propeller_law, simulate, steady_states
@@ -73,7 +74,7 @@ def ramp_test(engine: Engine, governor_params, *, t_ramp: float = 10.0,
     r = simulate(engine, governor_params, t_end=t_end, omega0=w0,
                  setpoint=lambda t: w0 if t < t_ramp else w1)
     n = r["omega"]
-    m = RampMetrics(start_rpm=w0 * 30 / math.pi, final_rpm=w1 * 30 / math.pi,
+    m = RampMetrics(start_rpm=w0 / RPM, final_rpm=w1 / RPM,
                     overshoot_pct=float(max(n.max() - w1, 0.0) / w1 * 100.0),
                     settling_time_s=_band_time(r["t"], n, w1, 0.01, t_ramp),
                     smoke_limited_share=float(r["smoke_limited"].mean()))
@@ -89,7 +90,7 @@ def load_step_test(engine: Engine, governor_params, *, load: float = 0.5, step: 
                  extra_torque=lambda t: dq if t >= t_step else 0.0, record_every=1)
     n = r["omega"]
     after = (r["t"] >= t_step) & (r["t"] <= t_step + 15.0)
-    m = LoadStepMetrics(start_rpm=w0 * 30 / math.pi,
+    m = LoadStepMetrics(start_rpm=w0 / RPM,
                         dip_pct=float((w0 - n.min()) / w0 * 100.0),
                         recovery_2pct_s=_band_time(r["t"], n, w0, 0.02, t_step),
                         recovery_1pct_s=_band_time(r["t"], n, w0, 0.01, t_step),

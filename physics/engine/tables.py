@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from physics.engine.layout import N_CA, N_PSI, N_WIEBE
+from physics.engine.layout import N_PSI, N_WIEBE
 
 __all__ = ["cylinder_volume", "valve_lift", "wiebe_cumulative", "flow_function", "PSI_GAMMA",
            "POLY_MOTORED"]
@@ -73,8 +73,3 @@ def flow_function(gamma=PSI_GAMMA):
     psi = np.sqrt(2.0 * gamma / (gamma - 1.0)
                   * np.maximum(rr ** (2.0 / gamma) - rr ** ((gamma + 1.0) / gamma), 0.0))
     return psi
-
-
-def crank_grid():
-    """Crank angles of the tables [deg]: 0, 1, ..., N_CA - 1."""
-    return np.arange(N_CA, dtype=float)

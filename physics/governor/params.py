@@ -7,12 +7,10 @@ import math
 import numpy as np
 
 from physics.config.governor import GovernorConfig
+from physics.constants import BAR, RPM
 from physics.governor import kernels as K
 
 __all__ = ["build_governor_params", "with_gains"]
-
-RPM = math.pi / 30.0
-
 
 def _check_gain(name, value, unit):
     if not (math.isfinite(value) and value > 0.0):
@@ -53,7 +51,7 @@ def build_governor_params(cfg: GovernorConfig, rated_speed: float) -> np.ndarray
     n_t = len(cfg.torque_speed_rpm)
     p[K.G_P_SMOKE_N] = n_s
     p[K.G_P_TORQUE_N] = n_t
-    p[K.G_P_SMOKE_X:K.G_P_SMOKE_X + n_s] = np.asarray(cfg.smoke_charge_air_bar) * 1e5
+    p[K.G_P_SMOKE_X:K.G_P_SMOKE_X + n_s] = np.asarray(cfg.smoke_charge_air_bar) * BAR
     p[K.G_P_SMOKE_Y:K.G_P_SMOKE_Y + n_s] = cfg.smoke_max_rack
     p[K.G_P_TORQUE_X:K.G_P_TORQUE_X + n_t] = np.asarray(cfg.torque_speed_rpm) * RPM
     p[K.G_P_TORQUE_Y:K.G_P_TORQUE_Y + n_t] = cfg.torque_max_rack

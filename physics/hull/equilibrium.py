@@ -13,7 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from physics.hull.hydrostatics import RHO_SEA, G, Hydrostatics, hydrostatics, pose_for_draft
+from physics.constants import RHO_SEAWATER, G
+from physics.hull.hydrostatics import Hydrostatics, hydrostatics, pose_for_draft
 from physics.hull.mesh import HullMesh, mesh_volume
 from physics.hull.panels import PanelIntegrator
 
@@ -54,7 +55,7 @@ class Equilibrium:
         return math.degrees(self.trim)
 
 
-def check_loading(mesh: HullMesh, mass: float, rho: float = RHO_SEA) -> None:
+def check_loading(mesh: HullMesh, mass: float, rho: float = RHO_SEAWATER) -> None:
     """Refuse a mass the closed hull cannot float (above its fully submerged displacement).
 
     Parameters
@@ -87,7 +88,7 @@ def _draft_of(pose, cg) -> float:
 
 
 def equilibrium(mesh: HullMesh, mass: float, cg, *, heel: float | None = 0.0,
-                rho: float = RHO_SEA, g: float = G, tol_force: float = 1e-9,
+                rho: float = RHO_SEAWATER, g: float = G, tol_force: float = 1e-9,
                 tol_angle: float = 1e-9, max_iter: int = 50,
                 integrator: PanelIntegrator | None = None,
                 start: np.ndarray | None = None) -> Equilibrium:
@@ -219,7 +220,7 @@ class GZCurve:
         return np.degrees(self.heel)
 
 
-def gz_curve(mesh: HullMesh, mass: float, cg, heel_deg=None, *, rho: float = RHO_SEA,
+def gz_curve(mesh: HullMesh, mass: float, cg, heel_deg=None, *, rho: float = RHO_SEAWATER,
              g: float = G) -> GZCurve:
     """GZ curve: at each heel, heave and trim in equilibrium, the righting lever.
 

@@ -19,16 +19,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from physics.constants import RHO_SEAWATER, G
 from physics.hull import panel_kernels as pk
 from physics.hull.mesh import HullMesh
 from physics.hull.panels import PanelIntegrator, pose_array
 
-__all__ = ["Hydrostatics", "hydrostatics", "pose_for_draft", "RHO_SEA", "G"]
-
-RHO_SEA = 1025.0
-"""Default sea-water density [kg/m^3]."""
-G = 9.81
-"""Default gravitational acceleration [m/s^2]."""
+__all__ = ["Hydrostatics", "hydrostatics", "pose_for_draft"]
 
 
 @dataclass(frozen=True)
@@ -98,7 +94,7 @@ def pose_for_draft(cg, draft: float, heel: float = 0.0, trim: float = 0.0) -> np
     return pose_array(z=-draft + float(r[2] @ cg), roll=heel, pitch=trim)
 
 
-def hydrostatics(mesh: HullMesh | PanelIntegrator, cg, pose, *, rho: float = RHO_SEA,
+def hydrostatics(mesh: HullMesh | PanelIntegrator, cg, pose, *, rho: float = RHO_SEAWATER,
                  g: float = G) -> Hydrostatics:
     """Hydrostatics of the hull at ``pose`` in calm water.
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from physics.constants import RHO_SEAWATER, G
 from physics.hull import panel_kernels as pk
 from physics.hull.mesh import HullMesh
 
@@ -103,12 +104,7 @@ class PanelIntegrator:
         """The current wet integration points, earth frame [m] (a view)."""
         return self.points[: self.n_points]
 
-    @property
-    def wet_weights(self) -> np.ndarray:
-        """The current vector weights n dA [m^2] (a view)."""
-        return self.weights[: self.n_points]
-
-    def integrate(self, pressure=None, *, rho: float = 1025.0, g: float = 9.81):
+    def integrate(self, pressure=None, *, rho: float = RHO_SEAWATER, g: float = G):
         """Force [N] and moment about the CG [N m], earth frame, of a pressure on the wet part.
 
         Parameters

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from physics.constants import RHO_SEAWATER, G
 from physics.hull.equilibrium import equilibrium
 from physics.hull.mesh import HullMesh
 from physics.hull.panels import PanelIntegrator
@@ -52,8 +53,8 @@ def _loads(integ: PanelIntegrator, pose, k, amp, x_crest, rho, g):
 
 
 def balance_on_wave(mesh: HullMesh, mass: float, cg, *, wavelength: float, height: float,
-                    crest_x: float = 0.0, heel: float = math.radians(1.0), rho: float = 1025.0,
-                    g: float = 9.81, max_iter: int = 40) -> WaveBalance:
+                    crest_x: float = 0.0, heel: float = math.radians(1.0),
+                    rho: float = RHO_SEAWATER, g: float = G, max_iter: int = 40) -> WaveBalance:
     """Balance the hull in heave and trim on a regular wave and measure its GM there.
 
     Parameters
@@ -103,7 +104,7 @@ def balance_on_wave(mesh: HullMesh, mass: float, cg, *, wavelength: float, heigh
 
 
 def gm_on_wave(mesh: HullMesh, mass: float, cg, *, wavelength: float, height: float,
-               rho: float = 1025.0, g: float = 9.81) -> tuple[float, float]:
+               rho: float = RHO_SEAWATER, g: float = G) -> tuple[float, float]:
     """GM with a crest amidships and with a trough amidships [m] (hull frame x = 0)."""
     cg = np.asarray(cg, dtype=np.float64)
     crest = balance_on_wave(mesh, mass, cg, wavelength=wavelength, height=height,

@@ -2,21 +2,16 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from physics.config.propulsion import BatteryConfig, HotelLoadConfig, ShaftMachineConfig
+from physics.constants import RPM
 from physics.hybrid import battery_kernels as bk
 from physics.hybrid import hybrid_kernels as hk
 from physics.hybrid import machine_kernels as mk
 
 __all__ = ["build_machine_params", "build_battery_params", "build_hybrid_params",
            "initial_battery_state"]
-
-RPM = math.pi / 30.0
-"""one rpm [rad/s]"""
-
 
 def build_machine_params(machine: ShaftMachineConfig) -> np.ndarray:
     """Flat parameters of :mod:`physics.hybrid.machine_kernels` (``P_*``)."""

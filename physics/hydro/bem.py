@@ -42,6 +42,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from physics.constants import G
 from physics.hull.mesh import HullMesh
 
 __all__ = ["import_capytaine", "bem_body", "solve_database"]
@@ -77,7 +78,7 @@ def _wet_port_half(mesh: HullMesh, pose: np.ndarray, cg: np.ndarray):
     return v, faces[keep]
 
 
-def lid_depth(v: np.ndarray, omega_max: float, g: float = 9.81) -> float:
+def lid_depth(v: np.ndarray, omega_max: float, g: float = G) -> float:
     """Depth of the lid below the free surface [m]: 0.3 x Capytaine's lowest admissible one.
 
     A lid on the free surface itself (or within millimetres of it) makes the lid-to-lid
@@ -131,7 +132,7 @@ def _lid_half(v: np.ndarray, f: np.ndarray, depth: float):
 
 
 def bem_body(mesh: HullMesh, pose: np.ndarray, cg, mass: float, *, lid: bool = True,
-             omega_max: float = 2.0, g: float = 9.81):
+             omega_max: float = 2.0, g: float = G):
     """The Capytaine FloatingBody of the hull's wet part at ``pose``, rotations about the CG.
 
     Parameters

@@ -33,6 +33,7 @@ import numpy as np
 
 from physics.config.base import to_mapping
 from physics.config.hull import ShipConfig
+from physics.constants import G
 from physics.hull.hydrostatics import pose_for_draft
 from physics.hull.mesh import HullMesh
 from physics.hull.ropax import ropax_hull
@@ -70,7 +71,7 @@ def database_key(cfg: ShipConfig, mesh: HullMesh | None = None) -> str:
     # the solve depends on the floating position (design draft and trim) and the rotation
     # centre (the CG), not on the mass or the radii of gyration
     settings = {"hydro": hydro, "cg": list(cfg.mass.cg), "draft": cfg.hull.draft,
-                "trim_deg": cfg.hull.trim_deg, "rho": cfg.water_density, "g": cfg.gravity,
+                "trim_deg": cfg.hull.trim_deg, "rho": cfg.water_density, "g": G,
                 "format": FORMAT_VERSION}
     h.update(json.dumps(settings, sort_keys=True).encode())
     return h.hexdigest()[:16]
@@ -169,7 +170,7 @@ def _to_project_dataset(capy, cfg: ShipConfig, eq, key: str, n_panels: int, n_li
         "key": key, "format_version": FORMAT_VERSION, "ship": cfg.name,
         "config": json.dumps({"hull": to_mapping(cfg.hull), "mass": to_mapping(cfg.mass),
                               "hydro": to_mapping(cfg.hydro)}, sort_keys=True),
-        "rho": cfg.water_density, "g": cfg.gravity,
+        "rho": cfg.water_density, "g": G,
         "cg_hull_frame": np.asarray(cfg.mass.cg, dtype=float),
         "floating_draft": eq.draft, "floating_trim": eq.trim,
         "n_panels_hull": n_panels, "n_panels_lid": n_lid,
@@ -223,9 +224,9 @@ def build_database(cfg: ShipConfig, *, out_dir: str | Path | None = None,
     pose = pose_for_draft(cfg.mass.cg, cfg.hull.draft, 0.0, cfg.hull.trim)
     eq = _Floating(draft=cfg.hull.draft, trim=cfg.hull.trim)
     body = bem_body(mesh, pose, cfg.mass.cg, cfg.mass.mass, lid=cfg.hydro.lid,
-                    omega_max=cfg.hydro.omega_max, g=cfg.gravity)
+                    omega_max=cfg.hydro.omega_max, g=G)
     capy = solve_database(body, bem_frequencies(cfg), np.radians(cfg.hydro.headings_deg),
-                          rho=cfg.water_density, g=cfg.gravity, progress=progress)
+                          rho=cfg.water_density, g=G, progress=progress)
     n_lid = 0 if body.lid_mesh is None else int(body.lid_mesh.nb_faces)
     ds = _to_project_dataset(capy, cfg, eq, key, int(body.mesh.nb_faces), n_lid)
     folder.mkdir(parents=True, exist_ok=True)

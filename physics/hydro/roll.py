@@ -22,6 +22,8 @@ import math
 
 import numpy as np
 
+from physics.constants import G
+
 __all__ = ["natural_roll_period", "kxx_for_roll_period", "effective_roll_added_inertia"]
 
 
@@ -58,7 +60,7 @@ def effective_roll_added_inertia(db, omega: float, mass: float, kzz: float | Non
 
 
 def natural_roll_period(db, mass: float, kxx: float, gm: float, *, kzz: float | None = None,
-                        g: float = 9.81, iterations: int = 50) -> tuple[float, float]:
+                        g: float = G, iterations: int = 50) -> tuple[float, float]:
     """Undamped natural roll period [s] and the roll added inertia used [kg m^2].
 
     Parameters
@@ -90,7 +92,7 @@ def natural_roll_period(db, mass: float, kxx: float, gm: float, *, kzz: float | 
 
 
 def kxx_for_roll_period(db, mass: float, gm: float, period: float, *,
-                        kzz: float | None = None, g: float = 9.81) -> float:
+                        kzz: float | None = None, g: float = G) -> float:
     """Roll radius of gyration [m] that gives the natural roll ``period`` [s] at ``gm`` [m].
 
     ``kzz`` [m] as in :func:`natural_roll_period` (given: coupled free roll).

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from physics.constants import G
 from physics.hydro.retardation import RetardationFunctions, retardation_functions
 from physics.hydro.statespace import StateSpaceRadiation, fit_statespace
 
@@ -91,7 +92,7 @@ def radiation_model(db, *, dt: float = 0.05, t_max: float = 120.0, tol: float = 
                           pairs=pairs, retardation=ret, statespace=ss)
 
 
-def encounter_frequency(omega, heading, speed: float, *, g: float = 9.81) -> np.ndarray:
+def encounter_frequency(omega, heading, speed: float, *, g: float = G) -> np.ndarray:
     """Encounter frequency ``omega_e = omega - k U cos(beta)`` in deep water [rad/s].
 
     Parameters

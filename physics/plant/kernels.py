@@ -43,6 +43,7 @@ from physics.hull.panel_kernels import rotation_matrix
 from physics.hybrid import hybrid_kernels as HK
 from physics.hybrid.battery_kernels import N_STATES as N_BATTERY_STATES
 from physics.plant import layout as L
+from physics.plant.signals import column, side_column
 from physics.propeller import propeller_kernels as PK
 from physics.seakeeping import layout as SL
 from physics.seakeeping.dynamics_kernels import perturbation_velocity
@@ -51,6 +52,9 @@ from physics.shaft import shaft_kernels as SK
 from physics.waves.grid_kernels import component_phasors, grid_elevation
 
 __all__ = ["plant_step", "plant_step_batch"]
+
+FUEL_PORT = column("fuel_used", 0)
+FUEL_STBD = column("fuel_used", 1)
 
 
 @njit
@@ -71,9 +75,6 @@ def _wave_points(model, sea, pw, pose, t):
     component_phasors(sea.amp, sea.omega, sea.k, sea.phase, sea.cmu, t, 0.0, pw.c_re, pw.c_im)
     grid_elevation(pw.px, pw.py, sea.j0, sea.dk, sea.cmu, sea.smu, pw.c_re, pw.c_im, pw.eta,
                    pw.work)
-    if model.ctl[L.K_WAVE_ON] == 0.0:
-        for i in range(4):
-            pw.eta[i] = 0.0
 
 
 @njit
@@ -289,7 +290,7 @@ def write_outputs(model, sk, pw, state, control, dt, out):
         status = L.ST_NONFINITE
     gear = model.shaft[SK.P_GEAR_RATIO]
     for side in range(2):
-        o = L.O_SIDE + side * L.N_SIDE
+        o = side_column(0, side)          # the start of this side's output block
         po = pw.prop_out0[side]
         eo = pw.eng_out[side]
         go = pw.gov_out[side]
@@ -332,14 +333,13 @@ def write_outputs(model, sk, pw, state, control, dt, out):
                 status = L.ST_STALL
             elif omega_e > ctl[L.K_TRIP_SPEED]:
                 status = L.ST_OVERSPEED
-    b = L.O_BATTERY
-    out[b + L.B_SOC] = pw.hyb_out0[HK.O_SOC]
-    out[b + L.B_POWER] = pw.hyb_out0[HK.O_BATTERY_POWER]
-    out[b + L.B_HOTEL_UNSERVED] = pw.hyb_out0[HK.O_HOTEL_UNSERVED]
-    out[b + L.B_DISCHARGE_LIMIT] = pw.hyb_out0[HK.O_DISCHARGE_LIMIT]
-    out[b + L.B_CHARGE_LIMIT] = pw.hyb_out0[HK.O_CHARGE_LIMIT]
-    out[b + L.B_STORED] = pw.hyb_out0[HK.O_BATTERY + 4]
-    out[b + L.B_ENERGY] = pw.energy_acc[2]
+    out[L.B_SOC] = pw.hyb_out0[HK.O_SOC]
+    out[L.B_POWER] = pw.hyb_out0[HK.O_BATTERY_POWER]
+    out[L.B_HOTEL_UNSERVED] = pw.hyb_out0[HK.O_HOTEL_UNSERVED]
+    out[L.B_DISCHARGE_LIMIT] = pw.hyb_out0[HK.O_DISCHARGE_LIMIT]
+    out[L.B_CHARGE_LIMIT] = pw.hyb_out0[HK.O_CHARGE_LIMIT]
+    out[L.B_STORED] = pw.hyb_out0[HK.O_BATTERY + 4]
+    out[L.B_ENERGY] = pw.energy_acc[2]
     if status == L.ST_OK:
         for k in range(out.shape[0] - 1):
             if not math.isfinite(out[k]):
@@ -377,15 +377,15 @@ def run_plant(model, sea, scr, pw, state, memory, control, n_steps, every, rec, 
     row = n_rec0
     for k in range(n_steps):
         plant_step(model, sea, scr, pw, state, memory, control, out)
-        fuel_p += out[L.O_SIDE + L.S_FUEL_USED]
-        fuel_s += out[L.O_SIDE + L.N_SIDE + L.S_FUEL_USED]
+        fuel_p += out[FUEL_PORT]
+        fuel_s += out[FUEL_STBD]
         stop = out[L.O_STATUS] != L.ST_OK
         if (k + 1) % every == 0 or stop:
             if row < rec.shape[0]:
                 for j in range(out.shape[0]):
                     rec[row, j] = out[j]
-                rec[row, L.O_SIDE + L.S_FUEL_USED] = fuel_p
-                rec[row, L.O_SIDE + L.N_SIDE + L.S_FUEL_USED] = fuel_s
+                rec[row, FUEL_PORT] = fuel_p
+                rec[row, FUEL_STBD] = fuel_s
                 row += 1
             fuel_p = 0.0
             fuel_s = 0.0

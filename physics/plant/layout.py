@@ -2,14 +2,15 @@
 
 The per-ship state vector is the concatenation of the sub-models' states; its offsets depend on
 the configuration (engine variant, radiation option) and are kept in the model's ``idx``
-array (``I_*`` entries below). Controls and outputs have fixed layouts.
+array (``I_*`` entries below). Controls and outputs have fixed layouts, defined (with units and
+meaning) by the signal schema :mod:`physics.plant.signals`; the ``C_*``, ``O_*``, ``S_*`` and
+``B_*`` constants here are its column numbers under the kernels' names:
 
-Controls (``C_*``, physical units; the environments scale their actions to these):
-
-======================  ===========================================================  ======
-C_MACHINE_PORT / _STBD  torque command of each PTO/PTI machine (PTI > 0, PTO < 0)     N m
-C_SETPOINT_PORT / _STBD governor speed setpoint offset added to the base setpoint    rad/s
-======================  ===========================================================  ======
+- ``O_*``, ``B_*``: columns of the ship's and the battery's outputs;
+- ``S_*``: offsets within a shaft line's block; the column of side ``s`` (0 port, 1 starboard)
+  is ``signals.side_column(S_*, s)``;
+- ``C_MACHINE + s``, ``C_SETPOINT + s``: the PTO/PTI torque command [N m] and the governor
+  setpoint offset [rad/s] of side ``s``.
 
 A model whose hybrid parameters have the command mode ``COMMAND_FRACTION``
 (:mod:`physics.hybrid.hybrid_kernels`) reads ``C_MACHINE_*`` as fractions [-] in [-1, 1] of the
@@ -19,10 +20,12 @@ that fraction is at the step start.
 
 from __future__ import annotations
 
-# --- controls ---------------------------------------------------------------------------------
-C_MACHINE = 0      # + side (0 port, 1 starboard)
-C_SETPOINT = 2     # + side
-N_CONTROLS = 4
+from physics.plant import signals as _sig
+
+# --- controls (physics.plant.signals.CONTROLS) ----------------------------------------------------
+C_MACHINE = _sig.control_column("machine_torque", 0)     # + side (0 port, 1 starboard)
+C_SETPOINT = _sig.control_column("setpoint_offset", 0)   # + side
+N_CONTROLS = _sig.N_CONTROLS
 
 # --- state offsets (entries of the model's idx array) -------------------------------------------
 I_SK = 0           # seakeeping state
@@ -44,71 +47,68 @@ K_RAMP_RATIO = 2       # final / initial setpoint [-]
 K_STALL_SPEED = 3      # engine speed below which the engine stalls [rad/s]
 K_TRIP_SPEED = 4       # overspeed trip [rad/s]
 K_DT = 5               # outer step: the motion step [s]
-K_WAVE_ON = 6          # 1: the sea acts on the propellers (always 1 in use; 0 for tests)
-K_SUBSTEPS = 7         # propulsion sub-steps per outer step [-] (an integer >= 1)
-N_CTL = 8
+K_SUBSTEPS = 6         # propulsion sub-steps per outer step [-] (an integer >= 1)
+N_CTL = 7
 
-# --- outputs (per step) --------------------------------------------------------------------------
+# --- outputs (per step): the column numbers of the schema (physics.plant.signals) ---------------
 # ship
-O_X = 0
-O_Z = 1
-O_ROLL = 2
-O_PITCH = 3
-O_YAW = 4
-O_U = 5
-O_W_HEAVE = 6      # earth-frame heave velocity [m/s]
-O_P = 7
-O_Q = 8
-O_ETA_BOW = 9      # wave elevation at the bow (FP, earth) [m]
-O_ETA_CG = 10      # wave elevation above the CG [m]
-O_WET = 11
-O_SK_STATUS = 12
-N_SHIP = 13
-# per side blocks: port at O_SIDE, starboard at O_SIDE + N_SIDE
-O_SIDE = N_SHIP
-S_THRUST = 0       # propeller thrust [N]
-S_HULL_THRUST = 1  # (1 - t) T [N]
-S_PROP_TORQUE = 2  # [N m]
-S_PROP_REV = 3     # [rev/s]
-S_J = 4
-S_H_OVER_R = 5
-S_BETA_T = 6
-S_ETA_PROP = 7     # wave elevation above the hub [m]
-S_ENGINE_SPEED = 8   # [rad/s]
-S_ENGINE_TORQUE = 9  # [N m]
-S_ENGINE_POWER = 10  # [W]
-S_FUEL_RATE = 11     # [kg/s]
-S_SFOC = 12          # [g/kWh]
-S_P_CHARGE = 13      # charge-air pressure [Pa]
-S_T_EXH = 14         # cylinder-outlet exhaust temperature [K]
-S_TC_SPEED = 15      # [rad/s]
-S_C_FLOW_CORR = 16   # compressor corrected flow [kg/s]
-S_C_PR = 17          # compressor pressure ratio [-]
-S_SURGE_MARGIN = 18  # [-]
-S_AFR = 19           # air-fuel ratio [-]
-S_RACK = 20          # governor rack [-]
-S_SETPOINT = 21      # rate-limited setpoint [rad/s]
-S_SMOKE = 22         # smoke limiter active [0/1]
-S_TORQUE_LIM = 23    # torque limiter active [0/1]
-S_MACHINE_CMD = 24   # machine torque commanded, before the hotel share [N m]
-S_MACHINE_TORQUE = 25  # delivered [N m]
-S_MACHINE_CURTAIL = 26  # requested - delivered [N m]
-S_MACHINE_FLAGS = 27    # curtailment flags (bit mask)
-S_MACHINE_POWER = 28    # electric power, motor positive [W]
-S_FUEL_USED = 29        # fuel burnt during the step [kg]
-S_PROP_ENERGY = 30      # propeller shaft energy Q 2 pi n during the step [J]
-N_SIDE = 31
-O_BATTERY = O_SIDE + 2 * N_SIDE
-B_SOC = 0
-B_POWER = 1            # battery terminal power, discharge positive [W]
-B_HOTEL_UNSERVED = 2   # [W]
-B_DISCHARGE_LIMIT = 3  # [W]
-B_CHARGE_LIMIT = 4     # [W]
-B_STORED = 5           # stored energy [J]
-B_ENERGY = 6           # terminal energy during the step, discharge positive [J]
-N_BATTERY = 7
-O_STATUS = O_BATTERY + N_BATTERY
-N_OUTPUTS = O_STATUS + 1
+O_X = _sig.column("x")
+O_Z = _sig.column("heave")
+O_ROLL = _sig.column("roll")
+O_PITCH = _sig.column("pitch")
+O_YAW = _sig.column("yaw")
+O_U = _sig.column("speed")
+O_W_HEAVE = _sig.column("heave_velocity")
+O_P = _sig.column("roll_rate")
+O_Q = _sig.column("pitch_rate")
+O_ETA_BOW = _sig.column("wave_bow")
+O_ETA_CG = _sig.column("wave_cg")
+O_WET = _sig.column("wetted_panels")
+O_SK_STATUS = _sig.column("seakeeping_status")
+N_SHIP = _sig.N_SHIP
+# per side: offsets within a side's block (absolute column: signals.side_column(S_*, side))
+S_THRUST = _sig.offset("thrust")
+S_HULL_THRUST = _sig.offset("hull_thrust")
+S_PROP_TORQUE = _sig.offset("propeller_torque")
+S_PROP_REV = _sig.offset("propeller_rpm")
+S_J = _sig.offset("advance_ratio")
+S_H_OVER_R = _sig.offset("h_over_r")
+S_BETA_T = _sig.offset("thrust_loss")
+S_ETA_PROP = _sig.offset("wave_propeller")
+S_ENGINE_SPEED = _sig.offset("engine_rpm")
+S_ENGINE_TORQUE = _sig.offset("engine_torque")
+S_ENGINE_POWER = _sig.offset("engine_power")
+S_FUEL_RATE = _sig.offset("fuel_rate")
+S_SFOC = _sig.offset("sfoc")
+S_P_CHARGE = _sig.offset("charge_air_pressure")
+S_T_EXH = _sig.offset("exhaust_temperature")
+S_TC_SPEED = _sig.offset("turbocharger_rpm")
+S_C_FLOW_CORR = _sig.offset("compressor_corrected_flow")
+S_C_PR = _sig.offset("compressor_pressure_ratio")
+S_SURGE_MARGIN = _sig.offset("surge_margin")
+S_AFR = _sig.offset("air_fuel_ratio")
+S_RACK = _sig.offset("fuel_rack")
+S_SETPOINT = _sig.offset("setpoint_rpm")
+S_SMOKE = _sig.offset("smoke_limited")
+S_TORQUE_LIM = _sig.offset("torque_limited")
+S_MACHINE_CMD = _sig.offset("machine_torque_command")
+S_MACHINE_TORQUE = _sig.offset("machine_torque")
+S_MACHINE_CURTAIL = _sig.offset("machine_curtailment")
+S_MACHINE_FLAGS = _sig.offset("machine_limit_flags")
+S_MACHINE_POWER = _sig.offset("machine_power")
+S_FUEL_USED = _sig.offset("fuel_used")
+S_PROP_ENERGY = _sig.offset("propeller_energy")
+N_SIDE = _sig.N_SIDE
+# battery: absolute columns
+B_SOC = _sig.column("soc")
+B_POWER = _sig.column("battery_power")
+B_HOTEL_UNSERVED = _sig.column("hotel_unserved")
+B_DISCHARGE_LIMIT = _sig.column("discharge_limit")
+B_CHARGE_LIMIT = _sig.column("charge_limit")
+B_STORED = _sig.column("battery_energy")
+B_ENERGY = _sig.column("battery_terminal_energy")
+O_STATUS = _sig.O_STATUS
+N_OUTPUTS = _sig.N_OUTPUTS
 
 # --- status codes ---------------------------------------------------------------------------------
 ST_OK = 0

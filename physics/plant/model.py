@@ -164,7 +164,6 @@ class PlantBuilder:
         ctl[L.K_STALL_SPEED] = 0.2 * rated
         ctl[L.K_TRIP_SPEED] = 1.15 * rated
         ctl[L.K_DT] = float(sk.params[SL.P_DT])
-        ctl[L.K_WAVE_ON] = 1.0
         ctl[L.K_SUBSTEPS] = float(fid.propulsion_substeps)
         self.model = PlantModel(sk=sk, prop=prop, shaft=shaft, hybrid=hybrid,
                                 engine=self.engine.params, governor=gov, idx=idx, ctl=ctl,

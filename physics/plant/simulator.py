@@ -5,10 +5,12 @@
 >>> ds["engine_power"].sel(side="port").plot()                      # doctest: +SKIP
 
 The run starts at the calm-water operating point of the scenario speed: the plant first
-settles in calm water (``settle`` seconds, not recorded: the engines, turbochargers and
-governors reach their steady state), then the waves start at t = 0. A non-physical state
-(capsize, non-finite state, engine stall or overspeed trip) ends the run early; the reason is
-in ``ds.attrs["stop_reason"]``.
+settles in calm water (``settle`` seconds, at least one step, not recorded: the engines,
+turbochargers and governors reach their steady state; :func:`physics.plant.settling.settle`,
+the same start as the environments'), then the waves start at t = 0. The dataset's variables
+are the recorded signals of :mod:`physics.plant.signals`, in their record units. A
+non-physical state (capsize, non-finite state, engine stall or overspeed trip) ends the run
+early; the reason is in ``ds.attrs["stop_reason"]``.
 """
 
 from __future__ import annotations
@@ -23,76 +25,14 @@ import xarray as xr
 from physics.config.base import to_mapping
 from physics.config.loader import load
 from physics.config.scenario import ScenarioConfig
+from physics.constants import KNOT, RPM
 from physics.plant import layout as L
+from physics.plant import settling
 from physics.plant.kernels import run_plant
 from physics.plant.model import PlantBuilder
+from physics.plant.signals import SIDES, convert, dataset_variables
 
-__all__ = ["Simulator", "SHIP_VARIABLES", "SIDE_VARIABLES", "BATTERY_VARIABLES"]
-
-SHIP_VARIABLES = {
-    "x": (L.O_X, "m", "earth x of the CG"),
-    "heave": (L.O_Z, "m", "earth z of the CG (relative to its calm-water equilibrium)"),
-    "roll": (L.O_ROLL, "deg", "roll angle (positive: starboard down)"),
-    "pitch": (L.O_PITCH, "deg", "pitch angle (positive: bow down)"),
-    "yaw": (L.O_YAW, "deg", "yaw angle"),
-    "speed": (L.O_U, "kn", "ship speed (surge)"),
-    "heave_velocity": (L.O_W_HEAVE, "m/s", "vertical velocity of the CG"),
-    "roll_rate": (L.O_P, "deg/s", "roll rate"),
-    "pitch_rate": (L.O_Q, "deg/s", "pitch rate"),
-    "wave_bow": (L.O_ETA_BOW, "m", "incident-wave elevation at the forward perpendicular"),
-    "wave_cg": (L.O_ETA_CG, "m", "incident-wave elevation above the CG"),
-    "status": (L.O_STATUS, "-", "0 ok; see attrs['status_names']"),
-}
-SIDE_VARIABLES = {
-    "thrust": (L.S_THRUST, "kN", "propeller thrust"),
-    "propeller_torque": (L.S_PROP_TORQUE, "kN m", "propeller torque"),
-    "propeller_rpm": (L.S_PROP_REV, "rpm", "propeller revolutions"),
-    "advance_ratio": (L.S_J, "-", "advance ratio J"),
-    "h_over_r": (L.S_H_OVER_R, "-", "relative submergence h/R of the shaft"),
-    "thrust_loss": (L.S_BETA_T, "-", "ventilation thrust-loss factor beta_T"),
-    "wave_propeller": (L.S_ETA_PROP, "m", "incident-wave elevation above the hub"),
-    "engine_rpm": (L.S_ENGINE_SPEED, "rpm", "engine speed"),
-    "engine_torque": (L.S_ENGINE_TORQUE, "kN m", "engine brake torque"),
-    "engine_power": (L.S_ENGINE_POWER, "kW", "engine brake power"),
-    "fuel_rate": (L.S_FUEL_RATE, "kg/s", "fuel mass flow"),
-    "sfoc": (L.S_SFOC, "g/kWh", "specific fuel oil consumption"),
-    "charge_air_pressure": (L.S_P_CHARGE, "bar", "charge-air pressure (absolute)"),
-    "exhaust_temperature": (L.S_T_EXH, "degC", "exhaust temperature at cylinder outlet"),
-    "turbocharger_rpm": (L.S_TC_SPEED, "rpm", "turbocharger speed"),
-    "compressor_corrected_flow": (L.S_C_FLOW_CORR, "kg/s", "compressor corrected mass flow"),
-    "compressor_pressure_ratio": (L.S_C_PR, "-", "compressor pressure ratio"),
-    "surge_margin": (L.S_SURGE_MARGIN, "-", "compressor surge margin"),
-    "air_fuel_ratio": (L.S_AFR, "-", "air-fuel ratio"),
-    "fuel_rack": (L.S_RACK, "-", "governor fuel rack"),
-    "setpoint_rpm": (L.S_SETPOINT, "rpm", "rate-limited governor setpoint"),
-    "smoke_limited": (L.S_SMOKE, "-", "1 when the smoke limiter sets the rack"),
-    "torque_limited": (L.S_TORQUE_LIM, "-", "1 when the torque limiter sets the rack"),
-    "machine_torque_command": (L.S_MACHINE_CMD, "kN m",
-                               "PTO/PTI torque commanded (before the hotel share)"),
-    "machine_torque": (L.S_MACHINE_TORQUE, "kN m", "PTO/PTI torque delivered (PTI > 0)"),
-    "machine_curtailment": (L.S_MACHINE_CURTAIL, "kN m",
-                            "requested (command with the hotel share) minus delivered torque"),
-    "machine_limit_flags": (L.S_MACHINE_FLAGS, "-", "curtailment flags (bit mask)"),
-    "machine_power": (L.S_MACHINE_POWER, "kW", "PTO/PTI electric power (motor > 0)"),
-    "fuel_used": (L.S_FUEL_USED, "kg", "fuel burnt since the previous record"),
-}
-BATTERY_VARIABLES = {
-    "soc": (L.B_SOC, "-", "battery state of charge"),
-    "battery_power": (L.B_POWER, "kW", "battery terminal power (discharge > 0)"),
-    "hotel_unserved": (L.B_HOTEL_UNSERVED, "kW", "hotel load the bus could not supply"),
-    "battery_energy": (L.B_STORED, "kWh", "energy stored in the battery"),
-}
-_SCALE = {"deg": math.degrees(1.0), "deg/s": math.degrees(1.0), "kn": 3600.0 / 1852.0,
-          "kN": 1e-3, "kN m": 1e-3, "kW": 1e-3, "rpm": 60.0 / (2 * math.pi),
-          "bar": 1e-5, "kWh": 1.0 / 3.6e6}
-
-
-def _scaled(values: np.ndarray, unit: str, name: str) -> np.ndarray:
-    if name == "propeller_rpm":
-        return values * 60.0
-    if unit == "degC":
-        return values - 273.15
-    return values * _SCALE.get(unit, 1.0)
+__all__ = ["Simulator"]
 
 
 class Simulator:
@@ -133,8 +73,6 @@ class Simulator:
         duration = sc.duration if duration is None else float(duration)
         if not duration > 0:
             raise ValueError(f"duration = {duration!r} s is outside the allowed range > 0 s")
-        if not settle >= 0:
-            raise ValueError(f"settle = {settle!r} s is outside the allowed range >= 0 s")
         comps = b.sea(self.seed)
         if control is None:
             ctrl = np.zeros(L.N_CONTROLS)
@@ -145,30 +83,8 @@ class Simulator:
                                  "(PTO/PTI machine commands port, starboard, see "
                                  "physics.plant.layout; governor "
                                  "setpoint offsets port, starboard [rad/s])")
-        state = b.initial_state()
-        memory = b.new_memory(state)
-        out = np.zeros(L.N_OUTPUTS)
+        state, memory, out = settling.settle(b, settle)
         dt = self.dt
-        idx = b.idx
-        if settle > 0:
-            calm, scr, pw = b.ship_arrays(comps.scaled(0.0))
-            n = int(round(settle / dt))
-            tmp = np.zeros((1, L.N_OUTPUTS))
-            ramp_start = b.model.ctl[L.K_RAMP_START]
-            b.model.ctl[L.K_RAMP_START] = math.inf  # no setpoint ramp while settling
-            try:
-                done, _ = run_plant(b.model, calm, scr, pw, state, memory, ctrl, n, n, tmp, 0,
-                                    out)
-            finally:
-                b.model.ctl[L.K_RAMP_START] = ramp_start
-            if out[L.O_STATUS] != L.ST_OK:
-                raise RuntimeError("the plant did not settle in calm water: "
-                                   f"{L.STATUS_NAMES[int(out[L.O_STATUS])]}")
-            state[idx[L.I_TIME]] = 0.0
-        if sc.initial_roll_deg:
-            sk0 = idx[L.I_SK]
-            state[sk0 + 3] += math.radians(sc.initial_roll_deg)
-            memory[:] = b.new_memory(state)
         sea, scr, pw = b.ship_arrays(comps)
         every = max(1, int(round(sc.output_interval / dt)))
         n_steps = int(round(duration / dt))
@@ -203,18 +119,13 @@ class Simulator:
     def _dataset(self, t, rec, comps, reason) -> xr.Dataset:
         b = self.builder
         data = {}
-        for name, (col, unit, long) in SHIP_VARIABLES.items():
-            v = rec[:, col].copy()
-            if name == "heave":
+        for sig, cols in dataset_variables():
+            v = rec[:, cols[0]].copy() if len(cols) == 1 else rec[:, list(cols)]
+            if sig.name == "heave":
                 v -= b.motions.equilibrium[2]
-            data[name] = ("time", _scaled(v, unit, name), {"units": unit, "long_name": long})
-        for name, (col, unit, long) in SIDE_VARIABLES.items():
-            cols = [L.O_SIDE + col, L.O_SIDE + L.N_SIDE + col]
-            data[name] = (("time", "side"), _scaled(rec[:, cols], unit, name),
-                          {"units": unit, "long_name": long})
-        for name, (col, unit, long) in BATTERY_VARIABLES.items():
-            data[name] = ("time", _scaled(rec[:, L.O_BATTERY + col], unit, name),
-                          {"units": unit, "long_name": long})
+            dims = "time" if len(cols) == 1 else ("time", "side")
+            data[sig.name] = (dims, convert(v, sig.unit, sig.record_unit),
+                              {"units": sig.record_unit, "long_name": sig.description})
         op = b.op
         attrs = {
             "title": f"shipsim coupled simulation: {self.scenario.name}",
@@ -225,11 +136,11 @@ class Simulator:
             "dt_s": self.dt,
             "wave_components": comps.n,
             "hs_m": 4.0 * math.sqrt(comps.variance),
-            "setpoint_rpm": op.engine_speed * 60 / (2 * math.pi),
-            "calm_water_speed_kn": op.speed * 3600 / 1852,
+            "setpoint_rpm": op.engine_speed / RPM,
+            "calm_water_speed_kn": op.speed / KNOT,
             "calm_water_engine_load": op.engine_load,
             "roll_period_s": b.particulars.roll_period,
             "engine_model": b.engine.model,
         }
         return xr.Dataset(data, coords={"time": ("time", t, {"units": "s"}),
-                                        "side": ["port", "starboard"]}, attrs=attrs)
+                                        "side": list(SIDES)}, attrs=attrs)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from physics.config.propulsion import PropellerConfig, ShaftLineConfig
+from physics.constants import G
 from physics.propeller import propeller_kernels as k
 from physics.propeller.openwater import extended_blocks, reynolds_number
 from physics.propeller.openwater_kernels import N_EXT
@@ -88,7 +89,7 @@ def build_propeller_params(propeller: PropellerConfig, shaft: ShaftLineConfig,
     p[k.P_WAKE] = propeller.wake_fraction
     p[k.P_THRUST_DEDUCTION] = propeller.thrust_deduction
     p[k.P_AREA_RATIO] = propeller.area_ratio
-    p[k.P_GRAVITY] = propeller.gravity
+    p[k.P_GRAVITY] = G
     p[k.P_X], p[k.P_Y], p[k.P_Z] = pos
     p[k.P_VENT_ONSET] = propeller.ventilation.onset_h_over_r
     p[k.P_VENT_WIDTH] = propeller.ventilation.width_h_over_r

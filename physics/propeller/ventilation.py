@@ -43,13 +43,14 @@ import math
 
 import numpy as np
 
+from physics.constants import G
 from physics.propeller import ventilation_kernels as _k
 
 __all__ = ["thrust_loss_factor", "torque_loss_factor", "fully_ventilated_ratio"]
 
 
 def fully_ventilated_ratio(depth, advance_speed, rev_per_s, diameter: float, area_ratio: float,
-                           kt, gravity: float = 9.81) -> np.ndarray:
+                           kt, gravity: float = G) -> np.ndarray:
     """Thrust ratio of the fully ventilated to the wetted screw, beta_V [-] (arrays broadcast).
 
     Parameters

@@ -33,6 +33,8 @@ import math
 
 import numpy as np
 
+from physics.constants import RHO_SEAWATER, G
+
 __all__ = ["motion_added_resistance", "reflection_added_resistance",
            "irregular_added_resistance"]
 
@@ -50,8 +52,8 @@ def _check(lpp: float, beam: float, draft: float, cb: float, kyy: float, fr: flo
 
 
 def motion_added_resistance(omega, speed: float, *, lpp: float, beam: float, draft: float,
-                            cb: float, kyy: float, rho: float = 1025.0,
-                            g: float = 9.81) -> np.ndarray:
+                            cb: float, kyy: float, rho: float = RHO_SEAWATER,
+                            g: float = G) -> np.ndarray:
     """Motion-induced added resistance per unit wave amplitude squared [N/m^2] in head waves.
 
     ``omega`` [rad/s] wave frequencies, ``speed`` [m/s], ``kyy`` pitch radius of gyration over
@@ -71,7 +73,7 @@ def motion_added_resistance(omega, speed: float, *, lpp: float, beam: float, dra
 
 
 def reflection_added_resistance(omega, speed: float, *, lpp: float, beam: float, draft: float,
-                                rho: float = 1025.0, g: float = 9.81,
+                                rho: float = RHO_SEAWATER, g: float = G,
                                 reflection_speed_factor: bool = True) -> np.ndarray:
     """Added resistance from wave reflection per unit amplitude squared [N/m^2], head waves."""
     from scipy.special import i1, k1
@@ -86,8 +88,8 @@ def reflection_added_resistance(omega, speed: float, *, lpp: float, beam: float,
 
 
 def irregular_added_resistance(omega, spectrum, speed: float, *, lpp: float, beam: float,
-                               draft: float, cb: float, kyy: float, rho: float = 1025.0,
-                               g: float = 9.81, reflection_speed_factor: bool = True
+                               draft: float, cb: float, kyy: float, rho: float = RHO_SEAWATER,
+                               g: float = G, reflection_speed_factor: bool = True
                                ) -> tuple[float, float]:
     """(motion part, reflection part) [N] of the mean added resistance in irregular head seas.
 

@@ -47,7 +47,7 @@ argument exceeds 1).
 
 Precision: the wave sums (phasors, Horner factors and partial sums) run in single precision by
 default (``fk_work(..., sum_dtype=np.float32)``), twice the numbers per vector instruction:
-the kernel is 15-25 % faster on the default mesh with 100 components. Their relative round-off
+the kernel is faster (``benchmarks/seakeeping.py``; ``docs/performance.md``). Their relative round-off
 is about N * 6e-8 of sum_j a_j (N components) in the dynamic pressure and the elevation, i.e.
 micrometres of wave elevation; the hydrostatic pressure, the coordinates, the clipping and the
 integration stay in double precision. Measured on the reference ro-pax in Hs 6.5 m over 200 s:

@@ -21,10 +21,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from physics.config.seakeeping import SeakeepingConfig
+from physics.constants import RHO_SEAWATER, G
 from physics.hull.panel_kernels import mesh_edges
 from physics.seakeeping import layout as L
 from physics.seakeeping.froude_krylov_kernels import fk_work
-from physics.waves.realisation import G, WaveComponents
+from physics.waves.realisation import WaveComponents
 
 __all__ = ["SeakeepingModel", "SeaArrays", "Scratch", "HydroCoefficients", "build_model",
            "build_sea", "build_scratch", "clarke_damping", "autopilot_gains"]
@@ -131,7 +132,7 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
                 c44: float, hydro: HydroCoefficients, cfg: SeakeepingConfig, lpp: float,
                 beam: float, draft: float, cb: float, u_ref: float, heading: float = 0.0,
                 prop_position=(-80.0, 6.5, -2.5), cm: float = 0.975, kg: float | None = None,
-                rho: float = 1025.0, g: float = G, free_dofs=(True,) * 6) -> SeakeepingModel:
+                rho: float = RHO_SEAWATER, g: float = G, free_dofs=(True,) * 6) -> SeakeepingModel:
     """Assemble the model arrays.
 
     Parameters

@@ -88,6 +88,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import nnls
 
+from physics.constants import RHO_SEAWATER, G
+
 __all__ = [
     "VALIDITY_RANGES",
     "LinearQuadraticFit",
@@ -349,9 +351,9 @@ def ikeda_roll_damping(
     speed: float,
     bilge_keel_length: float = 0.0,
     bilge_keel_breadth: float = 0.0,
-    rho: float = 1025.0,
+    rho: float = RHO_SEAWATER,
     nu: float = 1.19e-6,
-    g: float = 9.81,
+    g: float = G,
     turbulent_friction: bool = False,
     allow_extrapolation: bool = False,
 ) -> RollDampingEstimate:
@@ -383,11 +385,11 @@ def ikeda_roll_damping(
     bilge_keel_breadth : float, optional
         Breadth (height) of each bilge keel bBK [m]; 0 (default) for no bilge keels.
     rho : float, optional
-        Water density [kg/m^3] (1025).
+        Water density [kg/m^3] (default :data:`physics.constants.RHO_SEAWATER`).
     nu : float, optional
         Kinematic viscosity [m^2/s] (1.19e-6, sea water at 15 degC); enters only B_F.
     g : float, optional
-        Gravitational acceleration [m/s^2] (9.81).
+        Gravitational acceleration [m/s^2] (default :data:`physics.constants.G`).
     turbulent_friction : bool, optional
         False (default): laminar C_f = 1.328 Rn^-0.5 as in Kawahara et al.; True: add Kato's
         turbulent term 0.014 Rn^-0.114 (Ikeda's original method, ITTC), better at full scale.

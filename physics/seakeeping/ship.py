@@ -16,6 +16,7 @@ import numpy as np
 
 from physics.config.hull import ShipConfig
 from physics.config.seakeeping import SeakeepingConfig
+from physics.constants import G
 from physics.seakeeping.model import HydroCoefficients, build_model
 from physics.seakeeping.simulation import ShipMotions
 
@@ -53,16 +54,6 @@ class ShipParticulars:
     def roll_period(self) -> float:
         """Natural roll period with A44 at that frequency [s]."""
         return 2.0 * math.pi / self.omega_roll
-
-    @property
-    def heave_period(self) -> float:
-        """Natural heave period [s]."""
-        return 2.0 * math.pi / self.omega_heave
-
-    @property
-    def pitch_period(self) -> float:
-        """Natural pitch period [s]."""
-        return 2.0 * math.pi / self.omega_pitch
 
 
 def hydrostatic_stiffness(mesh, cg, pose, mass: float, *, rho: float, g: float) -> np.ndarray:
@@ -241,7 +232,7 @@ def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
         mesh = ropax_hull(ship.hull, ship.mesh)
     if db is None:
         db = load_database(ship)
-    rho, g = ship.water_density, ship.gravity
+    rho, g = ship.water_density, G
     m = ship.mass
     mass = m.mass_t * 1e3
     cg = np.array(m.cg, dtype=np.float64)

@@ -7,7 +7,6 @@ of the seakeeping model (thrust prescribed); the coupled simulator calls the sam
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 
 import numpy as np
@@ -170,8 +169,3 @@ class ShipMotions:
         data["wet_points"] = ("time", forces[:, L.O_WET], {"units": "-"})
         return xr.Dataset(data, coords={"time": ("time", t, {"units": "s"}), "dof": dof},
                           attrs={"stop_reason": reason, "dt_s": self.dt})
-
-
-def roll_period_estimate(c44: float, i44: float, a44: float) -> float:
-    """Undamped natural roll period 2 pi sqrt((I44 + A44) / C44) [s]."""
-    return 2.0 * math.pi * math.sqrt((i44 + a44) / c44)

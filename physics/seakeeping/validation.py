@@ -12,6 +12,7 @@ import math
 import numpy as np
 import xarray as xr
 
+from physics.constants import KNOT, G
 from physics.seakeeping import layout as L
 from physics.seakeeping.dynamics_kernels import resistance
 from physics.seakeeping.simulation import ShipMotions
@@ -279,7 +280,7 @@ def parametric_roll_run(ship: ShipMotions, *, wavelength: float, amplitude: floa
                         initial_roll: float = math.radians(0.5)) -> xr.Dataset:
     """Regular head waves of ``wavelength`` [m] and ``amplitude`` [m] at ``speed`` [m/s]."""
     k = 2 * math.pi / wavelength
-    omega = math.sqrt(9.80665 * k)
+    omega = math.sqrt(G * k)
     ship.reset(regular_wave(amplitude, omega, math.pi), speed=speed,
                offset=[0, 0, 0, initial_roll, 0, 0])
     ds = ship.run(duration, speed_keeping_thrust(ship, speed))
@@ -325,7 +326,7 @@ def plot_added_resistance_comparison(omega, model, empirical, lpp: float, path, 
     import matplotlib.pyplot as plt
 
     omega = np.asarray(omega, float)
-    lam = 2.0 * math.pi * 9.81 / omega**2 / lpp
+    lam = 2.0 * math.pi * G / omega**2 / lpp
     fig, ax = plt.subplots(figsize=(6.5, 4), constrained_layout=True)
     ax.plot(lam, empirical, "-", color="C0", label="empirical (STAwave-2 type)")
     ax.plot(lam, model, "o-", color="C1", label="time domain (blended non-linear)")
@@ -356,7 +357,6 @@ def rao_comparison(ship_cfg, sk_cfg, *, speeds_kn=(0.0, 24.0), omegas=None,
     ``heave_fd`` [m/m], ``pitch_td``, ``pitch_fd`` [rad/m] over (speed_kn, omega), for
     :func:`plot_rao_comparison`.
     """
-    from physics.config.seakeeping import KNOT
     from physics.hydro.database import load_database
     from physics.seakeeping.rao import frequency_domain_rao
     from physics.seakeeping.ship import build_ship_motions
@@ -400,7 +400,6 @@ def added_resistance_comparison(ship_cfg, sk_cfg, *, speed_kn: float = 20.0, ome
     sigma_aw = R_aw / (rho g zeta^2 B^2 / L_pp), over ``omega`` [rad/s], for
     :func:`plot_added_resistance_comparison`.
     """
-    from physics.config.seakeeping import KNOT
     from physics.seakeeping.added_resistance import (
         motion_added_resistance,
         reflection_added_resistance,

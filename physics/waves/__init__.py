@@ -6,9 +6,8 @@
   acceleration at arrays of points and times (numba kernels in ``kinematics_kernels``).
 """
 
-from physics.waves.kinematics import RHO_SEA, dynamic_pressure, elevation, kinematics
+from physics.waves.kinematics import dynamic_pressure, elevation, kinematics
 from physics.waves.realisation import (
-    G,
     WaveComponents,
     dispersion_wavenumber,
     encounter_frequency,
@@ -24,7 +23,7 @@ from physics.waves.spectrum import (
 )
 
 __all__ = [
-    "G", "RHO_SEA", "WaveComponents", "realise", "regular_wave", "dispersion_wavenumber",
+    "WaveComponents", "realise", "regular_wave", "dispersion_wavenumber",
     "encounter_frequency",
     "JonswapShape", "jonswap", "peak_frequency", "period_ratios", "energy_range",
     "elevation", "dynamic_pressure", "kinematics",

@@ -5,8 +5,9 @@ On the grid, the spatial factor of component j at a point (x, y, z) is
     exp(k_j z) exp(i k_j x') = E^j,    E = exp(dk (z + i x')),   x' = x cos(mu) + y sin(mu),
 
 so it follows from one ``exp``/``cos``/``sin`` per point and a complex multiply-add per
-component (Horner's rule in E) instead of an ``exp`` and a ``cos`` per point-component pair (see
-DESIGN.md, performance notes: about 30 times cheaper, since numba has no vectorised libm here).
+component (Horner's rule in E) instead of an ``exp`` and a ``cos`` per point-component pair
+(numba has no vectorised libm here; ``benchmarks/waves.py`` times the kernel against a NumPy
+reference, last figures in ``docs/performance.md``).
 The time factor c_j(t) = a_j exp(i (phi_j - omega_j t)) is computed once per time for all
 points by :func:`component_phasors`, and then
 
@@ -102,8 +103,8 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
     gives the same result on every run on one machine. It runs in the precision of the
     arrays it is given (float64, or float32 for the Froude-Krylov kernel). Round-off: relative
     to sum_j |c_j| |E|^j, about (n_components + 1) u at worst (u = 1.1e-16 in double, 6e-8 in
-    single precision), as for the recurrence E^j = E^(j-1) E that this replaces (1.5 x faster
-    in double precision, measured on 4,486 points x 100 components).
+    single precision), as for the recurrence E^j = E^(j-1) E that this replaces (the timing
+    of the two is in ``docs/performance.md``).
     """
     e_re, e_im, w_re, w_im, s_re, s_im = work[4], work[5], work[6], work[7], work[8], work[9]
     n_c = c_re.shape[0]

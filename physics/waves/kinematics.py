@@ -14,13 +14,11 @@ import math
 
 import numpy as np
 
+from physics.constants import RHO_SEAWATER, G
 from physics.waves import kinematics_kernels as _k
-from physics.waves.realisation import G, WaveComponents
+from physics.waves.realisation import WaveComponents
 
-__all__ = ["elevation", "dynamic_pressure", "kinematics", "RHO_SEA"]
-
-RHO_SEA = 1025.0
-"""Default sea-water density [kg/m^3]."""
+__all__ = ["elevation", "dynamic_pressure", "kinematics"]
 
 _STRETCHING = {"none": _k.STRETCH_NONE, "wheeler": _k.STRETCH_WHEELER}
 
@@ -75,7 +73,7 @@ def _stretch(name: str) -> int:
 
 
 def dynamic_pressure(components: WaveComponents, points, t, *, frame_speed: float = 0.0,
-                     stretching: str = "none", rho: float = RHO_SEA) -> np.ndarray:
+                     stretching: str = "none", rho: float = RHO_SEAWATER) -> np.ndarray:
     """Dynamic (wave) pressure p_d [Pa], shape (T, P), at points (x, y, z) [m] and times t [s].
 
     The total pressure of the undisturbed incident wave is p = -rho g z + p_d. ``stretching``

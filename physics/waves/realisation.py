@@ -27,7 +27,7 @@ Two discretisations of the spectrum (``method`` of
     into the short-wave tail); its Tz is then a few per cent above the target. The frequencies are
     incommensurate, so the record does not repeat in time; the spatial period 2 pi / dk is
     kilometres, far longer than the ship. The grid lets the force kernels evaluate
-    exp(k_j (z - i x)) by complex recurrence over j (see DESIGN.md, performance notes).
+    exp(k_j (z - i x)) by complex recurrence over j (:mod:`physics.waves.grid_kernels`).
 
 Random numbers, in this order, from the one :class:`numpy.random.Generator` passed in: the
 in-bin frequency offsets (``random_in_bins`` only), the phases phi_j ~ U[0, 2 pi), and, for a
@@ -44,27 +44,18 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from physics.config.sea import SeaStateConfig
+from physics.constants import G
 from physics.waves.spectrum import JonswapShape, energy_range, jonswap, peak_frequency
 
-__all__ = ["G", "WaveComponents", "realise", "regular_wave", "dispersion_wavenumber",
+__all__ = ["WaveComponents", "realise", "regular_wave", "dispersion_wavenumber",
            "encounter_frequency"]
-
-G = 9.80665
-"""Standard gravity [m/s^2] of the waves: the dispersion relation omega^2 = g k tanh(k d) and the
-wave kinematics and pressure of this package.
-
-The ship side uses its own ``ShipConfig.gravity`` (default 9.81 m/s^2) in the hydrostatics, the
-Froude-Krylov pressure and the BEM database, so the two differ by 3.4e-4 in the default
-configs; the value is kept as is because published results depend on it. ``ShipConfig``
-refuses a gravity more than 0.1 % away from this constant (9.797..9.816 m/s^2).
-"""
 
 
 def dispersion_wavenumber(omega, depth: float | None = None):
     """Wavenumber k [rad/m] of linear waves of angular frequency omega [rad/s].
 
     Deep water (``depth`` None or inf): k = omega^2 / g. Finite depth [m]: omega^2 = g k tanh(k d),
-    solved by Newton iteration to machine precision.
+    solved by Newton iteration to machine precision. g is :data:`physics.constants.G`.
     """
     omega = np.asarray(omega, dtype=float)
     k0 = omega**2 / G
@@ -189,11 +180,6 @@ class WaveComponents:
             raise ValueError("the wavenumbers are not on an equal grid k_j = j dk; realise the "
                              "sea with discretisation.method = 'wavenumber_grid'")
         return j0, float(k[0] / j0)
-
-    def as_array(self) -> np.ndarray:
-        """Components as one (N, 5) float64 array: a, omega, k, mu, phi (for kernels and files)."""
-        return np.ascontiguousarray(np.stack([self.amplitude, self.omega, self.wavenumber,
-                                              self.direction, self.phase], axis=1))
 
 
 def _spreading_directions(rng: np.random.Generator, n: int, mean: float, s: float) -> np.ndarray:

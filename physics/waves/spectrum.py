@@ -208,8 +208,9 @@ def _energy_range_x(gamma: float, sigma_a: float, sigma_b: float, fraction: floa
                     m2_fraction: float | None) -> tuple[float, float]:
     """:func:`energy_range` in x = omega / omega_p, cached: a property of the shape alone.
 
-    The root finding on the integrated shape takes about 64 ms; it ran at every realisation of
-    a sea (every env reset) before.
+    The root finding on the integrated shape costs far more than the rest of a realisation, so
+    it runs once per shape, not at every realisation of a sea (every env reset); the env's
+    reset time is measured by ``benchmarks/env.py`` (``docs/performance.md``).
     """
     shape = JonswapShape(gamma, sigma_a, sigma_b)
     tail = 0.5 * (1.0 - fraction)

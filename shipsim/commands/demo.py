@@ -16,16 +16,15 @@
 
 Fidelity and durations. The default (``--fidelity demo``) runs every scenario with the hull
 mesh at half resolution (``mesh_scale: 0.5``), the sea states' own 100 wave components and the
-mean-value engine (about 110-130x real time in waves; the cycle engine with the full mesh runs
-about 30x), for 1200 s in still water and in each head sea, 1800 s in the parametric-roll sea
-(the roll needs time to build up) and 400 s for the governor ramp (the ramp takes about 140 s);
-each run first settles 120 s in calm water (not recorded; none for the ramp, whose first 60 s
-are calm). Measured on this project's 2-core machine with numba's cache warm: 60 s wall, 59 s
-of CPU time (2026-12-18, beside a training on the other core), of which 17 s for the policy
-comparison (at the environments' multi-rate training fidelity). ``--fidelity
-scenario`` uses each scenario's own fidelity (the cycle engine, the full mesh) and its own
-duration (3600 s; 600 s for the governor ramp) unless ``--duration`` is given: about 2-3
-minutes per hour-long wave scenario.
+mean-value engine (many times faster than the cycle engine with the full mesh), for 1200 s in
+still water and in each head sea, 1800 s in the parametric-roll sea (the roll needs time to
+build up) and 400 s for the governor ramp (the ramp takes about 140 s); each run first settles
+120 s in calm water (not recorded; none for the ramp, whose first 60 s are calm). The policy
+comparison runs at the environments' multi-rate training fidelity. ``--fidelity scenario``
+uses each scenario's own fidelity (the cycle engine, the full mesh) and its own duration
+(3600 s; 600 s for the governor ramp) unless ``--duration`` is given. The demo prints the wall
+time of each step at the end; the last measured figures (and the real-time factors of either
+fidelity) are in ``docs/performance.md``.
 """
 
 from __future__ import annotations

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 __all__ = ["register"]
 
 _DEFAULT = "engines/medium_speed_12v51.yaml"
@@ -59,6 +57,7 @@ def _engine(args, model=None):
 
 
 def _steady(args) -> int:
+    from physics.constants import BAR, RPM
     from physics.engine import layout as L
     from physics.engine.figures import steady_figure
     from physics.engine.reference import CLASS_RANGES, SOURCE
@@ -72,11 +71,11 @@ def _steady(args) -> int:
     print(hdr)
     for p in pts:
         o = p.outputs
-        print(f"{p.load:4.2f} {o['omega'] * 30 / math.pi:5.0f} {o['power'] / 1e3:7.0f} "
-              f"{o['sfoc']:6.1f} {o['p_im'] / 1e5:9.2f} {o['t_exh'] - 273.15:13.0f} "
+        print(f"{p.load:4.2f} {o['omega'] / RPM:5.0f} {o['power'] / 1e3:7.0f} "
+              f"{o['sfoc']:6.1f} {o['p_im'] / BAR:9.2f} {o['t_exh'] - 273.15:13.0f} "
               f"{o['t_turb_out'] - 273.15:14.0f} {o['afr']:5.1f} {o['lambda']:6.2f} "
-              f"{o['tc_speed'] * 30 / math.pi:8.0f} {o['surge_margin']:8.2f} "
-              f"{o['p_max'] / 1e5:10.0f} {p.balance.energy_residual * 100:9.2e} "
+              f"{o['tc_speed'] / RPM:8.0f} {o['surge_margin']:8.2f} "
+              f"{o['p_max'] / BAR:10.0f} {p.balance.energy_residual * 100:9.2e} "
               f"{p.balance.mass_residual * 100:9.2e}")
     print(f"class ranges ({SOURCE}):")
     for k, v in CLASS_RANGES.items():

@@ -98,7 +98,7 @@ def _gz(args) -> int:
         raise ValueError(f"--max-heel = {args.max_heel} deg must be in 0 < heel <= 90 deg")
     mesh = ropax_hull(cfg.hull, cfg.mesh.scaled(args.scale), name=cfg.name)
     heel = np.arange(0.0, args.max_heel + 1e-9, 1.0)
-    c = gz_curve(mesh, cfg.mass.mass, cfg.mass.cg, heel, rho=cfg.water_density, g=cfg.gravity)
+    c = gz_curve(mesh, cfg.mass.mass, cfg.mass.cg, heel, rho=cfg.water_density)
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ax.plot(c.heel_deg, c.gz, "b-", label="GZ (free trim, constant displacement)")
     rad = np.radians(57.3)
@@ -131,7 +131,7 @@ def _info(args) -> int:
     cfg = _load(args.ship)
     h = cfg.hull
     mesh = ropax_hull(h, cfg.mesh, name=cfg.name)
-    eq = equilibrium(mesh, cfg.mass.mass, cfg.mass.cg, rho=cfg.water_density, g=cfg.gravity)
+    eq = equilibrium(mesh, cfg.mass.mass, cfg.mass.cg, rho=cfg.water_density)
     hs = eq.hydrostatics
     print(f"ship '{cfg.name}': Lpp {h.lpp} m, B {h.beam} m, D {h.depth} m, {mesh.n_faces} panels")
     print(f"  equilibrium: draft {eq.draft:.4f} m, trim {eq.trim_deg:.4f} deg "
@@ -145,8 +145,8 @@ def _info(args) -> int:
     if path is not None:
         db = load_database(cfg)
         m = cfg.mass
-        t, a_eff = natural_roll_period(db, m.mass, m.kxx, hs.gm_t, kzz=m.kzz, g=cfg.gravity)
-        t_u, a44 = natural_roll_period(db, m.mass, m.kxx, hs.gm_t, g=cfg.gravity)
+        t, a_eff = natural_roll_period(db, m.mass, m.kxx, hs.gm_t, kzz=m.kzz)
+        t_u, a44 = natural_roll_period(db, m.mass, m.kxx, hs.gm_t)
         print(f"  natural roll period {t:.2f} s free (sway and yaw free, roll added inertia "
               f"{a_eff:.4g} kg m^2 = {a_eff / (m.mass * m.kxx**2) * 100:.1f} % of the dry "
               f"inertia); {t_u:.2f} s uncoupled (A44 {a44:.4g} kg m^2)")

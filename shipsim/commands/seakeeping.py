@@ -14,7 +14,8 @@ Writes, into ``--out`` (default ``seakeeping_validation``):
 - ``seakeeping_validation.nc``: the numbers behind the three figures (groups ``raos``,
   ``added_resistance``, ``decays``).
 
-About two minutes on one core (about 40 simulated runs of 40-300 s each).
+About 40 simulated runs of 40-300 s each (the last measured run time is in
+``docs/performance.md``).
 """
 
 from __future__ import annotations

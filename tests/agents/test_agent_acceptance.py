@@ -1,4 +1,4 @@
-"""Issue-9 acceptance on held-out seas (slow): the shipped PTO/PTI policy against the baselines.
+"""Acceptance of the shipped PTO/PTI policy on held-out seas (slow): targets vs the baselines.
 
 20 held-out seeds (10000-10019) of Hs 6.5 m, Tz 12.5 s head seas, 600 s episodes (statistics
 after 60 s) at the environments' training fidelity, the machines at their 1.8 MW (15 % MCR)
@@ -61,7 +61,7 @@ def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy=POLICY):
 
 
 def test_shipped_policy_halves_the_fluctuation(hs65, policy=POLICY):
-    """The issue's target, >= 50 % below the PI as the ratio of the mean stds. Measured:
+    """The shipped policy's target, >= 50 % below the PI as the ratio of the mean stds. Measured:
     -50.8 % (0.484 vs 0.986 MW; the mean of the per-seed changes -51.0 % [-53.3, -48.7]). The
     margin is small (the validation seeds chose the checkpoint: -51.9 % there)."""
     pi, ppo = hs65["PI governor"], hs65[policy]

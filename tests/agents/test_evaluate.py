@@ -18,8 +18,9 @@ from agents.evaluate import (
     summarise,
     write_tables,
 )
-from shipsim.cli import main
+from physics.constants import KNOT, RPM
 from ship_env import ShipPropulsionEnv
+from shipsim.cli import main
 
 FID = {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mean_value"}
 
@@ -51,7 +52,7 @@ def test_pi_metrics_equal_a_direct_single_env_run(result):
             _, _, _, _, info = env.step(np.zeros(2))
             t.append(info["time"])
             p.append(info["brake_power_port"])
-            rpm.append(info["engine_speed_port"] * 60 / (2 * math.pi))
+            rpm.append(info["engine_speed_port"] / RPM)
             if info["time"] > 5.0 - 1e-9:
                 fuel += info["fuel_kg"]
         k0 = int(np.searchsorted(t, 5.0 - 1e-9))
@@ -163,7 +164,7 @@ def test_an_ended_episode_is_not_recorded_after_its_end():
     k0 = int(np.searchsorted(t, 5.0 - 1e-9))
     assert m["power_std_port"][0] == pytest.approx(np.std(p[k0:]) / 1e6, rel=1e-12)
     assert m["soc_min"][0] == pytest.approx(min(soc[k0:]), rel=1e-12)
-    assert m["mean_speed"][0] == pytest.approx(np.mean(speed[k0:]) * 3600 / 1852, rel=1e-12)
+    assert m["mean_speed"][0] == pytest.approx(np.mean(speed[k0:]) / KNOT, rel=1e-12)
     assert m["fuel"][0] == pytest.approx(fuel, rel=1e-12)
     assert all(np.all(np.isfinite(v)) for v in m.values())
     # a warm-up beyond the ended episode: its statistics are NaN, its violations remain

@@ -14,10 +14,10 @@ from agents.baselines import PIGovernorPolicy
 from agents.config import TrainConfig
 from agents.policy import TrainedPolicy
 from agents.train import env_kwargs, load_train_config, train
-from shipsim.cli import main
 from physics.config import ConfigError
 from physics.config.base import from_mapping
 from ship_env.vector import ShipPropulsionVectorEnv
+from shipsim.cli import main
 
 from .conftest import TINY_ENV
 

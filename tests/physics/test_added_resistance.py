@@ -7,7 +7,8 @@ import pytest
 from scipy.optimize import brentq
 
 from physics.config import load
-from physics.config.seakeeping import KNOT, SeakeepingConfig
+from physics.config.seakeeping import SeakeepingConfig
+from physics.constants import KNOT, RHO_SEAWATER, G
 from physics.seakeeping.added_resistance import (
     irregular_added_resistance,
     motion_added_resistance,
@@ -21,21 +22,21 @@ SHIP = {"lpp": 180.0, "beam": 28.0, "draft": 6.6, "cb": 0.5806, "kyy": 0.25}
 
 def test_motion_part_peaks_at_the_scaled_frequency_with_the_fitted_height():
     u = 20.0 * KNOT
-    fr = u / math.sqrt(9.81 * 180.0)
-    w_peak = 1.17 * fr**-0.143 / (math.sqrt(180.0 / 9.81) * 0.25 ** (1 / 3))
+    fr = u / math.sqrt(G * 180.0)
+    w_peak = 1.17 * fr**-0.143 / (math.sqrt(180.0 / G) * 0.25 ** (1 / 3))
     w = np.linspace(0.2, 1.5, 2601)
     r = motion_added_resistance(w, u, **SHIP)
     assert w[np.argmax(r)] == pytest.approx(w_peak, abs=1e-3)
     height = 4 * 60.3 * 0.5806**1.34 * fr**1.5 * math.exp(-3.5 * fr)
-    assert r.max() / (1025 * 9.81 * 28.0**2 / 180.0) == pytest.approx(height, rel=1e-4)
+    assert r.max() / (RHO_SEAWATER * G * 28.0**2 / 180.0) == pytest.approx(height, rel=1e-4)
 
 
 def test_reflection_part_limits():
     u = 20.0 * KNOT
-    fr = u / math.sqrt(9.81 * 180.0)
+    fr = u / math.sqrt(G * 180.0)
     short, long_ = reflection_added_resistance(np.array([4.0, 0.05]), u, lpp=180.0, beam=28.0,
                                                draft=6.6)
-    assert short == pytest.approx(0.5 * 1025 * 9.81 * 28.0 * (1 + 5 * fr), rel=1e-3)
+    assert short == pytest.approx(0.5 * RHO_SEAWATER * G * 28.0 * (1 + 5 * fr), rel=1e-3)
     assert long_ < 1e-6 * short
 
 
@@ -85,12 +86,12 @@ def _td_and_empirical(omegas):
     sk = load(SeakeepingConfig, "seakeeping/ropax.yaml")
     u = 20.0 * KNOT
     sm, _ = build_ship_motions(ship, sk, speed=u)
-    norm = 1025.0 * 9.81 * 28.0**2 / 180.0
+    norm = RHO_SEAWATER * G * 28.0**2 / 180.0
     td = np.array([regular_wave_added_resistance(sm, w, speed=u) for w in omegas]) / norm
     emp = (motion_added_resistance(omegas, u, **SHIP)
            + reflection_added_resistance(omegas, u, lpp=180.0, beam=28.0, draft=6.6)) / norm
     for w, a, b in zip(omegas, td, emp, strict=True):
-        lam = 2 * np.pi * 9.81 / w**2 / 180.0
+        lam = 2 * np.pi * G / w**2 / 180.0
         print(f"omega {w:.2f} rad/s, lambda/L {lam:.2f}: model {a:.2f}, empirical {b:.2f}")
     return td, emp
 

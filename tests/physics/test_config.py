@@ -3,10 +3,13 @@
 import dataclasses
 from dataclasses import dataclass
 
+import numpy as np
 import pytest
 
 from physics.config import ConfigError, SeaStateConfig, config_root, load, param
 from physics.config.base import from_mapping, to_mapping
+from physics.config.scenario import SIMULATOR_DISCRETISATIONS, ScenarioConfig
+from physics.constants import KNOT
 
 
 def write(tmp_path, text, name="sea.yaml"):
@@ -87,7 +90,7 @@ class _Case:
 
     @property
     def speed(self) -> float:
-        return self.speed_kn * 1852.0 / 3600.0
+        return self.speed_kn * KNOT
 
 
 def test_composition_by_file_name_and_inline(tmp_path):
@@ -113,6 +116,50 @@ def test_composition_by_file_name_and_inline(tmp_path):
     with pytest.raises(ConfigError, match=r"\[kn\]"):
         from_mapping(_Case, {"name": "c", "speed_kn": 50,
                              "sea_state": "seastates/still_water.yaml"})
+
+
+SCENARIO = ("name: s\nship: ships/ropax.yaml\nseakeeping: seakeeping/ropax.yaml\n"
+            "propulsion: propulsion/ropax_twin_screw.yaml\n"
+            "engine: engines/medium_speed_12v51.yaml\nspeed_kn: 24.0\nsea_state: {sea}\n")
+
+
+@pytest.mark.parametrize("disc", ["  method: random_in_bins\n", "  n_components: 50\n"])
+def test_scenario_refuses_a_discretisation_the_simulator_does_not_run(tmp_path, disc):
+    """The coupled simulator realises the sea on the wavenumber grid only: a scenario whose sea
+    says random_in_bins (explicitly or by default) is refused on load, not silently re-gridded."""
+    write(tmp_path, GOOD + "discretisation:\n" + disc, "sea.yaml")
+    path = write(tmp_path, SCENARIO.format(sea="sea.yaml"), "scenario.yaml")
+    with pytest.raises(ConfigError) as info:
+        load(ScenarioConfig, path)
+    assert info.value.file == str(path)
+    assert info.value.key == "sea_state.discretisation.method"
+    msg = str(info.value)
+    for piece in (str(path), "'sea_state.discretisation.method'", "'random_in_bins'",
+                  "allowed: 'wavenumber_grid'"):
+        assert piece in msg
+    # the method the simulator runs is accepted, inline as from a file
+    write(tmp_path, GOOD + "discretisation:\n  method: wavenumber_grid\n", "grid.yaml")
+    sc = load(ScenarioConfig, write(tmp_path, SCENARIO.format(sea="grid.yaml"), "ok.yaml"))
+    assert sc.sea_state.discretisation.method == "wavenumber_grid"
+
+
+def test_shipped_scenarios_say_the_discretisation_they_run():
+    for p in sorted((config_root() / "scenarios").glob("*.yaml")):
+        sc = load(ScenarioConfig, p)
+        assert sc.sea_state.discretisation.method in SIMULATOR_DISCRETISATIONS, p
+
+
+def test_both_methods_are_honoured_by_realise():
+    from physics.waves import realise
+
+    grid = realise(from_mapping(SeaStateConfig, {"hs": 6.5, "tz": 12.5, "discretisation": {
+        "n_components": 50, "method": "wavenumber_grid"}}), np.random.default_rng(3))
+    bins = realise(from_mapping(SeaStateConfig, {"hs": 6.5, "tz": 12.5, "discretisation": {
+        "n_components": 50, "method": "random_in_bins"}}), np.random.default_rng(3))
+    j0, dk = grid.wavenumber_grid()
+    np.testing.assert_allclose(grid.wavenumber, (j0 + np.arange(50)) * dk, rtol=1e-12)
+    with pytest.raises(ValueError, match="not on an equal grid"):
+        bins.wavenumber_grid()
 
 
 @dataclass(frozen=True)

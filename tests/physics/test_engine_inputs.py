@@ -10,6 +10,7 @@ import yaml
 
 from physics.config.base import ConfigError
 from physics.config.loader import config_root
+from physics.constants import BAR, RPM
 from physics.engine import layout as L
 from physics.engine.model import Engine, load_engine_config
 from physics.engine.params import build_engine_params
@@ -80,7 +81,6 @@ def _set(*keys_value):
     return mutate
 
 
-RPM = 3.141592653589793 / 30.0
 UNIT_SLIPS = {
     "rated power in kW": (
         _set("geometry", "rated_power", 12000.0),
@@ -160,7 +160,7 @@ def test_unit_slips_are_refused(tmp_path, case):
 def test_shipped_engine_passes_the_plausibility_checks():
     cfg = load_engine_config()
     g = cfg.geometry
-    assert 18.0 < g.rated_bmep * 1e-5 < 20.0
+    assert 18.0 < g.rated_bmep / BAR < 20.0
     # the config's rated fuel is the engine's (full-rack check)
     from physics.engine.params import rated_fuel_per_cycle
 

@@ -10,6 +10,7 @@ import pytest
 from scipy.integrate import quad, solve_ivp
 from scipy.interpolate import RegularGridInterpolator
 
+from physics.constants import RPM
 from physics.engine import layout as L
 from physics.engine import turbomaps
 from physics.engine.cycle_kernels import (
@@ -136,7 +137,7 @@ def test_turbine_point_against_scipy_interpolation(engine):
     flow = p[L.T_T_FLOW:L.T_T_FLOW + L.N_TN * L.N_TP].reshape(L.N_TN, L.N_TP)
     fi = RegularGridInterpolator((n, prs), flow)
     for pr, t_in, rpm in ((1.5, 700.0, 8000.0), (3.0, 800.0, 14000.0), (2.2, 650.0, 11000.0)):
-        omega = rpm * math.pi / 30
+        omega = rpm * RPM
         mdot, drop, _ = turbomaps.turbine_point(p, pr * 1.03e5, t_in, 1.03e5, omega)
         nn = omega / math.sqrt(t_in / 288.15) / p[L.P_T_SPEED_D]
         ref = float(fi([[nn, pr]])[0]) * p[L.P_T_FLOW_D] * (pr * 1.03e5 / 101325.0) / math.sqrt(
@@ -205,7 +206,7 @@ def test_turbocharger_step_against_numpy_reference(engine, rpm, p_im, t_im, p_em
                                                    dt):
     """Compressor and turbine powers, cooler, receiver fluxes and the shaft update."""
     p = engine.params
-    omega = rpm * math.pi / 30.0
+    omega = rpm * RPM
     fr_em = x_em / (1.0 + p[L.P_AFR_ST])
     state = np.zeros(engine.n_states)  # the step adds to the receivers: zero shows the change
     state[L.S_TC_OMEGA] = omega

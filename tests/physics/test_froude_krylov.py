@@ -6,12 +6,13 @@ import numpy as np
 import pytest
 
 from physics.config import SeaStateConfig, from_mapping
+from physics.constants import RHO_SEAWATER, G
 from physics.hull.panel_kernels import mesh_edges
 from physics.hull.shapes import box_barge
 from physics.seakeeping.froude_krylov_kernels import fk_work, froude_krylov_force
-from physics.waves import G, realise
+from physics.waves import realise
 
-RHO = 1025.0
+RHO = RHO_SEAWATER
 
 
 def rot(roll, pitch, yaw):

@@ -9,6 +9,7 @@ import pytest
 
 from physics.config.base import ConfigError, from_mapping
 from physics.config.governor import GovernorConfig
+from physics.constants import BAR, RPM
 from physics.engine.model import Engine
 from physics.engine.scenarios import (
     governor_params_of,
@@ -19,7 +20,7 @@ from physics.engine.scenarios import (
 from physics.governor import kernels as K
 from physics.governor.params import build_governor_params, with_gains
 
-RATED = 514.0 * math.pi / 30.0
+RATED = 514.0 * RPM
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +40,7 @@ def _reference(cfg, state, setpoint, speed, p_ca, dt):
     step = cfg.setpoint_rate_rpm_per_s * rpm * dt
     sp = state["sp"] + min(max(cmd - state["sp"], -step), step)
     e = (sp - speed) / RATED
-    smoke = float(np.interp(p_ca / 1e5, cfg.smoke_charge_air_bar, cfg.smoke_max_rack))
+    smoke = float(np.interp(p_ca / BAR, cfg.smoke_charge_air_bar, cfg.smoke_max_rack))
     torque = float(np.interp(speed / rpm, cfg.torque_speed_rpm, cfg.torque_max_rack))
     umax = max(min(cfg.rack_max, smoke, torque), cfg.rack_min)
     u = cfg.kp * e + state["i"]
@@ -54,7 +55,7 @@ def _reference(cfg, state, setpoint, speed, p_ca, dt):
 def test_table_lookup_against_interp(gp, gcfg):
     for p_bar in (0.5, 1.0, 1.7, 2.2, 3.9, 4.5, 6.0):
         got = K.table_lookup(gp, K.G_P_SMOKE_X, K.G_P_SMOKE_Y, len(gcfg.smoke_charge_air_bar),
-                             p_bar * 1e5)
+                             p_bar * BAR)
         assert got == pytest.approx(np.interp(p_bar, gcfg.smoke_charge_air_bar,
                                               gcfg.smoke_max_rack), abs=1e-12)
 
@@ -100,7 +101,7 @@ def test_setpoint_rate_limiter(gp, gcfg):
     K.governor_init(gp, state, 0.7 * RATED, 0.5)
     for _ in range(1000):
         K.governor_step(gp, state, RATED, 0.7 * RATED, 3e5, 0.01, out)
-    rate = (out[K.G_OUT_SETPOINT] - 0.7 * RATED) / 10.0 * 30.0 / math.pi
+    rate = (out[K.G_OUT_SETPOINT] - 0.7 * RATED) / 10.0 / RPM
     assert rate == pytest.approx(gcfg.setpoint_rate_rpm_per_s, rel=1e-9)
 
 
@@ -195,7 +196,7 @@ def test_limiter_flags_name_the_limit_that_sets_the_rack(gp):
     on the mechanical stop (neither limiter flagged: the default torque table is 1.0 = the stop
     above 450 rpm), at 300 rpm on the torque limiter (0.75), at a low charge-air pressure on
     the smoke limiter."""
-    cases = ((RATED, 4.5e5, 0.0, 0.0), (300 * math.pi / 30, 4.5e5, 0.0, 1.0),
+    cases = ((RATED, 4.5e5, 0.0, 0.0), (300 * RPM, 4.5e5, 0.0, 1.0),
              (RATED, 1.2e5, 1.0, 0.0))
     for speed, p_ca, smoke, torque in cases:
         state = np.zeros(K.G_N_STATES)

@@ -9,6 +9,7 @@ Agreement is to round-off (rtol 1e-9 of the force scale), since both are exact.
 import numpy as np
 import pytest
 
+from physics.constants import RHO_SEAWATER, G
 from physics.hull import panel_kernels as pk
 from physics.hull.shapes import box_barge, wigley_hull
 
@@ -111,7 +112,7 @@ def test_clip_and_integrate_against_reference_wavy_surface(seed):
     verts = np.empty_like(mesh.vertices)
     pk.transform_vertices(mesh.body_vertices([0, 0, 4.0]), pose, verts)
     eta = 1.5 * np.cos(0.1 * verts[:, 0] + rng.uniform(0, 6))  # a wave at the vertices
-    grad = np.array([30.0, -20.0, -1025 * 9.81])
+    grad = np.array([30.0, -20.0, -RHO_SEAWATER * G])
     ref = pose[:3]
     got = kernel_integrals(verts, mesh.faces, eta, grad, 500.0, ref)
     exp = reference_integrals(verts, mesh.faces, eta, grad, 500.0, ref)
@@ -141,10 +142,10 @@ def test_fully_submerged_closed_body_has_archimedes_force_and_no_waterplane():
     k = pk.clip_panels(verts, mesh.faces, np.zeros(len(verts)), pts, w, np.empty(len(pts)))
     assert k == 3 * mesh.n_faces
     p = np.empty(n)
-    pk.hydrostatic_pressure(pts, k, 1025.0, 9.81, p)
+    pk.hydrostatic_pressure(pts, k, RHO_SEAWATER, G, p)
     f, m = np.empty(3), np.empty(3)
     pk.integrate_pressure(pts, w, p, k, np.array([0.0, 0.0, -10.0]), f, m)
-    np.testing.assert_allclose(f, [0, 0, 1025 * 9.81 * 80.0], atol=1e-6)
+    np.testing.assert_allclose(f, [0, 0, RHO_SEAWATER * G * 80.0], atol=1e-6)
     np.testing.assert_allclose(m, 0.0, atol=1e-6)
     wp = np.empty(6)
     pk.waterplane_moments(pts, w, k, wp)
@@ -160,7 +161,7 @@ def test_hydrostatic_loads_kernel_equals_the_three_steps():
     pose = pose_for_draft(cg, 4.0, 0.1, 0.01)
     a = hull_arrays(mesh, cg)
     f, m = np.empty(3), np.empty(3)
-    n = pk.hydrostatic_loads(a["vertices_body"], a["faces"], pose, 1025.0, 9.81,
+    n = pk.hydrostatic_loads(a["vertices_body"], a["faces"], pose, RHO_SEAWATER, G,
                              a["vertices_earth"], a["eta_vertices"], a["points"], a["weights"],
                              a["pressure"], f, m)
     hs = hydrostatics(mesh, cg, pose)

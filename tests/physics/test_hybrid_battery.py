@@ -11,12 +11,11 @@ import pytest
 
 from physics.config import ConfigError, from_mapping, load, to_mapping
 from physics.config.propulsion import BatteryConfig, HotelLoadConfig, PropulsionConfig
+from physics.constants import KWH, RPM
 from physics.hybrid import battery_kernels as bk
 from physics.hybrid import build_battery_params, build_hybrid_params
 from physics.hybrid import hybrid_kernels as hk
 from physics.hybrid import machine_kernels as mk
-
-RPM = math.pi / 30
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +28,7 @@ def test_kernel_matches_reference(cfg):
     p = build_battery_params(b)
     ds = np.zeros(bk.N_STATES)
     out = np.zeros(bk.N_OUTPUTS)
-    q_cap = b.capacity_kwh * 3.6e6 / (0.5 * (b.voltage_empty + b.voltage_full))
+    q_cap = b.capacity_kwh * KWH / (0.5 * (b.voltage_empty + b.voltage_full))
     for soc in (0.21, 0.5, 0.89):
         for power in (-2e6, -1.0, 0.0, 1.0, 2.9e6):
             bk.battery_derivatives(p, np.array([soc, 0.0, 0.0]), power, ds, out)

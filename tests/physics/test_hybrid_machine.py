@@ -11,12 +11,11 @@ import pytest
 
 from physics.config import ConfigError, from_mapping, load, to_mapping
 from physics.config.propulsion import HotelLoadConfig, PropulsionConfig, ShaftMachineConfig
+from physics.constants import RPM
 from physics.hybrid import battery_kernels as bk
 from physics.hybrid import build_hybrid_params, build_machine_params, initial_battery_state
 from physics.hybrid import hybrid_kernels as hk
 from physics.hybrid import machine_kernels as mk
-
-RPM = math.pi / 30
 
 
 @pytest.fixture(scope="module")

@@ -5,19 +5,18 @@ states, and the report of the hotel share that falls on the battery below the mi
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 import pytest
 
 from physics.config import load
 from physics.config.propulsion import HotelLoadConfig, PropulsionConfig
+from physics.constants import RPM
 from physics.hybrid import battery_kernels as bk
 from physics.hybrid import build_hybrid_params
 from physics.hybrid import hybrid_kernels as hk
 from physics.hybrid import machine_kernels as mk
 
-RPM = math.pi / 30
 TOL = 1e-9  # relative tolerance of the balances (round-off is ~1e-15)
 
 

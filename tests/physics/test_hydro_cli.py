@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 import yaml
 
-from shipsim.cli import main
 from physics.config.loader import config_root
+from shipsim.cli import main
 
 
 def tiny_ship(tmp_path, **mass):

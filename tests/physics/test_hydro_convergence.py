@@ -5,6 +5,7 @@ import pytest
 
 from physics.config.hull import ShipConfig
 from physics.config.loader import load
+from physics.constants import G
 from physics.hull.hydrostatics import pose_for_draft
 from physics.hull.ropax import ropax_hull
 
@@ -22,7 +23,7 @@ def heave_added_mass(ship, scale, omegas):
     out = []
     for w in omegas:
         pb = cpt.RadiationProblem(body=body, omega=w, radiating_dof="Heave",
-                                  rho=ship.water_density, g=ship.gravity)
+                                  rho=ship.water_density, g=G)
         out.append(solver.solve(pb, keep_details=False).added_mass["Heave"])
     return np.array(out), body.mesh.nb_faces
 

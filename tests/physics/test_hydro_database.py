@@ -7,6 +7,7 @@ import pytest
 
 from physics.config.hull import ShipConfig
 from physics.config.loader import load
+from physics.constants import G
 from physics.hull.equilibrium import equilibrium
 from physics.hull.ropax import ropax_hull
 from physics.hydro import database as dbm
@@ -65,7 +66,7 @@ def test_heave_excitation_tends_to_the_long_wave_limit(ship, db):
     |X3| -> rho g A_wp - omega^2 A33 (independent checks of both parts of the BEM solve)."""
     mesh = ropax_hull(ship.hull, ship.mesh)
     awp = equilibrium(mesh, ship.mass.mass, ship.mass.cg).hydrostatics.waterplane_area
-    limit = ship.water_density * ship.gravity * awp
+    limit = ship.water_density * G * awp
     w0 = float(db.omega[0])  # 0.1 rad/s: a 6 km wave, k T = 7e-3
     heave = {"dof": "heave"}
     fk = complex(db.froude_krylov_re.sel(**heave).isel(omega=0, heading=-1)
@@ -96,16 +97,16 @@ def test_natural_roll_period_is_17_5_s(ship, db):
     mesh = ropax_hull(ship.hull, ship.mesh)
     gm = equilibrium(mesh, ship.mass.mass, ship.mass.cg).hydrostatics.gm_t
     m, k = ship.mass, ship.mass.kxx
-    period, a_eff = natural_roll_period(db, m.mass, k, gm, kzz=m.kzz, g=ship.gravity)
+    period, a_eff = natural_roll_period(db, m.mass, k, gm, kzz=m.kzz)
     assert period == pytest.approx(17.5, abs=0.1)
     # the sway-roll coupling lowers the effective inertia below A44
-    uncoupled, a44 = natural_roll_period(db, m.mass, k, gm, g=ship.gravity)
+    uncoupled, a44 = natural_roll_period(db, m.mass, k, gm)
     assert 0 < a_eff < a44 and uncoupled > period
     assert uncoupled == pytest.approx(17.5, abs=0.5)
     # the inverse gives back the configured kxx
     assert kxx_for_roll_period(db, m.mass, gm, period, kzz=m.kzz) == pytest.approx(k, rel=1e-3)
     # without the added inertia the period would be clearly shorter
-    dry = 2 * math.pi * k / math.sqrt(ship.gravity * gm)
+    dry = 2 * math.pi * k / math.sqrt(G * gm)
     assert dry < period - 1.0
 
 

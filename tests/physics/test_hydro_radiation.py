@@ -2,7 +2,7 @@
 
 References: the closed-form cosine transform of w exp(-w); a NumPy trapezoidal convolution;
 the BEM A(omega), B(omega) of the committed database (Ogilvie's relations and a driven
-single-DOF convolution must reproduce them: 5 % and 5 deg, the issue's tolerances).
+single-DOF convolution must reproduce them to 5 % and 5 deg).
 """
 
 import math

@@ -1,6 +1,6 @@
 """Hydrostatics, equilibrium and GZ against closed forms, Capytaine, and the configured ship.
 
-Tolerances: the issue's 0.5 % (box barge, Wigley) and 1 % (Capytaine); the box barge is exact
+Tolerances: 0.5 % (box barge, Wigley) and 1 % (Capytaine); the box barge is exact
 on its mesh (flat faces), so it is also checked to 1e-9; the Wigley hull's error is the chord
 error of its curved sections (about 0.1 % at this resolution).
 """
@@ -12,13 +12,14 @@ import pytest
 
 from physics.config.hull import MeshResolutionConfig, ShipConfig
 from physics.config.loader import load
+from physics.constants import RHO_SEAWATER, G
 from physics.hull.equilibrium import equilibrium, gz_curve
 from physics.hull.hydrostatics import hydrostatics, pose_for_draft
 from physics.hull.mesh import mesh_volume
 from physics.hull.ropax import ropax_hull
 from physics.hull.shapes import box_barge, wigley_hull, wigley_volume, wigley_waterplane_area
 
-RHO, G = 1025.0, 9.81
+RHO = RHO_SEAWATER
 L, B, D, T, KG = 100.0, 20.0, 10.0, 4.0, 5.0
 
 
@@ -100,13 +101,12 @@ def ship():
 
 def test_reference_ship_equilibrium_is_the_configured_draft_and_trim(ship):
     mesh = ropax_hull(ship.hull, ship.mesh)
-    eq = equilibrium(mesh, ship.mass.mass, ship.mass.cg, rho=ship.water_density,
-                     g=ship.gravity)
+    eq = equilibrium(mesh, ship.mass.mass, ship.mass.cg, rho=ship.water_density)
     assert abs(eq.draft - ship.hull.draft) < 0.01
     assert abs(eq.trim_deg - ship.hull.trim_deg) < 0.01
     hs = eq.hydrostatics
     assert hs.volume / (ship.hull.lpp * ship.hull.beam * ship.hull.draft) == pytest.approx(
-        0.58, abs=0.01)  # Cb of DESIGN.md
+        0.58, abs=0.01)  # the reference ship's Cb (README.md)
     assert hs.gm_t == pytest.approx(1.6, abs=0.01)
     # free heel solve stays upright for a symmetric loading
     eq3 = equilibrium(mesh, ship.mass.mass, ship.mass.cg, heel=None)
@@ -163,7 +163,7 @@ def test_reference_ship_against_capytaine_hydrostatics(ship, heel_deg, trim_deg)
     assert hs.gm_l + shift == pytest.approx(ref["longitudinal_metacentric_height"], rel=0.01)
     # and the linear restoring stiffness C33 = rho g A_wp
     assert ref["hydrostatic_stiffness"].sel(influenced_dof="Heave", radiating_dof="Heave") == (
-        pytest.approx(RHO * 9.81 * hs.waterplane_area, rel=0.01))
+        pytest.approx(RHO * G * hs.waterplane_area, rel=0.01))
 
 
 def test_mesh_convergence_of_volume_and_gm(ship):

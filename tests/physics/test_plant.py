@@ -10,6 +10,7 @@ from physics.config.scenario import ScenarioConfig
 from physics.plant import layout as L
 from physics.plant.kernels import plant_step, plant_step_batch
 from physics.plant.model import PlantBuilder
+from physics.plant.signals import side_column
 from physics.plant.simulator import Simulator
 
 BASE = load(ScenarioConfig, "scenarios/head_hs6.5.yaml")
@@ -167,15 +168,15 @@ def test_step_energies_integrate_the_shaft_and_battery_power():
     for _ in range(600):
         plant_step(b.model, sea, scr, pw, state, mem, control, out)
         if stored0 is None:
-            stored0 = out[L.O_BATTERY + L.B_STORED] + out[L.O_BATTERY + L.B_ENERGY]
+            stored0 = out[L.B_STORED] + out[L.B_ENERGY]
         for side in range(2):
-            o = L.O_SIDE + side * L.N_SIDE
+            o = side_column(0, side)
             e_int += out[o + L.S_PROP_ENERGY]
             e_smp += out[o + L.S_PROP_TORQUE] * 2 * np.pi * out[o + L.S_PROP_REV] * 0.1
-        eb_int += out[L.O_BATTERY + L.B_ENERGY]
-        eb_smp += out[L.O_BATTERY + L.B_POWER] * 0.1
+        eb_int += out[L.B_ENERGY]
+        eb_smp += out[L.B_POWER] * 0.1
     assert out[L.O_STATUS] == L.ST_OK
     assert e_int == pytest.approx(e_smp, rel=5e-3)
     assert eb_int == pytest.approx(eb_smp, rel=5e-3)
-    fall = stored0 - out[L.O_BATTERY + L.B_STORED]
+    fall = stored0 - out[L.B_STORED]
     assert eb_int > 0.0 and eb_int < fall < 1.05 * eb_int

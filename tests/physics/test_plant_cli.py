@@ -12,7 +12,6 @@ import pytest
 import xarray as xr
 import yaml
 
-from shipsim.cli import main
 from physics.config.loader import config_root
 from physics.plant.results import (
     port_starboard_correlation,
@@ -21,6 +20,7 @@ from physics.plant.results import (
     summary_table,
     write_run,
 )
+from shipsim.cli import main
 
 COARSE = {"mesh_scale": 0.5, "n_components": 30, "engine_model": "mean_value"}
 FAST = ["--duration", "20", "--settle", "10"]

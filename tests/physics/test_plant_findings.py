@@ -41,7 +41,7 @@ def port(ds, var):
 @pytest.mark.slow
 def test_emergence_in_heavy_seas_only(runs):
     assert port(runs["head_hs6.5"], "h_over_r").min() < 0.5   # h/R approaches 0
-    # clearly positive in Hs 3.25 m (session runs: 0.89 and 0.94 for the two hull forms)
+    # clearly positive in Hs 3.25 m (measured: 0.89 and 0.94 for the two hull forms)
     assert port(runs["head_hs3.25"], "h_over_r").min() > 0.7
 
 
@@ -106,7 +106,7 @@ def _corr(a, b):
 def test_parametric_roll_and_engines_in_antiphase():
     """The seed's parametric-roll case (Hs 4.5 m, Tz 9.0 s, about 15 kn in the waves): roll of
     the order of 20 deg; port and starboard engine powers nearly equal before the roll develops
-    and roughly in antiphase once it has (session run: 20.1 deg, correlation 0.94 in the first
+    and roughly in antiphase once it has (measured: 20.1 deg, correlation 0.94 in the first
     200 s and -0.36 while |roll| > 5 deg)."""
     sc = load(ScenarioConfig, "scenarios/parametric_roll.yaml")
     sc = dataclasses.replace(sc, fidelity=dataclasses.replace(sc.fidelity,

@@ -9,7 +9,6 @@ import math
 import numpy as np
 import pytest
 
-from shipsim.cli import main
 from physics.config import load
 from physics.config.propulsion import PropulsionConfig
 from physics.propeller import propeller_kernels as pk
@@ -19,6 +18,7 @@ from physics.propeller.params import (
     correction_reynolds,
     design_reynolds,
 )
+from shipsim.cli import main
 
 
 @pytest.fixture(scope="module")

@@ -10,6 +10,7 @@ import pytest
 
 from physics.config import load
 from physics.config.propulsion import PropulsionConfig
+from physics.constants import G
 from physics.propeller import propeller_kernels as pk
 from physics.propeller.openwater import wageningen_kt_kq
 from physics.propeller.params import build_propeller_params, design_reynolds
@@ -121,7 +122,7 @@ def test_kernel_matches_reference_formulas(cfg, params):
         # beta_V from its formula with the open-water KT of the public function
         kt = float(wageningen_kt_kq(va / (n * d), 1.1, ae, 4, re)[0])
         hp = 0.5 * (h + math.sqrt(h * h + (0.25 * d) ** 2))
-        a = 0.25 + 3 * ae * 9.81 * hp / ((va ** 2 + (0.7 * math.pi * n * d) ** 2) * abs(kt))
+        a = 0.25 + 3 * ae * G * hp / ((va ** 2 + (0.7 * math.pi * n * d) ** 2) * abs(kt))
         bv = a / (1 + a ** 8) ** 0.125
         assert out[pk.O_BETA_V] == pytest.approx(bv, rel=1e-9)
         want = beta_reference(x, bv, params[pk.P_VENT_ONSET], params[pk.P_VENT_WIDTH])
@@ -134,7 +135,7 @@ def test_public_wrappers_match_kernel_and_refuse_bad_input():
     want = [beta_reference(v, 0.4, 1.5, 1.0) for v in x]
     np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-15)
     bv = fully_ventilated_ratio([0.0, 2.0, 50.0], 10.0, 2.4, 5.3, 0.7, 0.16)
-    a0 = 0.25 + 3 * 0.7 * 9.81 * (0.25 * 5.3 / 2) / ((10 ** 2 + (0.7 * math.pi * 2.4 * 5.3) ** 2)
+    a0 = 0.25 + 3 * 0.7 * G * (0.25 * 5.3 / 2) / ((10 ** 2 + (0.7 * math.pi * 2.4 * 5.3) ** 2)
                                                     * 0.16)
     assert bv[0] == pytest.approx(a0 / (1 + a0 ** 8) ** 0.125, rel=1e-12)
     assert bv[0] < bv[1] < bv[2] <= 1.0
@@ -165,7 +166,7 @@ def test_public_wrappers_match_kernel_and_refuse_bad_input():
 ])
 def test_fully_ventilated_ratio_refuses_bad_input(kwargs, match):
     args = {"depth": [0.0, 2.0], "advance_speed": 10.0, "rev_per_s": 2.4, "diameter": 5.3,
-            "area_ratio": 0.7, "kt": 0.16, "gravity": 9.81} | kwargs
+            "area_ratio": 0.7, "kt": 0.16, "gravity": G} | kwargs
     with pytest.raises(ValueError, match=match):
         fully_ventilated_ratio(**args)
 

@@ -21,6 +21,7 @@ import warnings
 import numpy as np
 import pytest
 
+from physics.constants import KNOT, RHO_SEAWATER, G
 from physics.seakeeping.roll_damping import (
     VALIDITY_RANGES,
     fit_linear_quadratic,
@@ -28,9 +29,7 @@ from physics.seakeeping.roll_damping import (
     ikeda_roll_damping_lq,
 )
 
-G = 9.81
-RHO = 1025.0
-KN = 1852.0 / 3600.0
+RHO = RHO_SEAWATER
 
 
 def kawahara_standard(og_d=-0.2, omega_hat=0.6, lpp=300.0, bilge_keels=True, **over):
@@ -78,7 +77,7 @@ def test_reference_value_kawahara_standard_hull():
 
 def test_dimensional_b44_and_normalisation():
     # B44_hat = B44 / (rho V B^2) sqrt(B / 2g) with V = Cb L B d [K]; closed form, rel 1e-12.
-    kw = ropax(speed=15 * KN)
+    kw = ropax(speed=15 * KNOT)
     r = ikeda_roll_damping(**kw)
     vol = kw["cb"] * kw["lpp"] * kw["beam"] * kw["draft"]
     assert r.volume == pytest.approx(vol, rel=1e-14)
@@ -124,7 +123,7 @@ def test_friction_froude_scaling_model_vs_ship():
     # friction is Froude-scaled, so its *_hat is identical (rel 1e-12); B_F_hat scales as
     # lambda^-0.75 (B_F ~ rho L^2 r_f^2 omega^0.5 nu^0.5 ~ lambda^3.75, scale ~ lambda^4.5).
     lam = 50.0
-    ship = ropax(speed=15 * KN)
+    ship = ropax(speed=15 * KNOT)
     model = dict(ship)
     for key in ("lpp", "beam", "draft", "og", "bilge_keel_length", "bilge_keel_breadth"):
         model[key] = ship[key] / lam
@@ -141,7 +140,7 @@ def test_friction_forward_speed_factor():
     kw = ropax()
     b0 = ikeda_roll_damping(**kw).b_f_hat
     for kn in (5.0, 15.0, 24.0):
-        u = kn * KN
+        u = kn * KNOT
         b = ikeda_roll_damping(**ropax(speed=u)).b_f_hat
         assert b / b0 == pytest.approx(1 + 4.1 * u / (kw["omega"] * kw["lpp"]), rel=1e-12)
 
@@ -178,7 +177,7 @@ def test_eddy_decreases_with_speed_by_ikeda_factor():
     b0 = ikeda_roll_damping(**kw).b_e_hat
     prev = b0
     for kn in (2.0, 5.0, 10.0, 15.0, 24.0):
-        u = kn * KN
+        u = kn * KNOT
         b = ikeda_roll_damping(**ropax(speed=u)).b_e_hat
         k = kw["omega"] * kw["lpp"] / u
         assert b / b0 == pytest.approx((0.04 * k) ** 2 / (1 + (0.04 * k) ** 2), rel=1e-12)
@@ -347,7 +346,7 @@ def test_fit_of_bare_hull_is_exact_split():
     # Without bilge keels (laminar friction): B_F, B_W, B_L do not depend on phi_a and B_E is
     # proportional to phi_a, so the split is exact: B1 = B_F + B_W + B_L and
     # B2 = B_E / (8/(3 pi) omega phi_a). rel 1e-9.
-    kw = ropax(speed=15 * KN, bilge_keel_length=0.0, bilge_keel_breadth=0.0)
+    kw = ropax(speed=15 * KNOT, bilge_keel_length=0.0, bilge_keel_breadth=0.0)
     kw.pop("phi_a")
     phi = np.radians(np.arange(5.0, 26.0, 5.0))
     fit = ikeda_roll_damping_lq(phi_a=phi, **kw)
@@ -374,7 +373,7 @@ def test_reference_ropax_estimate(capsys):
     lines = []
     zeta10 = []
     for kn in (0.0, 15.0, 24.0):
-        u = kn * KN
+        u = kn * KNOT
         for deg in (5, 10, 15, 20, 25):
             r = ikeda_roll_damping(**ropax(speed=u, phi_a=math.radians(deg)))
             lines.append(

@@ -12,14 +12,15 @@ import pytest
 
 from physics.config import SeaStateConfig, from_mapping, load
 from physics.config.seakeeping import SeakeepingConfig
+from physics.constants import KNOT, RHO_SEAWATER, G
 from physics.hull.shapes import box_barge
 from physics.seakeeping import layout as L
 from physics.seakeeping.model import HydroCoefficients, build_model
 from physics.seakeeping.rigid_body_kernels import coriolis_centripetal, euler_rates
 from physics.seakeeping.simulation import ShipMotions
-from physics.waves import G, realise
+from physics.waves import realise
 
-RHO = 1025.0
+RHO = RHO_SEAWATER
 LEN, BEAM, DEPTH, DRAFT, KG = 100.0, 20.0, 12.0, 6.0, 4.0
 KXX, KYY, KZZ = 7.0, 25.0, 25.0
 MASS = RHO * LEN * BEAM * DRAFT
@@ -135,7 +136,7 @@ def test_thrust_drives_the_box_to_the_speed_where_it_equals_resistance():
     # 100 kN: R = T at 10 kn = 5.144 m/s; time constant m / (dR/du) = 634 s, so after 4000 s
     # the start's deficit of 0.14 m/s has decayed to 3e-4 m/s (6e-5 relative)
     ds = ship.run(4000.0, 100e3)
-    assert ds["u"].values[-1] == pytest.approx(10 * 1852 / 3600, rel=1e-3)
+    assert ds["u"].values[-1] == pytest.approx(10 * KNOT, rel=1e-3)
     assert abs(ds["yaw"].values[-1]) < 1e-9
 
 

@@ -1,8 +1,8 @@
 """Inputs of the seakeeping model: what it refuses and which settings reach it.
 
 - a finite water depth (the model is deep-water only) is refused where the sea enters it;
-- the resistance table, the rudder position and the gravity are checked on load, with the
-  field, its value, its unit and the allowed range in the message;
+- the resistance table and the rudder position are checked on load, with the field, its value,
+  its unit and the allowed range in the message; gravity is no config key (one constant g);
 - the hydro settings ``retardation_t_max`` and ``truncation_tol`` reach the retardation
   functions the model uses;
 - the frequency-domain RAO of a ship overtaking waves (omega_e < 0) is the complex conjugate
@@ -17,14 +17,18 @@ import numpy as np
 import pytest
 
 from physics.config import ConfigError, SeaStateConfig, from_mapping, load
+from physics.config.base import to_mapping
 from physics.config.hull import ShipConfig
+from physics.config.propulsion import PropulsionConfig
 from physics.config.seakeeping import AutopilotConfig, ResistanceConfig, SeakeepingConfig
+from physics.constants import G
 from physics.hydro.database import load_database
 from physics.hydro.timedomain import radiation_model
+from physics.seakeeping import layout as L
 from physics.seakeeping.model import HydroCoefficients, build_sea
 from physics.seakeeping.rao import frequency_domain_rao
 from physics.seakeeping.ship import build_ship_motions
-from physics.waves import G, realise
+from physics.waves import dispersion_wavenumber, realise
 
 
 def _dummy_hydro():
@@ -98,21 +102,29 @@ def test_rudder_just_aft_of_the_cg_is_accepted():
 
 # --- gravity --------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("g", [9.7, 9.79, 9.82, 9.9])
-def test_gravity_far_from_the_waves_constant_is_refused(g):
-    ship = load(ShipConfig, "ships/ropax.yaml")
-    data = {"hull": dataclasses.asdict(ship.hull), "mass": dataclasses.asdict(ship.mass),
-            "gravity": g}
-    with pytest.raises(ConfigError, match=rf"'gravity'.*{g}.*m/s\^2.*9\.797 <= value <= 9\.816"):
-        from_mapping(ShipConfig, data)
+@pytest.mark.parametrize(("cls", "path", "section"), [
+    (ShipConfig, "ships/ropax.yaml", None),
+    (PropulsionConfig, "propulsion/ropax_twin_screw.yaml", "propeller"),
+])
+def test_gravity_is_not_a_config_key(cls, path, section):
+    """One g for the waves and the ship (physics.constants.G): a config may not set its own."""
+    data = to_mapping(load(cls, path))
+    (data if section is None else data[section])["gravity"] = 9.81
+    key = "gravity" if section is None else f"{section}.gravity"
+    with pytest.raises(ConfigError, match=rf"'{key}': unknown key 'gravity'"):
+        from_mapping(cls, data)
 
 
-def test_default_gravity_lies_within_the_band():
+def test_the_waves_and_the_ship_share_one_gravity():
     ship = load(ShipConfig, "ships/ropax.yaml")
-    assert ship.gravity == 9.81
-    assert abs(ship.gravity - G) / G < 1e-3
-    # the band is the 0.1 % band about the waves' G
-    assert abs(9.797 - G) / G < 1e-3 and abs(9.816 - G) / G < 1e-3
+    sk = load(SeakeepingConfig, "seakeeping/ropax.yaml")
+    db = load_database(ship)
+    # the shipped database was solved with this g, and the model's hydrostatics use it
+    assert db.attrs["g"] == G == 9.81
+    sm, _ = build_ship_motions(ship, sk, speed=7.0, db=db)
+    assert sm.model.params[L.P_G] == G
+    # the waves' dispersion relation uses the same g
+    assert dispersion_wavenumber(np.array([0.7]), None)[0] == 0.7**2 / G
 
 
 # --- hydro time-domain settings -------------------------------------------------------------

@@ -9,7 +9,8 @@ import pytest
 
 from physics.config import SeaStateConfig, from_mapping, load
 from physics.config.hull import ShipConfig
-from physics.config.seakeeping import KNOT, SeakeepingConfig
+from physics.config.seakeeping import SeakeepingConfig
+from physics.constants import KNOT, G
 from physics.hydro.database import load_database
 from physics.seakeeping.dynamics_kernels import resistance
 from physics.seakeeping.rao import frequency_domain_rao
@@ -61,7 +62,7 @@ def test_roll_decay_period_of_the_reference_ropax(ship0):
     ("roll", 3, math.radians(1.0), 0.03),
     # pitch: heavily damped (zeta 0.24) with strongly frequency-dependent A55 and B55; the
     # time-domain decay's fitted undamped period is 8 % above the estimate
-    # sqrt((I55 + A55(wn))/C55) (the issue asks 3 %). The model is not the cause: the exact
+    # sqrt((I55 + A55(wn))/C55) (the validation target is 3 %). The model is not the cause: the exact
     # linear solution from the same coefficients has the same period within 0.2 %
     # (test_decays_match_the_frequency_domain_solution), and the usual readings of that exact
     # decay part by more than the tolerance: -0.8 % (decay spectrum peak) to +7.7 % (fitted
@@ -137,7 +138,7 @@ def test_parametric_roll_in_regular_head_waves():
     lpp = SHIP.hull.lpp
     sm, part = build_ship_motions(SHIP, SK, speed=4.0)
     k = 2 * math.pi / lpp
-    w = math.sqrt(9.80665 * k)
+    w = math.sqrt(G * k)
     u_tuned = (2 * part.omega_roll - w) / k
     ds = parametric_roll_run(sm, wavelength=lpp, amplitude=1.6, speed=u_tuned)
     assert np.degrees(np.abs(ds["roll"])).max() > 15.0

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from physics.config import SeaStateConfig, from_mapping
-from physics.waves import RHO_SEA, G, dynamic_pressure, elevation, realise
+from physics.constants import RHO_SEAWATER, G
+from physics.waves import dynamic_pressure, elevation, realise
 from physics.waves.grid_kernels import (
     component_phasors,
     factor_power,
@@ -34,7 +35,7 @@ def test_grid_kernel_matches_general_kernels(frame_speed, stretching):
         component_phasors(comps.amplitude, comps.omega, comps.wavenumber, comps.phase, cmu, t,
                           frame_speed, c_re, c_im)
         grid_elevation_pressure(pts[:, 0], pts[:, 1], pts[:, 2], j0, dk, cmu, smu, c_re, c_im,
-                                RHO_SEA * G, int(stretching == "wheeler"), eta, p, work)
+                                RHO_SEAWATER * G, int(stretching == "wheeler"), eta, p, work)
         eta_ref = elevation(comps, pts[:, :2], t, frame_speed=frame_speed)[0]
         p_ref = dynamic_pressure(comps, pts, t, frame_speed=frame_speed,
                                  stretching=stretching)[0]

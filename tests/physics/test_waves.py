@@ -7,8 +7,8 @@ import pytest
 from scipy import signal
 
 from physics.config import SeaStateConfig, from_mapping
+from physics.constants import G
 from physics.waves import (
-    G,
     JonswapShape,
     WaveComponents,
     dispersion_wavenumber,

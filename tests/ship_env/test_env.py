@@ -10,6 +10,7 @@ import pytest
 
 import ship_env
 from physics.config.base import ConfigError
+from physics.plant.signals import side_column
 
 # small, fast fidelity and short episodes (the default tests must stay fast)
 FAST = {"fidelity": {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mean_value"},
@@ -318,10 +319,10 @@ def test_tracking_action_is_the_fraction_of_the_range_and_leaves_other_envs_alon
     out = batch.outs[0]
     ratio = float(batch.scenario.propulsion.machine.speed_ratio)
     for s in range(2):
-        o = L.O_SIDE + s * L.N_SIDE
+        o = side_column(0, s)
         w = out[o + L.S_ENGINE_SPEED] * ratio
         _, high = hk.command_range(batch.plant.builder.model.hybrid, w,
-                                   out[L.O_BATTERY + L.B_SOC])
+                                   out[L.B_SOC])
         # the command is of the step-start speed, the speed output of the step end: within a
         # 0.1 s plant step the speed (and the range, P / w where the battery binds) moves ~0.1 %
         assert out[o + L.S_MACHINE_CMD] == pytest.approx(0.5 * high, rel=5e-3)
@@ -355,7 +356,7 @@ def test_reset_shows_the_scenarios_initial_heel():
     env = make("ShipPropulsionParamRoll-v0").unwrapped
     obs, info = env.reset(seed=0)
     k = env.observation_names.index("roll")
-    scale = OBSERVATIONS["roll"][3]
+    scale = OBSERVATIONS["roll"].factor
     b = env._batch
     roll0 = b.states[0, b.plant.builder.idx[L.I_SK] + SL.S_ROLL]   # heel + settled residue
     assert info["roll"] == roll0 == pytest.approx(heel, abs=1e-12)

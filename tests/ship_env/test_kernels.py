@@ -16,6 +16,7 @@ import pytest
 import ship_env
 from physics.plant import layout as L
 from physics.plant.kernels import plant_step
+from physics.plant.signals import side_column
 from ship_env import kernels as K
 
 FAST = {"fidelity": {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mean_value"},
@@ -33,10 +34,10 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
         if out[L.O_STATUS] != 0:
             break
         n += 1
-        e_b = out[L.O_BATTERY + L.B_ENERGY]   # terminal energy of the step (its sub-steps)
-        fuel_eq += e_b * (rp[K.R_FUEL_EQ] if e_b > 0 else rp[K.R_FUEL_EQ_CHG])
+        e_b = out[L.B_ENERGY]   # terminal energy of the step (its sub-steps)
+        fuel_eq += e_b * (rp[K.R_FUEL_EQ] if e_b > 0 else rp[K.R_FUEL_EQ_CHG])  # documented
         for side in range(2):
-            o = L.O_SIDE + side * L.N_SIDE
+            o = side_column(0, side)
             e_prop += out[o + L.S_PROP_ENERGY]
             p = out[o + L.S_ENGINE_POWER]
             load += 0.5 * ((p - p_mean[side]) / rp[K.R_LOAD_SCALE]) ** 2
@@ -46,7 +47,7 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
             fuel += out[o + L.S_FUEL_USED]
             over += max(0.0, p / rp[K.R_P_MCR] - 1.0)
             curt += abs(out[o + L.S_MACHINE_CURTAIL]) / rp[K.R_Q_MACHINE]
-    soc = out[L.O_BATTERY + L.B_SOC]
+    soc = out[L.B_SOC]
     soc_out = float(not rp[K.R_SOC_MIN] <= soc <= rp[K.R_SOC_MAX])
     return {
         "load": -rp[K.R_W_LOAD] * load / n,
@@ -93,11 +94,12 @@ def test_observe_against_table_and_direct_wave_sum():
     out = b.outs[0]
     n = len(b.src)
     for j, name in enumerate(b.obs_names[:n]):
-        col, ref_kind, _, _, _, _ = ship_env.spaces.OBSERVATIONS[name]
-        if isinstance(ref_kind, tuple):        # a fluctuation about the env's moving mean
-            ref = b.aux[0, ref_kind[1]]
+        ob = ship_env.spaces.OBSERVATIONS[name]
+        col = ob.column
+        if ob.reference == "mean":        # a fluctuation about the env's moving mean
+            ref = b.aux[0, ob.mean_column]
         else:
-            ref = b.plant.out[col] if ref_kind == "settled" else 0.0
+            ref = b.plant.out[col] if ob.reference == "settled" else 0.0
         assert obs[j] == pytest.approx(np.clip((out[col] - ref) / b.scale[j], -10, 10),
                                        rel=1e-14, abs=1e-15), name
     # the bow preview: eta = sum_j a_j cos(k_j (x cos mu + y sin mu) - omega_j t + phi_j)
@@ -127,8 +129,8 @@ def test_observation_clip_and_nonfinite():
     b = env.unwrapped._batch
     b.outs[0, b.src[0]] = 1e9
     b.outs[0, b.src[1]] = np.nan
-    K.batch_observe(b.plant.builder.model, b.ships, b.states, b.outs, b.aux, np.ones(1, bool),
-                    b.src, b.ref, b.mref, b.scale, 2.0, b.preview, *b.pv, b.obs)
+    K.batch_observe(b.plant.builder.model, b.ships, b.arrays, np.ones(1, bool),
+                    b.spec._replace(clip=2.0), b.scratch)
     assert b.obs[0, 0] == 2.0 and b.obs[0, 1] == 0.0
 
 
@@ -141,16 +143,16 @@ def test_fuel_equivalence_factor_is_the_calm_water_specific_fuel():
         **FAST["fidelity"], "motion_dt": 0.1, "propulsion_substeps": 1}})
     b = env.unwrapped._batch
     out = b.plant.out
-    fuel_rate = sum(out[L.O_SIDE + s * L.N_SIDE + L.S_FUEL_RATE] for s in range(2))  # kg/s
-    power = sum(out[L.O_SIDE + s * L.N_SIDE + L.S_ENGINE_POWER] for s in range(2))  # W
+    fuel_rate = sum(out[side_column(L.S_FUEL_RATE, s)] for s in range(2))  # kg/s
+    power = sum(out[side_column(L.S_ENGINE_POWER, s)] for s in range(2))  # W
     eta = b.scenario.propulsion.machine.efficiency_generator
-    sfoc = out[L.O_SIDE + L.S_SFOC] / 3.6e9  # g/kWh -> kg/J
+    sfoc = out[side_column(L.S_SFOC, 0)] / 3.6e9  # g/kWh -> kg/J
     assert b.rp[K.R_FUEL_EQ] == pytest.approx(fuel_rate / power / eta, rel=1e-9)
     assert b.rp[K.R_FUEL_EQ] == pytest.approx(sfoc / eta, rel=1e-6)
     eta_m = b.scenario.propulsion.machine.efficiency_motor
     assert b.rp[K.R_FUEL_EQ_CHG] == pytest.approx(sfoc * eta_m, rel=1e-6)
-    p_prop = sum(out[L.O_SIDE + s * L.N_SIDE + L.S_PROP_TORQUE] * 2 * math.pi
-                 * out[L.O_SIDE + s * L.N_SIDE + L.S_PROP_REV] for s in range(2))
+    p_prop = sum(out[side_column(L.S_PROP_TORQUE, s)] * 2 * math.pi
+                 * out[side_column(L.S_PROP_REV, s)] for s in range(2))
     # the reference is the step's shaft energy integrated over its sub-steps; at the settled
     # calm-water state it equals the end-of-step power times dt (measured: 6.5e-5 apart)
     assert b.rp[K.R_PROP_REF] == pytest.approx(p_prop * b.plant.dt, rel=3e-4)

@@ -1,0 +1,82 @@
+"""The calm-water start of every run: the plant settled at zero control, then the heel.
+
+One definition for the Simulator and the environments: :func:`settle` runs the plant of a
+:class:`~physics.plant.model.PlantBuilder` in calm water at zero control for ``seconds``
+(engines, turbochargers, governors and shafts reach their steady state), with the scenario's
+setpoint ramp held off (a ramp test starts from the settled base setpoint at its own start
+time, not in the middle of its ramp), sets the time to 0 and applies the scenario's initial
+heel (a seed for parametric roll). The outputs are then written again from the heeled state, so
+that the start outputs show the heel the run begins with.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from physics.plant import layout as L
+from physics.plant.kernels import run_plant, write_outputs
+from physics.plant.model import PlantBuilder
+from physics.seakeeping import layout as SL
+
+__all__ = ["Settled", "settle", "MAX_SETTLE"]
+
+MAX_SETTLE = 3600.0
+"""Longest settling time accepted [s]: the plant reaches its calm-water steady state within a
+few minutes; more is a mistake that would only cost time."""
+
+
+class Settled(NamedTuple):
+    """The settled start: flat state (time 0), radiation memory and the start outputs."""
+
+    state: np.ndarray
+    memory: np.ndarray
+    out: np.ndarray
+
+
+def settle(builder: PlantBuilder, seconds: float) -> Settled:
+    """The plant of ``builder`` settled ``seconds`` [s] in calm water at zero control.
+
+    At least one plant step is run, so that the outputs describe the start state.
+
+    Raises
+    ------
+    ValueError
+        If ``seconds`` is not a finite number in [0, MAX_SETTLE] s.
+    RuntimeError
+        If the plant fails (stall, trip ...) while settling in calm water.
+    """
+    if isinstance(seconds, bool) or not isinstance(seconds, int | float | np.floating) \
+            or not 0.0 <= seconds <= MAX_SETTLE:
+        raise ValueError(f"settle = {seconds!r} s is outside the allowed range "
+                         f"0 <= settle <= {MAX_SETTLE:g} s")
+    b = builder
+    model = b.model
+    dt = float(model.ctl[L.K_DT])
+    state = b.initial_state()
+    memory = b.new_memory(state)
+    out = np.zeros(L.N_OUTPUTS)
+    calm, scr, pw = b.ship_arrays(b.sea(0).scaled(0.0))
+    n = max(1, int(round(seconds / dt)))
+    control = np.zeros(L.N_CONTROLS)
+    ramp_start = model.ctl[L.K_RAMP_START]
+    model.ctl[L.K_RAMP_START] = math.inf     # no setpoint ramp while settling
+    try:
+        run_plant(model, calm, scr, pw, state, memory, control, n, n,
+                  np.zeros((1, L.N_OUTPUTS)), 0, out)
+    finally:
+        model.ctl[L.K_RAMP_START] = ramp_start
+    if out[L.O_STATUS] != L.ST_OK:
+        raise RuntimeError("the plant did not settle in calm water: "
+                           f"{L.STATUS_NAMES[int(out[L.O_STATUS])]}")
+    state[b.idx[L.I_TIME]] = 0.0
+    heel = b.scenario.initial_roll_deg
+    if heel:
+        i0 = b.idx[L.I_SK]
+        state[i0 + SL.S_ROLL] += math.radians(heel)
+        memory = b.new_memory(state)
+        sk = state[i0:i0 + b.idx[L.I_N_SK]]
+        write_outputs(model, sk, pw, state, control, dt, out)
+    return Settled(state=state, memory=memory, out=out)
