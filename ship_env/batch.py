@@ -108,7 +108,7 @@ class ShipBatch:
         Number of ships (>= 1).
     parallel : bool
         Step the ships in numba's parallel threads (:func:`kernels.batch_interval_parallel`;
-        compiled on first use, about a minute, then cached on disk).
+        compiled on first use (slow), then cached on disk).
     """
 
     def __init__(self, cfg: EnvConfig, scenario: ScenarioConfig, n: int, *,

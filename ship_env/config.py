@@ -24,12 +24,10 @@ TRAINING_FIDELITY = FidelityConfig(mesh_scale=0.5, n_components=40, engine_model
 """Default fidelity of the environments: half-resolution hull mesh (pressure integration of
 the Froude-Krylov and hydrostatic loads), 40 wave components on the wavenumber grid, the
 mean-value engine, and the multi-rate step: the ship's motions in RK4 steps of 0.5 s, the
-propulsion chain in 5 sub-steps of 0.1 s within each (:mod:`physics.plant.kernels`). About
-0.5 ms of CPU per 0.5 s env step on the idle development machine (2,015 steps/s), against
-1.9 ms (528 steps/s) with everything at 0.1 s; see ``benchmarks/env.py``. Measured against
-everything at 0.1 s (PI governor and peak shaving, 4 head-sea seeds of 600 s, Hs 6.5 m):
-brake-power standard deviation +3.4 % (+1.8 % to +5.3 % over the seeds; 0.1 s is itself
-1.0 % above 0.05 s), ship speed +0.04 kn, fuel +0.05 %."""
+propulsion chain in 5 sub-steps of 0.1 s within each (:mod:`physics.plant.kernels`). The
+multi-rate step makes an env step several times cheaper than everything at 0.1 s
+(``benchmarks/env.py``; ``--fidelity 0.5,40,mean_value,0.1,1`` for the comparison; the last
+figures and their agreement with the single-rate step are in ``docs/performance.md``)."""
 
 
 @dataclass(frozen=True)

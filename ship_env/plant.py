@@ -50,7 +50,7 @@ def settled_plant(scenario: ScenarioConfig, settle: float) -> SettledPlant:
         If the plant fails (stall, trip ...) while settling in calm water.
     """
     b = PlantBuilder(scenario)
-    start = settling.settle(b, settle)
+    start = settling.settle(b, settle, min_steps=1)
     for a in start:
         a.flags.writeable = False
     return SettledPlant(builder=b, state=start.state, memory=start.memory, out=start.out)

@@ -22,8 +22,8 @@ Default gains (tau 5 s, share 0.5, k_speed 1.5, k_soc 0.5) were chosen from a sm
 three 200 s head-sea (Hs 6.5 m) episodes (seeds 100, 105, 107) at the training fidelity: the
 power term alone (share 1) lowered the brake-power standard deviation by ~4 % on average over
 10 seeds and raised it on 3 of them; with the speed term it falls on every seed (slow test).
-The gains were chosen before the radiation-memory fix and the multi-rate training fidelity of
-2026-12-13 and kept; what peak shaving then does to the brake-power std against the PI
+The gains were chosen on an earlier version of the plant model and kept (model versions:
+``docs/experiments.md``); what peak shaving then does to the brake-power std against the PI
 governor on the held-out seeds is in ``docs/agents/evaluation_head_hs6.5.md`` (Hs 6.5 m) and
 ``docs/agents/evaluation_generalisation.md`` (Hs 3.25 m and the parametric-roll case), row
 ``power_std_change``.

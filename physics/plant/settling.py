@@ -36,10 +36,12 @@ class Settled(NamedTuple):
     out: np.ndarray
 
 
-def settle(builder: PlantBuilder, seconds: float) -> Settled:
+def settle(builder: PlantBuilder, seconds: float, *, min_steps: int = 0) -> Settled:
     """The plant of ``builder`` settled ``seconds`` [s] in calm water at zero control.
 
-    At least one plant step is run, so that the outputs describe the start state.
+    ``round(seconds / dt)`` plant steps, at least ``min_steps`` (the environments ask for one,
+    so that the start outputs, which scale their observations, are those of a plant step).
+    With no step the outputs are zero.
 
     Raises
     ------
@@ -59,13 +61,14 @@ def settle(builder: PlantBuilder, seconds: float) -> Settled:
     memory = b.new_memory(state)
     out = np.zeros(L.N_OUTPUTS)
     calm, scr, pw = b.ship_arrays(b.sea(0).scaled(0.0))
-    n = max(1, int(round(seconds / dt)))
+    n = max(min_steps, int(round(seconds / dt)))
     control = np.zeros(L.N_CONTROLS)
     ramp_start = model.ctl[L.K_RAMP_START]
     model.ctl[L.K_RAMP_START] = math.inf     # no setpoint ramp while settling
     try:
-        run_plant(model, calm, scr, pw, state, memory, control, n, n,
-                  np.zeros((1, L.N_OUTPUTS)), 0, out)
+        if n > 0:
+            run_plant(model, calm, scr, pw, state, memory, control, n, n,
+                      np.zeros((1, L.N_OUTPUTS)), 0, out)
     finally:
         model.ctl[L.K_RAMP_START] = ramp_start
     if out[L.O_STATUS] != L.ST_OK:
@@ -73,10 +76,13 @@ def settle(builder: PlantBuilder, seconds: float) -> Settled:
                            f"{L.STATUS_NAMES[int(out[L.O_STATUS])]}")
     state[b.idx[L.I_TIME]] = 0.0
     heel = b.scenario.initial_roll_deg
-    if heel:
+    if heel and n > 0:
         i0 = b.idx[L.I_SK]
         state[i0 + SL.S_ROLL] += math.radians(heel)
         memory = b.new_memory(state)
         sk = state[i0:i0 + b.idx[L.I_N_SK]]
         write_outputs(model, sk, pw, state, control, dt, out)
+    elif heel:
+        state[b.idx[L.I_SK] + SL.S_ROLL] += math.radians(heel)
+        memory = b.new_memory(state)
     return Settled(state=state, memory=memory, out=out)

@@ -5,7 +5,7 @@
 >>> ds["engine_power"].sel(side="port").plot()                      # doctest: +SKIP
 
 The run starts at the calm-water operating point of the scenario speed: the plant first
-settles in calm water (``settle`` seconds, at least one step, not recorded: the engines,
+settles in calm water (``settle`` seconds, not recorded: the engines,
 turbochargers and governors reach their steady state; :func:`physics.plant.settling.settle`,
 the same start as the environments'), then the waves start at t = 0. The dataset's variables
 are the recorded signals of :mod:`physics.plant.signals`, in their record units. A

@@ -46,13 +46,13 @@ vectorised loops (:mod:`physics.series_kernels`, exact to 1-3 ulp; the library f
 argument exceeds 1).
 
 Precision: the wave sums (phasors, Horner factors and partial sums) run in single precision by
-default (``fk_work(..., sum_dtype=np.float32)``), twice the numbers per vector instruction:
-the kernel is faster (``benchmarks/seakeeping.py``; ``docs/performance.md``). Their relative round-off
-is about N * 6e-8 of sum_j a_j (N components) in the dynamic pressure and the elevation, i.e.
-micrometres of wave elevation; the hydrostatic pressure, the coordinates, the clipping and the
-integration stay in double precision. Measured on the reference ro-pax in Hs 6.5 m over 200 s:
-the force differs from the double-precision sums by at most 6 N (3e-8 of the displacement,
-1e-5 of the mean added resistance), the moment by at most 180 N m
+default (``fk_work(..., sum_dtype=np.float32)``), twice the numbers per vector instruction: the
+kernel is faster (``benchmarks/seakeeping.py``; ``docs/performance.md``). Their relative
+round-off is about N * 6e-8 of sum_j a_j (N components) in the dynamic pressure and the
+elevation, i.e. micrometres of wave elevation; the hydrostatic pressure, the coordinates, the
+clipping and the integration stay in double precision. Measured on the reference ro-pax in Hs
+6.5 m over 200 s: the force differs from the double-precision sums by at most 6 N (3e-8 of the
+displacement, 1e-5 of the mean added resistance), the moment by at most 180 N m
 (``tests/physics/test_froude_krylov.py::test_single_precision_wave_sums``). The result is the
 same on every run on one machine.
 """

@@ -1,8 +1,8 @@
 """Rigid-body kinematics and dynamics of the ship (numba kernels).
 
-Frames (``docs/conventions.md``): earth frame x along the mean course, y to port, z up; body frame at the
-centre of gravity, x forward, y to port, z up. Euler angles roll phi, pitch theta, yaw psi in
-z-y-x order, so that a body vector b is seen in the earth frame as R b with
+Frames (docs/conventions.md): earth frame x along the mean course, y to port, z up; body
+frame at the centre of gravity, x forward, y to port, z up. Euler angles roll phi, pitch
+theta, yaw psi in z-y-x order, so that a body vector b is seen in the earth frame as R b with
 
     R = Rz(psi) Ry(theta) Rx(phi)
 

@@ -62,7 +62,7 @@ def test_roll_decay_period_of_the_reference_ropax(ship0):
     ("roll", 3, math.radians(1.0), 0.03),
     # pitch: heavily damped (zeta 0.24) with strongly frequency-dependent A55 and B55; the
     # time-domain decay's fitted undamped period is 8 % above the estimate
-    # sqrt((I55 + A55(wn))/C55) (the validation target is 3 %). The model is not the cause: the exact
+    # sqrt((I55 + A55(wn))/C55) (the target is 3 %). The model is not the cause: the exact
     # linear solution from the same coefficients has the same period within 0.2 %
     # (test_decays_match_the_frequency_domain_solution), and the usual readings of that exact
     # decay part by more than the tolerance: -0.8 % (decay spectrum peak) to +7.7 % (fitted
