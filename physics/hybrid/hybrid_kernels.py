@@ -171,7 +171,7 @@ def command_range(params, w, soc):
 
 
 @njit
-def hybrid_derivatives(params, battery_state, machine_speed, torque_command, torque_out,
+def hybrid_derivatives(params, battery_state, machine_speed, torque_command, torque_out,  # noqa: C901
                        dstate, out):
     """Delivered machine torques, battery derivatives and the hybrid system's outputs.
 

@@ -227,7 +227,7 @@ def pose_added_mass(a_inf, rot, out):
 
 
 @njit
-def solve_accelerations(m_rb, a_b, free, tau, aug, acc):
+def solve_accelerations(m_rb, a_b, free, tau, aug, acc):  # noqa: C901 (one numba kernel)
     """Accelerations ``acc`` (6,) from (M_RB + A_b) acc = tau over the free DOFs.
 
     Held DOFs (``free`` = 0) get zero acceleration and the free ones obey the reduced system,
@@ -333,7 +333,7 @@ def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds):
 
 
 @njit
-def step(model, sea, scr, memory, t, s, thrust, out):
+def step(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one numba kernel)
     """Advance the seakeeping state ``s`` in place over one step dt from time t.
 
     Parameters
