@@ -223,6 +223,7 @@ class ShipBatch:
             fuel_equivalent=self.fuel_equivalent,
             observation_scales=MappingProxyType(dict(zip(self.obs_names, map(float, self.scale),
                                                          strict=True))))
+        self._infos = self._info_table()     # the arrays are kept (written in place)
 
     # ------------------------------------------------------------------------------------------
     @property
@@ -378,7 +379,7 @@ class ShipBatch:
         A reset info (``reset``) has no reward parts. The entries are those of
         :meth:`infos`, which gives all ships' at once.
         """
-        return {k: kind(a[i] if c is None else a[i, c]) for k, a, c, kind in self._info_table()
+        return {k: kind(a[i] if c is None else a[i, c]) for k, a, c, kind in self._infos
                 if not (reset and k.startswith("reward_"))}
 
     def infos(self, reset: np.ndarray, present: np.ndarray | None = None) -> dict[str, Any]:
@@ -394,7 +395,7 @@ class ShipBatch:
         stepped = have & ~np.asarray(reset, bool)
         out: dict[str, Any] = {}
         dtypes = {float: np.float64, int: np.int64}
-        for k, a, c, kind in self._info_table():
+        for k, a, c, kind in self._infos:
             mask = stepped if k.startswith("reward_") else have
             if not mask.any():
                 continue        # as Gymnasium's vector infos: no entry that no ship has

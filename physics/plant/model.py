@@ -205,8 +205,12 @@ class PlantBuilder:
 
         sc = self.scenario
         sea_cfg = sc.sea_state
-        disc = dataclasses.replace(sea_cfg.discretisation, method="wavenumber_grid",
-                                   m2_fraction=None)
+        disc = sea_cfg.discretisation
+        if disc.method != "wavenumber_grid":
+            # a loaded scenario is refused earlier (ScenarioConfig); this catches one built
+            # in code: the plant's wave sums need the equal wavenumber grid
+            raise ValueError(f"sea_state.discretisation.method = {disc.method!r}; allowed for "
+                             "the coupled plant: 'wavenumber_grid'")
         if self.n_components is not None:
             disc = dataclasses.replace(disc, n_components=self.n_components)
         sea_cfg = dataclasses.replace(sea_cfg, discretisation=disc)

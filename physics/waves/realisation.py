@@ -27,7 +27,8 @@ Two discretisations of the spectrum (``method`` of
     into the short-wave tail); its Tz is then a few per cent above the target. The frequencies are
     incommensurate, so the record does not repeat in time; the spatial period 2 pi / dk is
     kilometres, far longer than the ship. The grid lets the force kernels evaluate
-    exp(k_j (z - i x)) by complex recurrence over j (:mod:`physics.waves.grid_kernels`).
+    exp(k_j (z - i x)) by complex recurrence over j (:mod:`physics.waves.grid_kernels`); it is
+    the only method a coupled simulation accepts (a scenario refuses the other on load).
 
 Random numbers, in this order, from the one :class:`numpy.random.Generator` passed in: the
 in-bin frequency offsets (``random_in_bins`` only), the phases phi_j ~ U[0, 2 pi), and, for a

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
@@ -35,13 +33,12 @@ def gp(gcfg):
 
 def _reference(cfg, state, setpoint, speed, p_ca, dt):
     """Plain-Python governor (the module docstring's four rules)."""
-    rpm = math.pi / 30.0
-    cmd = min(max(setpoint, cfg.setpoint_min_rpm * rpm), cfg.setpoint_max_rpm * rpm)
-    step = cfg.setpoint_rate_rpm_per_s * rpm * dt
+    cmd = min(max(setpoint, cfg.setpoint_min_rpm * RPM), cfg.setpoint_max_rpm * RPM)
+    step = cfg.setpoint_rate_rpm_per_s * RPM * dt
     sp = state["sp"] + min(max(cmd - state["sp"], -step), step)
     e = (sp - speed) / RATED
     smoke = float(np.interp(p_ca / BAR, cfg.smoke_charge_air_bar, cfg.smoke_max_rack))
-    torque = float(np.interp(speed / rpm, cfg.torque_speed_rpm, cfg.torque_max_rack))
+    torque = float(np.interp(speed / RPM, cfg.torque_speed_rpm, cfg.torque_max_rack))
     umax = max(min(cfg.rack_max, smoke, torque), cfg.rack_min)
     u = cfg.kp * e + state["i"]
     integ = state["i"]

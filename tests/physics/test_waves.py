@@ -7,7 +7,7 @@ import pytest
 from scipy import signal
 
 from physics.config import SeaStateConfig, from_mapping
-from physics.constants import G
+from physics.constants import RHO_SEAWATER, G
 from physics.waves import (
     JonswapShape,
     WaveComponents,
@@ -188,7 +188,8 @@ def test_encounter_frequency_head_and_following():
 
 
 # --------------------------------------------------------------------------- NumPy reference
-def reference_fields(c: WaveComponents, pts, t, frame_speed=0.0, stretching="none", rho=1025.0):
+def reference_fields(c: WaveComponents, pts, t, frame_speed=0.0, stretching="none",
+                     rho=RHO_SEAWATER):
     """Slow, obviously-correct NumPy version of the kernels, broadcast over (T, P, N)."""
     t = np.atleast_1d(t)[:, None, None]
     x = pts[None, :, 0, None] + frame_speed * t
