@@ -56,10 +56,11 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
         "soc": -rp[K.R_W_SOC] * ((soc - rp[K.R_SOC_TARGET]) / rp[K.R_SOC_HALF]) ** 2,
         "limits": -rp[K.R_W_LIMITS] * (over / n + curt / n + soc_out),
         "fuel_kg": fuel,
+        "battery_fuel_kg": fuel_eq,
     }
 
 
-@pytest.mark.parametrize("action", [(0.0, 0.0), (1.0, -0.6)])
+@pytest.mark.parametrize("action", [(0.0, 0.0), (1.0, -0.6), (-1.0, -1.0)])
 def test_interval_against_reference(action):
     env = ship_env.ShipPropulsionEnv(wave_preview=(0.0, 40.0), **FAST)
     env.reset(seed=2)
@@ -80,6 +81,8 @@ def test_interval_against_reference(action):
         for part in ("load", "fuel", "soc", "limits"):
             assert info[f"reward_{part}"] == pytest.approx(ref[part], rel=1e-12, abs=1e-13)
         assert info["fuel_kg"] == pytest.approx(ref["fuel_kg"], rel=1e-13)
+        assert info["battery_fuel_kg"] == pytest.approx(ref["battery_fuel_kg"], rel=1e-13,
+                                                        abs=1e-15)
         np.testing.assert_array_equal(b.states[0], state)   # the same plant steps
         np.testing.assert_allclose(b.aux[0], p_mean, rtol=1e-13)
 
@@ -156,3 +159,17 @@ def test_fuel_equivalence_factor_is_the_calm_water_specific_fuel():
     # the reference is the step's shaft energy integrated over its sub-steps; at the settled
     # calm-water state it equals the end-of-step power times dt (measured: 6.5e-5 apart)
     assert b.rp[K.R_PROP_REF] == pytest.approx(p_prop * b.plant.dt, rel=3e-4)
+
+
+def test_fuel_equivalent_definition():
+    from physics.hybrid.fuel_equivalent import battery_fuel, fuel_equivalent_factors
+
+    f = fuel_equivalent_factors(2e-7, 0.95, 0.9)
+    assert f.draw == pytest.approx(2e-7 / 0.95) and f.store == pytest.approx(2e-7 * 0.9)
+    assert battery_fuel(1e6, *f) == pytest.approx(1e6 * f.draw)       # drawn: fuel owed
+    assert battery_fuel(-1e6, *f) == pytest.approx(-1e6 * f.store)    # stored: fuel saved
+    # a cycle that gives back all it took costs the machines' losses both ways
+    assert battery_fuel(1e6, *f) + battery_fuel(-1e6, *f) > 0.0
+    for bad in ((0.0, 0.95, 0.9), (2e-7, 0.0, 0.9), (2e-7, 0.95, 1.2)):
+        with pytest.raises(ValueError):
+            fuel_equivalent_factors(*bad)
