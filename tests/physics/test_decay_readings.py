@@ -66,7 +66,7 @@ def test_the_readings_part_for_the_ropax_pitch_not_for_its_roll():
     """Exact linear decays from the database (no time-domain model). Roll, damped at 2 % of
     critical: the readings agree within 1 %. Pitch, damped at about 23 % over a band where
     A55 changes by 60 %: they span more than twice the 3 % tolerance of the validation target on the
-    decay period against the estimate (measured 2026-12-18: -0.8 % for the decay spectrum's
+    decay period against the estimate (measured: -0.8 % for the decay spectrum's
     peak to +7.7 % for the fitted damped cosine; heave -3.3 % to +0.9 %), so which reading is
     "the period" decides the comparison, and no physics of the time-domain model enters it."""
     ship = load(ShipConfig, "ships/ropax.yaml")

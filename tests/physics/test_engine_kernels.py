@@ -291,7 +291,7 @@ def test_start_of_combustion_wraps_into_one_cycle(engine, f_rel):
     assert sum(burnt) <= max(fuel, 0.0) * (1.0 + 1e-12)
     if 0.0 < f_rel <= 1.6:
         # the whole charge burns, the share between a start that falls between crank steps
-        # and the next whole degree included (up to 0.6 % of the charge before 2026-12-17)
+        # and the next whole degree included (an earlier truncation lost up to 0.6 % of the charge)
         assert sum(burnt) == pytest.approx(fuel, rel=1e-12)
         frac = math.ceil(soc) - soc
         if frac > 0.0:
@@ -304,8 +304,8 @@ def test_start_of_combustion_wraps_into_one_cycle(engine, f_rel):
 def test_burnt_fuel_is_smooth_in_the_fuel_across_whole_degrees(engine):
     """The charge that burns is the latched charge for any start, so the burnt fuel per unit of
     latched fuel has no sawtooth as the start moves through a degree (8 deg per unit relative
-    fuel in the default engine: a whole degree every 0.125 of rated fuel). Before the
-    2026-12-17 correction it fell by up to 0.6 % within each such step of the fuel (measured)."""
+    fuel in the default engine: a whole degree every 0.125 of rated fuel). An earlier
+    truncation made it fall by up to 0.6 % within each such step of the fuel."""
     p = engine.params
     b = L.S_CYL
     shares = []

@@ -69,7 +69,7 @@ def test_roll_decay_period_of_the_reference_ropax(ship0):
     # damped cosine; first cycle +2.8 %, RAO peak +4.1 %; heave -3.3 to +0.9 %, roll within
     # 0.5 %; tests/physics/test_decay_readings.py). The eigenvalues of the single-DOF Cummins
     # system with K fitted by exponentials (the ERA fit of physics.hydro.statespace, orders
-    # 8-24; measured 2026-12-18) put the ship's mode of pitch at 6.40-6.52 s (-5 to -7 %), of
+    # 8-24) put the ship's mode of pitch at 6.40-6.52 s (-5 to -7 %), of
     # heave at 6.74-6.76 s (-6 %), beside memory modes of the fluid near 0.4-0.5 rad/s whose
     # share in the decay is 40-50 % of the ship mode's. With heave (and surge)
     # free as well the pitch decay is 7.35 s against the coupled estimate 6.82 s (+7.7 %).
@@ -198,7 +198,7 @@ def test_state_space_radiation_gives_the_same_decay():
 @pytest.mark.slow
 def test_parametric_roll_in_the_seeds_irregular_sea():
     """Hs 4.5 m, Tz 9.0 s head seas at 15 kn, 0.5 deg initial roll: the roll develops to the
-    order of 20 deg (seeds 1-10, 1,200 s, measured 2026-12-14: 18.0, 18.6, 18.8, 16.7, 19.5,
+    order of 20 deg (seeds 1-10, 1,200 s: 18.0, 18.6, 18.8, 16.7, 19.5,
     17.8, 17.4, 17.3, 16.9, 18.7 deg, mean 18.0)."""
     u = 15.0 * KNOT
     sm, _ = build_ship_motions(SHIP, SK, speed=u)
