@@ -38,7 +38,7 @@ def test_shipped_policy_smooths_the_load_without_more_fuel(hs65, policy=POLICY):
     mean per-seed change is -51.0 % [-53.3, -48.7]), lower on every seed (ratios 0.43-0.59).
     Fuel: the engines burn 706.2 against 708.2 kg, a paired difference per seed of -2.0 +- 0.6
     kg (95 %); with the energy the battery has gained (SOC up to 0.77 on average) valued at the
-    fuel it saves through the PTI, 658.6 kg. SOC 0.59-0.79 over the seeds (limits 0.2-0.9); no
+    fuel it saves through the PTI, 657.1 kg. SOC 0.59-0.79 over the seeds (limits 0.2-0.9); no
     engine above 110 % MCR."""
     pi, ppo = hs65["PI governor"], hs65[policy]
     change = 100 * (_std(ppo).mean() / _std(pi).mean() - 1)
