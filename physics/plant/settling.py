@@ -1,7 +1,8 @@
-"""The calm-water start of every run: the plant settled at zero control, then the heel.
+"""The calm-water start of every run: the plant settled in calm water, then the heel.
 
 One definition for the Simulator and the environments: :func:`settle` runs the plant of a
-:class:`~physics.plant.model.PlantBuilder` in calm water at zero control for ``seconds``
+:class:`~physics.plant.model.PlantBuilder` in calm water at constant control (zero for the
+environments) for ``seconds``
 (engines, turbochargers, governors and shafts reach their steady state), with the scenario's
 setpoint ramp held off (a ramp test starts from the settled base setpoint at its own start
 time, not in the middle of its ramp), sets the time to 0 and applies the scenario's initial
@@ -12,6 +13,7 @@ that the start outputs show the heel the run begins with.
 from __future__ import annotations
 
 import math
+import numbers
 from typing import NamedTuple
 
 import numpy as np
@@ -36,8 +38,13 @@ class Settled(NamedTuple):
     out: np.ndarray
 
 
-def settle(builder: PlantBuilder, seconds: float, *, min_steps: int = 0) -> Settled:
-    """The plant of ``builder`` settled ``seconds`` [s] in calm water at zero control.
+def settle(builder: PlantBuilder, seconds: float, *, min_steps: int = 0,
+           control: np.ndarray | None = None) -> Settled:
+    """The plant of ``builder`` settled ``seconds`` [s] in calm water.
+
+    ``control`` (N_CONTROLS,): the constant controls to settle with (default zeros; the
+    Simulator settles with its run's constant controls, so that the run starts from their
+    steady state).
 
     ``round(seconds / dt)`` plant steps, at least ``min_steps`` (the environments ask for one,
     so that the start outputs, which scale their observations, are those of a plant step).
@@ -50,7 +57,7 @@ def settle(builder: PlantBuilder, seconds: float, *, min_steps: int = 0) -> Sett
     RuntimeError
         If the plant fails (stall, trip ...) while settling in calm water.
     """
-    if isinstance(seconds, bool) or not isinstance(seconds, int | float | np.floating) \
+    if isinstance(seconds, bool) or not isinstance(seconds, numbers.Real) \
             or not 0.0 <= seconds <= MAX_SETTLE:
         raise ValueError(f"settle = {seconds!r} s is outside the allowed range "
                          f"0 <= settle <= {MAX_SETTLE:g} s")
@@ -62,7 +69,7 @@ def settle(builder: PlantBuilder, seconds: float, *, min_steps: int = 0) -> Sett
     out = np.zeros(L.N_OUTPUTS)
     calm, scr, pw = b.ship_arrays(b.sea(0).scaled(0.0))
     n = max(min_steps, int(round(seconds / dt)))
-    control = np.zeros(L.N_CONTROLS)
+    control = np.zeros(L.N_CONTROLS) if control is None else control
     ramp_start = model.ctl[L.K_RAMP_START]
     model.ctl[L.K_RAMP_START] = math.inf     # no setpoint ramp while settling
     try:

@@ -11,7 +11,7 @@ ship and reads one flat control vector. This module is the one definition of bot
 Everything that names outputs by column is derived from this schema: the index constants of
 :mod:`physics.plant.layout` (the kernels' names), the variables of the Simulator's dataset
 (:func:`dataset_variables`), the environments' observation and info tables (which refer to
-signals by name and take their units from here). ``tests/physics/test_signals.py`` checks
+signals by name and take their units from here). ``tests/test_signals.py`` checks
 every derived table against it.
 
 Units are SI: the outputs are stored in the unit stated. A signal with a ``record_unit`` is a

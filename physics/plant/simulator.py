@@ -83,7 +83,7 @@ class Simulator:
                                  "(PTO/PTI machine commands port, starboard, see "
                                  "physics.plant.layout; governor "
                                  "setpoint offsets port, starboard [rad/s])")
-        state, memory, out = settling.settle(b, settle)
+        state, memory, out = settling.settle(b, settle, control=ctrl)
         dt = self.dt
         sea, scr, pw = b.ship_arrays(comps)
         every = max(1, int(round(sc.output_interval / dt)))

@@ -81,11 +81,10 @@ def derive_scenario(scenario, *, duration=None, seed=None, mesh_scale=None, n_co
 def default_settle(scenario) -> float:
     """Calm-water settling [s] of a scenario: 120 s, or 0 s with a setpoint ramp.
 
-    The governor ramp starts at ``setpoint_ramp.start_time`` on the plant clock, which also
-    runs during the settling (and is reset to 0 after it): a settled ramp scenario would
-    start its ramp inside the unrecorded settling and then ramp back down. With no settling,
-    the calm-water seconds before ``start_time`` (60 s in governor_ramp.yaml) settle the plant
-    instead, as in the seed's test.
+    A ramp scenario records its own calm-water start: the seconds before
+    ``setpoint_ramp.start_time`` (60 s in governor_ramp.yaml) settle the plant, as in the
+    seed's test. (A settling before it would also do: :func:`physics.plant.settling.settle`
+    holds the ramp off while settling.)
     """
     return 0.0 if scenario.setpoint_ramp is not None else 120.0
 
@@ -121,10 +120,6 @@ def run_simulation(scenario, *, out, settle: float | None = None, figures: bool 
     sc = derive_scenario(scenario)
     if settle is None:
         settle = default_settle(sc)
-    if sc.setpoint_ramp is not None and settle > 0:
-        print(f"warning: settle = {settle} s with a setpoint ramp at "
-              f"{sc.setpoint_ramp.start_time} s: the ramp starts during the settling "
-              "(the plant clock runs there too)")
     stem = stem or sc.name
     out = Path(out)
     t0 = time.perf_counter()
@@ -147,10 +142,13 @@ def run_simulation(scenario, *, out, settle: float | None = None, figures: bool 
 
 def run(args: argparse.Namespace) -> int:
     """Command body."""
+    from physics.plant.settling import MAX_SETTLE
+
     sc = derive_scenario(args.scenario, duration=args.duration, seed=args.seed,
                          mesh_scale=args.mesh_scale, n_components=args.components,
                          engine_model=args.engine_model)
-    if args.settle is not None and not args.settle >= 0:
-        raise ValueError(f"--settle = {args.settle!r} s is outside the allowed range >= 0 s")
+    if args.settle is not None and not 0 <= args.settle <= MAX_SETTLE:
+        raise ValueError(f"--settle = {args.settle!r} s is outside the allowed range "
+                         f"0 <= settle <= {MAX_SETTLE:g} s")
     run_simulation(sc, out=args.out, settle=args.settle, figures=not args.no_figures)
     return 0

@@ -59,3 +59,17 @@ def test_no_step_and_bad_durations():
     for bad in (-1.0, math.nan, math.inf, MAX_SETTLE + 1.0, True):
         with pytest.raises(ValueError, match="settle"):
             settle(b, bad)
+
+
+def test_the_simulator_settles_with_its_constant_controls():
+    """A run with constant PTI torque starts from the steady state under that torque: the
+    engines' power at the first record is that of the end of the run (settled at zero control
+    it would start about 0.5 MW higher per engine and fall after t = 0)."""
+    from physics.plant.simulator import Simulator
+
+    sc = dataclasses.replace(_scenario("still_water_24kn"), output_interval=0.5)
+    ds = Simulator(sc).run(30.0, settle=60.0, control=[6000.0, 6000.0, 0.0, 0.0])
+    p = ds["engine_power"].values         # kW
+    np.testing.assert_allclose(p[0], p[-1], rtol=2e-3)
+    free = Simulator(sc).run(2.0, settle=60.0)["engine_power"].values
+    assert np.all(free[-1] - p[-1] > 300.0)    # the PTI takes load off each engine
