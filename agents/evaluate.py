@@ -328,7 +328,7 @@ def episode_metrics(h: dict[str, np.ndarray], warmup: float) -> dict[str, np.nda
     return {name: m[name] for name in METRICS if name in m}
 
 
-_MASKED = ("time", "power", "speed", "soc", "ship_speed", "roll")
+_MASKED = tuple(HISTORY_INFOS)
 """Histories of :func:`run_episodes` that are NaN after a ship's episode has ended."""
 
 _STATISTICS = ("power_std_port", "power_std_stbd", "power_mean_port", "power_mean_stbd",

@@ -155,6 +155,7 @@ class ShipBatch:
         # command range the machine and battery give (physics.hybrid.hybrid_kernels)
         self._available = cfg.machine_action == "available" and cfg.action_mode != "setpoint"
         self._machine_ratio = float(machine.speed_ratio)
+        self._speed_cols = (column("engine_rpm", 0), column("engine_rpm", 1))
         rc = cfg.reward
         out0 = plant.out
         fuel_ref = out0[column("fuel_used", 0)] + out0[column("fuel_used", 1)]
@@ -320,7 +321,7 @@ class ShipBatch:
             for s in range(2):
                 col = L.C_MACHINE + s
                 v = self.controls[i, col] / per_action      # the clipped action
-                w = float(self.outs[i, column("engine_rpm", s)]) * self._machine_ratio
+                w = float(self.outs[i, self._speed_cols[s]]) * self._machine_ratio
                 low, high = command_range(params, w, soc)
                 if margin > 0.0:
                     for f in (1.0 - margin, 1.0 + margin):

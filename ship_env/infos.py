@@ -20,7 +20,7 @@ from physics.plant.signals import SIDE_LABELS
 from physics.plant.signals import signal as plant_signal
 from ship_env import kernels as K
 
-__all__ = ["Info", "INFOS", "REWARD_PARTS", "info_table"]
+__all__ = ["Info", "INFOS", "REWARD_PARTS"]
 
 REWARD_PARTS = ("load", "fuel", "soc", "limits")
 """Names of the reward parts, in the order they are added (``info["reward_<name>"]``)."""
@@ -92,12 +92,3 @@ INFOS: tuple[Info, ...] = (
 )
 """The info entries, in info order."""
 
-
-def info_table() -> str:
-    """The info entries as a reStructuredText table (name, unit, meaning)."""
-    rows = [("name", "unit", "meaning")] + [(i.name, i.units, i.text) for i in INFOS]
-    widths = [max(len(r[k]) for r in rows) for k in range(3)]
-    rule = "  ".join("=" * w for w in widths)
-    body = ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip()
-            for r in rows]
-    return "\n".join([rule, body[0], rule, *body[1:], rule])

@@ -36,6 +36,8 @@ and the SOC, and :meth:`PeakShavingPolicy.from_env` refuses such an env.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 __all__ = ["PeakShavingPolicy", "highpass_coefficients"]
@@ -141,12 +143,10 @@ class PeakShavingPolicy:
                              "with 'available' or 'tracking' action 1 is a fraction of a "
                              "range that varies with shaft speed and SOC")
         facts = core.plant_facts
-        if "brake_power_port" not in facts.observation_scales:
-            raise ValueError("PeakShavingPolicy needs the observation 'brake_power_port' "
-                             f"(and its stbd, engine speed and soc); observed: "
-                             f"{', '.join(core.observation_names)}")
+        # a missing observation is refused by the constructor, before the scale is checked
         return cls(core.observation_names, cfg.action_mode, cfg.control_interval,
-                   facts.observation_scales["brake_power_port"], facts.torque_per_action,
+                   facts.observation_scales.get("brake_power_port", math.nan),
+                   facts.torque_per_action,
                    facts.machine_speed_ratio * facts.setpoint_speed, **kwargs)
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):

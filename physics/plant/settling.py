@@ -83,13 +83,10 @@ def settle(builder: PlantBuilder, seconds: float, *, min_steps: int = 0,
                            f"{L.STATUS_NAMES[int(out[L.O_STATUS])]}")
     state[b.idx[L.I_TIME]] = 0.0
     heel = b.scenario.initial_roll_deg
-    if heel and n > 0:
+    if heel:
         i0 = b.idx[L.I_SK]
         state[i0 + SL.S_ROLL] += math.radians(heel)
         memory = b.new_memory(state)
-        sk = state[i0:i0 + b.idx[L.I_N_SK]]
-        write_outputs(model, sk, pw, state, control, dt, out)
-    elif heel:
-        state[b.idx[L.I_SK] + SL.S_ROLL] += math.radians(heel)
-        memory = b.new_memory(state)
+        if n > 0:       # with no step there are no outputs to show it in
+            write_outputs(model, state[i0:i0 + b.idx[L.I_N_SK]], pw, state, control, dt, out)
     return Settled(state=state, memory=memory, out=out)
