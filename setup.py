@@ -22,7 +22,7 @@ setup(
     packages=code_packages + config_packages,
     package_dir=package_dir,
     package_data={"physics": ["data/*/*.nc", "data/*/*.npz"],
-                  "agents": ["policies/*/*.zip", "policies/*/*.pkl", "policies/*/*.yaml",
+                  "agents": ["policies/*/*.pt", "policies/*/*.npz", "policies/*/*.yaml",
                              "policies/*/*.json", "policies/*/*.md"],
                   **{p: ["*.yaml", "*.md"] for p in config_packages}},
 )

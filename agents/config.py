@@ -10,6 +10,7 @@ naming the file, the key, the value and the allowed range.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from physics.config.base import param
@@ -85,6 +86,10 @@ class EvalConfig:
                           "seas at every evaluation)")
 
 
+_RUN_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}")
+"""A run name: one folder name inside ``--out``."""
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     """One training run (see the module docstring)."""
@@ -122,8 +127,9 @@ class TrainConfig:
     checkpoint_freq: int = param(50_000, unit="env steps", ge=1, le=1_000_000_000,
                                  doc="env steps (all ships) between checkpoints")
     init_policy: str | None = param(
-        None, doc="fine-tuning: a trained policy folder (model.zip, vecnormalize.pkl, "
-                  "policy.yaml; a path, relative to the working directory) whose weights and "
+        None, doc="fine-tuning: a trained policy folder (agents.policy_format: manifest.json, "
+                  "policy.yaml, weights.pt, normalization.npz; a path, relative to the "
+                  "working directory) whose weights and "
                   "normalisation statistics the run starts from instead of fresh networks; "
                   "its algorithm, network, observations and the env settings that define "
                   "its actions and observations (action_mode, control_interval, "
@@ -140,6 +146,10 @@ class TrainConfig:
     def _validate(self) -> None:
         from ship_env import ENV_IDS
 
+        if not _RUN_NAME.fullmatch(self.name) or ".." in self.name:
+            raise ValueError(f"name = {self.name[:80]!r}: a run name is a folder name of "
+                             "letters, digits, '.', '_' and '-' (at most 100, no path "
+                             "separators, no '..'), so that the run stays inside --out")
         if self.env_id not in ENV_IDS:
             raise ValueError(f"env_id = {self.env_id!r} is not a registered id; allowed: "
                              + ", ".join(ENV_IDS))

@@ -1,25 +1,19 @@
 """Trained policies as the baselines are used: ``predict(obs)`` on raw env observations.
 
-A saved policy folder (``shipsim train`` writes ``<run>/best`` and ``<run>/final``; shipped
-policies live in ``agents/policies/<name>``) holds
-
-- ``model.zip``: the Stable-Baselines3 model,
-- ``vecnormalize.pkl``: the observation normalisation statistics of training,
-- ``policy.yaml``: the algorithm and the env settings it was trained on (observations, action
-  mode, fidelity ...), so an evaluation builds the env the policy expects.
-
-:class:`TrainedPolicy` normalises the observations with the frozen training statistics and
-calls the model deterministically.
+A saved policy folder is in the format of :mod:`agents.policy_format` (``policy.yaml``,
+``weights.pt``, ``normalization.npz``, ``manifest.json``): nothing in it is unpickled or
+executed. :class:`TrainedPolicy` verifies it, rebuilds the network, normalises the observations
+with the frozen training statistics and calls the network deterministically.
 """
 
 from __future__ import annotations
 
-import pickle
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
+
+from agents.policy_format import LEGACY_FILES, MANIFEST, build_sb3_policy, read_policy
 
 __all__ = ["TrainedPolicy", "SHIPPED_DIR", "shipped_policies", "resolve_policy_path"]
 
@@ -27,15 +21,19 @@ SHIPPED_DIR = Path(__file__).with_name("policies")
 """Folder of the shipped (committed) policies."""
 
 
+def _is_policy(p: Path) -> bool:
+    return (p / MANIFEST).is_file() or any((p / f).is_file() for f in LEGACY_FILES)
+
+
 def shipped_policies() -> list[str]:
-    """Names of the shipped policies (folders of :data:`SHIPPED_DIR` with a model)."""
+    """Names of the shipped policies (folders of :data:`SHIPPED_DIR` with a manifest)."""
     if not SHIPPED_DIR.is_dir():
         return []
-    return sorted(p.name for p in SHIPPED_DIR.iterdir() if (p / "model.zip").exists())
+    return sorted(p.name for p in SHIPPED_DIR.iterdir() if (p / MANIFEST).is_file())
 
 
 def resolve_policy_path(name: str | Path) -> Path:
-    """A policy folder from a path (folder or its ``model.zip``) or a shipped policy's name.
+    """A policy folder from a path (folder or a file in it) or a shipped policy's name.
 
     Raises
     ------
@@ -43,15 +41,16 @@ def resolve_policy_path(name: str | Path) -> Path:
         Naming the shipped policies when nothing matches.
     """
     p = Path(name)
-    if p.name == "model.zip":
+    if p.is_file():
         p = p.parent
-    if (p / "model.zip").exists():
+    if _is_policy(p):
         return p
     q = SHIPPED_DIR / str(name)
-    if (q / "model.zip").exists():
+    if _is_policy(q):
         return q
-    raise FileNotFoundError(f"policy {str(name)!r}: no model.zip there and no shipped policy of "
-                            f"that name; shipped: {', '.join(shipped_policies()) or 'none'}")
+    raise FileNotFoundError(f"policy {str(name)!r}: no policy folder there (manifest.json) and "
+                            f"no shipped policy of that name; shipped: "
+                            f"{', '.join(shipped_policies()) or 'none'}")
 
 
 class TrainedPolicy:
@@ -60,28 +59,26 @@ class TrainedPolicy:
     Parameters
     ----------
     path : str or Path
-        Policy folder, its ``model.zip``, or a shipped policy's name.
+        Policy folder, a file in it, or a shipped policy's name.
+
+    Raises
+    ------
+    agents.policy_format.PolicyFormatError
+        For a missing or altered file or the old pickle-based format (naming the file).
     """
 
     def __init__(self, path: str | Path):
-        from stable_baselines3 import PPO, SAC
-
         self.path = resolve_policy_path(path)
-        meta_file = self.path / "policy.yaml"
-        if not meta_file.exists():
-            raise FileNotFoundError(f"{meta_file} is missing (written by shipsim train)")
-        self.meta: dict[str, Any] = yaml.safe_load(meta_file.read_text())
-        algo = {"ppo": PPO, "sac": SAC}.get(self.meta.get("algorithm"))
-        if algo is None:
-            raise ValueError(f"{meta_file}: algorithm = {self.meta.get('algorithm')!r}; "
-                             "allowed: ppo, sac")
-        self.model = algo.load(self.path / "model.zip", device="cpu")
-        vn = self.path / "vecnormalize.pkl"
-        self._norm = None
-        if vn.exists():
-            with open(vn, "rb") as f:
-                self._norm = pickle.load(f)
+        saved = read_policy(self.path)
+        self.meta: dict[str, Any] = saved.meta
+        self.normalization = saved.normalization
+        self.policy = build_sb3_policy(saved)
         self.name = str(self.meta.get("name", self.path.name))
+        n = self.policy.observation_space.shape[0]
+        if self.normalization.obs_mean.shape != (n,):
+            raise ValueError(f"{self.path}: normalisation statistics for "
+                             f"{self.normalization.obs_mean.shape[0]} observations; the "
+                             f"network takes {n}")
 
     @property
     def env_config(self):
@@ -94,19 +91,14 @@ class TrainedPolicy:
 
     def normalize(self, observation: np.ndarray) -> np.ndarray:
         """Observations as the network saw them in training (frozen running statistics)."""
-        obs = np.asarray(observation, np.float64)
-        if self._norm is None or not self._norm.norm_obs:
-            return obs.astype(np.float32)
-        rms = self._norm.obs_rms
-        z = (obs - rms.mean) / np.sqrt(rms.var + self._norm.epsilon)
-        return np.clip(z, -self._norm.clip_obs, self._norm.clip_obs).astype(np.float32)
+        return self.normalization.normalize(observation)
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         """(action, state) for one observation (n_obs,) or a batch (n_env, n_obs)."""
         obs = np.asarray(observation)
-        expected = self.model.observation_space.shape
+        expected = self.policy.observation_space.shape
         if obs.shape[-1:] != expected:
             raise ValueError(f"observation has shape {obs.shape}; policy {self.name!r} expects "
                              f"(..., {expected[0]}) (its env: {self.path / 'policy.yaml'})")
-        action, _ = self.model.predict(self.normalize(obs), deterministic=deterministic)
+        action, _ = self.policy.predict(self.normalize(obs), deterministic=deterministic)
         return action, state

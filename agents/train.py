@@ -7,8 +7,9 @@ trains PPO or SAC with
 
 - an ``EvalCallback`` on separate ships reset with fixed seeds (the same seas at every
   evaluation; the best model is kept with its normalisation statistics),
-- checkpoints (model, normalisation statistics and replay buffer) every ``checkpoint_freq``
-  env steps, from which :func:`train` resumes,
+- checkpoints (the policy folder with optimizer state, counters and for SAC the replay
+  buffer, all plain data, :func:`_save_checkpoint`) every ``checkpoint_freq`` env steps, from
+  which :func:`train` resumes,
 - TensorBoard logs and a progress bar;
 - or, with ``init_policy``, fine-tuning of a trained policy (its weights and normalisation
   statistics, this config's hyper-parameters and learning-rate schedule).
@@ -16,9 +17,10 @@ trains PPO or SAC with
 The run folder holds::
 
     <out>/<name>/train.yaml           the configuration used (reloadable)
-    <out>/<name>/final/model.zip      the last policy, with vecnormalize.pkl and policy.yaml
-    <out>/<name>/best/model.zip       the best policy of the evaluations, the same files
-    <out>/<name>/checkpoints/         model_<steps>_steps.zip, model_vecnormalize_<steps>_steps.pkl
+    <out>/<name>/final/               the last policy (agents.policy_format: policy.yaml,
+                                      weights.pt, normalization.npz, manifest.json)
+    <out>/<name>/best/                the best policy of the evaluations, the same files
+    <out>/<name>/checkpoints/step_<steps>/  policy folders with optimizer.pt, state.json
     <out>/<name>/eval/evaluations.npz EvalCallback's record
     <out>/<name>/tb/                  TensorBoard logs
     <out>/<name>/summary.json         seeds, steps, wall time, versions, last evaluation
@@ -41,6 +43,16 @@ import numpy as np
 import yaml
 
 from agents.config import TrainConfig
+from agents.policy_format import (
+    MANIFEST,
+    WEIGHTS_FILE,
+    Normalization,
+    network_meta,
+    read_policy,
+    weights_of,
+    write_policy,
+)
+from physics.atomic import atomic_write_text
 from physics.config.base import to_mapping
 from physics.config.loader import load
 
@@ -155,22 +167,20 @@ def _init_from_policy(cfg: TrainConfig, venv, tb: Path | None):
     """(VecNormalize, model) of ``cfg.init_policy`` on ``venv``, with ``cfg``'s hyper-parameters.
 
     The weights (and for SAC the entropy coefficient; not the replay buffer) and the
-    normalisation statistics come from the policy folder; the learning-rate schedule, the
-    other hyper-parameters of ``cfg.ppo`` / ``cfg.sac`` and the seed are ``cfg``'s, so the
-    schedule runs over this run's ``total_timesteps`` from its start. Raises ValueError when
-    the folder's algorithm, network, observations or what its actions and observations mean
-    (:func:`_check_init_env`) differ from ``cfg``'s.
+    normalisation statistics come from the policy folder (read without executing anything,
+    :mod:`agents.policy_format`); the learning-rate schedule, the other hyper-parameters of
+    ``cfg.ppo`` / ``cfg.sac`` and the seed are ``cfg``'s, so the schedule runs over this run's
+    ``total_timesteps`` from its start. Raises ValueError when the folder's algorithm,
+    network, observations or what its actions and observations mean (:func:`_check_init_env`)
+    differ from ``cfg``'s.
     """
-    from stable_baselines3.common.vec_env import VecNormalize
-
     folder = Path(cfg.init_policy)
-    files = [folder / "model.zip", folder / "vecnormalize.pkl", folder / POLICY_FILE]
-    missing = [str(f) for f in files if not f.exists()]
-    if missing:
-        raise FileNotFoundError(f"init_policy = {cfg.init_policy!r}: missing " + ", ".join(missing)
-                                + f" (train that policy first; a relative path is taken from the "
-                                  f"working directory {Path.cwd()})")
-    meta = yaml.safe_load(files[2].read_text())
+    if not folder.is_dir():
+        raise FileNotFoundError(f"init_policy = {cfg.init_policy!r}: no such folder (train that "
+                                f"policy first; a relative path is taken from the working "
+                                f"directory {Path.cwd()})")
+    saved = read_policy(folder)
+    meta = saved.meta
     if meta.get("algorithm") != cfg.algorithm:
         raise ValueError(f"init_policy = {cfg.init_policy!r} is a {meta.get('algorithm')!r} "
                          f"policy; this run's algorithm is {cfg.algorithm!r}")
@@ -179,30 +189,41 @@ def _init_from_policy(cfg: TrainConfig, venv, tb: Path | None):
     if list(theirs or []) != list(mine):
         raise ValueError(f"init_policy = {cfg.init_policy!r} observes {theirs}; this run's env "
                          f"observes {mine}: they must be the same")
-    _check_init_env(cfg, meta, files[2])
+    _check_init_env(cfg, meta, folder / POLICY_FILE)
     h = cfg.ppo if cfg.algorithm == "ppo" else cfg.sac
-    venv = VecNormalize.load(str(files[1]), venv)
-    venv.training = True
-    venv.norm_obs, venv.norm_reward = cfg.normalize_observations, cfg.normalize_reward
-    venv.clip_obs, venv.gamma = cfg.clip_observations, cfg.gamma
-    lr = _learning_rate(h)
-    over: dict[str, Any] = {"learning_rate": lr, "gamma": h.gamma, "batch_size": h.batch_size,
-                            "seed": cfg.seed}
-    if cfg.algorithm == "ppo":
-        over.update(n_steps=h.n_steps, n_epochs=h.n_epochs, gae_lambda=h.gae_lambda,
-                    clip_range=h.clip_range, ent_coef=h.ent_coef, vf_coef=h.vf_coef,
-                    max_grad_norm=h.max_grad_norm)
-    else:
-        over.update(buffer_size=h.buffer_size, learning_starts=h.learning_starts, tau=h.tau,
-                    train_freq=h.train_freq, gradient_steps=h.gradient_steps)
-    model = _algorithm(cfg).load(files[0], env=venv, device="cpu", custom_objects=over,
-                                 tensorboard_log=None if tb is None else str(tb))
-    arch = list(model.policy_kwargs.get("net_arch", []))
-    if arch != list(h.net_arch):
+    arch = (meta.get("network") or {}).get("net_arch")
+    if list(arch or []) != list(h.net_arch):
         raise ValueError(f"init_policy = {cfg.init_policy!r} has net_arch {arch}; this run's "
                          f"is {list(h.net_arch)}: they must be the same")
-    model.set_random_seed(cfg.seed)
+    venv = _normalized(cfg, venv)
+    saved.normalization.apply_to(venv)
+    model = _new_model(cfg, venv, tb)
+    _load_weights(model, saved)
     return venv, model
+
+
+def _normalized(cfg: TrainConfig, venv):
+    """``venv`` wrapped in a training ``VecNormalize`` with ``cfg``'s settings."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    return VecNormalize(venv, norm_obs=cfg.normalize_observations,
+                        norm_reward=cfg.normalize_reward, clip_obs=cfg.clip_observations,
+                        gamma=cfg.gamma)
+
+
+def _load_weights(model, saved) -> None:
+    """Load a read policy folder's tensors into an SB3 model (policy; SAC's entropy)."""
+    import torch
+
+    try:
+        model.policy.load_state_dict(saved.weights["policy"])
+    except RuntimeError as exc:
+        raise ValueError(f"{saved.folder / WEIGHTS_FILE} does not fit this run's network: "
+                         f"{str(exc)[:300]}") from exc
+    log_ent = saved.weights.get("log_ent_coef")
+    if log_ent is not None and getattr(model, "log_ent_coef", None) is not None:
+        with torch.no_grad():
+            model.log_ent_coef.copy_(log_ent)
 
 
 def _init_env_fields(env) -> list[str]:
@@ -268,32 +289,96 @@ def _policy_meta(cfg: TrainConfig) -> dict[str, Any]:
             "env": env, "seed": cfg.seed}
 
 
-def _save_policy(model, venv, folder: Path, cfg: TrainConfig) -> None:
-    folder.mkdir(parents=True, exist_ok=True)
-    model.save(folder / "model.zip")
-    venv.save(str(folder / "vecnormalize.pkl"))
-    (folder / POLICY_FILE).write_text(yaml.safe_dump(_policy_meta(cfg), sort_keys=False))
+def _save_policy(model, venv, folder: Path, cfg: TrainConfig,
+                 extra: dict[str, bytes] | None = None) -> None:
+    """Write ``model`` and ``venv``'s statistics as a policy folder (agents.policy_format)."""
+    meta = _policy_meta(cfg)
+    meta["network"] = network_meta(model)
+    write_policy(folder, meta, weights_of(model), Normalization.from_vecnormalize(venv),
+                 extra=extra)
 
 
-def _checkpoint_pair(path: Path) -> tuple[Path, int]:
-    """(VecNormalize file, steps) of a checkpoint ``model_<steps>_steps.zip``."""
-    m = re.fullmatch(r"(.*)_(\d+)_steps\.zip", path.name)
-    if m is None:
-        raise ValueError(f"resume = {str(path)!r}: expected a checkpoint "
-                         "'<prefix>_<steps>_steps.zip' written by shipsim train")
-    vn = path.with_name(f"{m.group(1)}_vecnormalize_{m.group(2)}_steps.pkl")
-    if not vn.exists():
-        raise FileNotFoundError(f"resume: the normalisation statistics {vn} of checkpoint "
-                                f"{path} are missing")
-    return vn, int(m.group(2))
+def _optimizers(model) -> dict[str, Any]:
+    """The model's torch optimizers by name (PPO: policy; SAC: actor, critic, entropy)."""
+    if hasattr(model, "actor"):
+        opts = {"actor": model.actor.optimizer, "critic": model.critic.optimizer}
+        if getattr(model, "ent_coef_optimizer", None) is not None:
+            opts["ent_coef"] = model.ent_coef_optimizer
+        return opts
+    return {"policy": model.policy.optimizer}
+
+
+_BUFFER_FIELDS = ("observations", "next_observations", "actions", "rewards", "dones",
+                  "timeouts")
+
+
+def _save_checkpoint(model, venv, folder: Path, cfg: TrainConfig) -> None:
+    """A resumable checkpoint: the policy folder plus optimizer state, counters and buffer.
+
+    ``optimizer.pt`` (tensors, read with ``weights_only=True``), ``state.json`` (env steps and
+    gradient updates) and for SAC ``replay_buffer.npz`` (plain arrays), all in the manifest.
+    """
+    import io
+
+    import torch
+
+    buf = io.BytesIO()
+    torch.save({k: o.state_dict() for k, o in _optimizers(model).items()}, buf)
+    state = {"num_timesteps": int(model.num_timesteps), "n_updates": int(model._n_updates)}
+    extra = {"optimizer.pt": buf.getvalue(), "state.json": json.dumps(state).encode()}
+    rb = getattr(model, "replay_buffer", None)
+    if rb is not None:
+        b = io.BytesIO()
+        arrays = {k: getattr(rb, k) for k in _BUFFER_FIELDS if getattr(rb, k, None) is not None}
+        np.savez(b, pos=np.int64(rb.pos), full=np.bool_(rb.full), **arrays)
+        extra["replay_buffer.npz"] = b.getvalue()
+    _save_policy(model, venv, folder, cfg, extra=extra)
+
+
+def _resume(cfg: TrainConfig, venv, ckpt: Path, tb: Path | None):
+    """(VecNormalize, model, steps) from a checkpoint folder of :func:`_save_checkpoint`."""
+    import torch
+
+    saved = read_policy(ckpt)
+    for name in ("optimizer.pt", "state.json"):
+        if not (ckpt / name).is_file():
+            raise FileNotFoundError(f"resume: {ckpt / name} is missing (not a checkpoint)")
+    venv = _normalized(cfg, venv)
+    saved.normalization.apply_to(venv)
+    model = _new_model(cfg, venv, tb)
+    _load_weights(model, saved)
+    opt = torch.load(ckpt / "optimizer.pt", map_location="cpu", weights_only=True)
+    for name, o in _optimizers(model).items():
+        o.load_state_dict(opt[name])
+    state = json.loads((ckpt / "state.json").read_text())
+    model.num_timesteps = int(state["num_timesteps"])
+    model._n_updates = int(state["n_updates"])
+    rb_file = ckpt / "replay_buffer.npz"
+    if getattr(model, "replay_buffer", None) is not None and rb_file.is_file():
+        rb = model.replay_buffer
+        with np.load(rb_file, allow_pickle=False) as data:
+            for k in _BUFFER_FIELDS:
+                if k in data.files:
+                    getattr(rb, k)[...] = data[k]
+            rb.pos, rb.full = int(data["pos"]), bool(data["full"])
+    return venv, model, model.num_timesteps
+
+
+def _checkpoint_steps(path: Path) -> int:
+    """Env steps of a checkpoint folder ``step_<steps>``."""
+    m = re.fullmatch(r"step_(\d+)", path.name)
+    if m is None or not path.is_dir():
+        raise ValueError(f"resume = {str(path)!r}: expected a checkpoint folder "
+                         "'<run>/checkpoints/step_<steps>' written by shipsim train")
+    return int(m.group(1))
 
 
 def latest_checkpoint(run_dir: str | Path) -> Path | None:
-    """The checkpoint with the most steps in ``<run_dir>/checkpoints`` (None if none)."""
+    """The checkpoint folder with the most steps in ``<run_dir>/checkpoints`` (None if none)."""
     found = []
-    for p in Path(run_dir, "checkpoints").glob("model_*_steps.zip"):
-        m = re.fullmatch(r"model_(\d+)_steps\.zip", p.name)
-        if m:
+    for p in Path(run_dir, "checkpoints").glob("step_*"):
+        m = re.fullmatch(r"step_(\d+)", p.name)
+        if m and (p / "manifest.json").is_file():
             found.append((int(m.group(1)), p))
     return max(found)[1] if found else None
 
@@ -309,7 +394,7 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
     out : path
         Parent folder of the run folder ``<out>/<cfg.name>``.
     resume : path, optional
-        A checkpoint ``model_<steps>_steps.zip`` of this run (or ``"latest"``): training goes
+        A checkpoint folder ``<run>/checkpoints/step_<steps>`` (or ``"latest"``): training goes
         on from it up to ``cfg.total_timesteps``; the evaluation record and the best mean
         reward carry on from ``eval/evaluations.npz`` (:func:`_restore_evaluations`).
     progress : bool
@@ -321,7 +406,6 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
     from stable_baselines3.common.callbacks import (
         BaseCallback,
         CallbackList,
-        CheckpointCallback,
         EvalCallback,
     )
     from stable_baselines3.common.utils import set_random_seed
@@ -329,7 +413,7 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
 
     run = Path(out) / cfg.name
     run.mkdir(parents=True, exist_ok=True)
-    (run / "train.yaml").write_text(yaml.safe_dump(to_mapping(cfg), sort_keys=False))
+    atomic_write_text(run / "train.yaml", yaml.safe_dump(to_mapping(cfg), sort_keys=False))
     torch.set_num_threads(cfg.torch_threads)
     set_random_seed(cfg.seed)
     venv = make_training_env(cfg, cfg.n_envs)
@@ -343,19 +427,12 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
         ckpt = latest_checkpoint(run) if str(resume) == "latest" else Path(resume)
         if ckpt is None:
             raise FileNotFoundError(f"resume = 'latest': no checkpoint in {run / 'checkpoints'}")
-        vn_path, done_steps = _checkpoint_pair(ckpt)
-        venv = VecNormalize.load(str(vn_path), venv)
-        model = _algorithm(cfg).load(ckpt, env=venv, device="cpu",
-                                     tensorboard_log=None if tb is None else str(tb))
-        buf = ckpt.with_name(vn_path.name.replace("_vecnormalize_", "_replay_buffer_"))
-        if cfg.algorithm == "sac" and buf.exists():
-            model.load_replay_buffer(buf)
+        _checkpoint_steps(ckpt)
+        venv, model, done_steps = _resume(cfg, venv, ckpt, tb)
     elif cfg.init_policy is not None:
         venv, model = _init_from_policy(cfg, venv, tb)
     else:
-        venv = VecNormalize(venv, norm_obs=cfg.normalize_observations,
-                            norm_reward=cfg.normalize_reward, clip_obs=cfg.clip_observations,
-                            gamma=cfg.gamma)
+        venv = _normalized(cfg, venv)
         model = _new_model(cfg, venv, tb)
     eval_env = VecNormalize(eval_env, training=False, norm_obs=cfg.normalize_observations,
                             norm_reward=False, clip_obs=cfg.clip_observations, gamma=cfg.gamma)
@@ -375,10 +452,16 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
     if resume is not None:
         _restore_evaluations(evalcb, run / "eval" / "evaluations.npz", done_steps,
                              cfg.eval.n_episodes)
-    ckpt_cb = CheckpointCallback(save_freq=max(1, cfg.checkpoint_freq // n),
-                                 save_path=str(run / "checkpoints"), name_prefix="model",
-                                 save_vecnormalize=True,
-                                 save_replay_buffer=cfg.algorithm == "sac")
+    class _Checkpoint(BaseCallback):
+        """Every ``checkpoint_freq`` env steps: ``checkpoints/step_<steps>``."""
+
+        def _on_step(self) -> bool:
+            if self.n_calls % max(1, cfg.checkpoint_freq // n) == 0:
+                _save_checkpoint(self.model, venv,
+                                 run / "checkpoints" / f"step_{self.model.num_timesteps}", cfg)
+            return True
+
+    ckpt_cb = _Checkpoint()
     remaining = cfg.total_timesteps - done_steps
     t0 = time.perf_counter()
     if remaining > 0:
@@ -386,11 +469,13 @@ def train(cfg: TrainConfig, out: str | Path = "runs", *, resume: str | Path | No
                     progress_bar=progress, reset_num_timesteps=resume is None,
                     tb_log_name=cfg.algorithm)
     wall = time.perf_counter() - t0
+    # the end state after the last update, resumable (a mid-run checkpoint precedes its update)
+    _save_checkpoint(model, venv, run / "checkpoints" / f"step_{model.num_timesteps}", cfg)
     _save_policy(model, venv, run / "final", cfg)
-    if not (run / "best" / "model.zip").exists():
+    if not (run / "best" / MANIFEST).exists():
         _save_policy(model, venv, run / "best", cfg)
     summary = _summary(cfg, model, evalcb, wall, done_steps)
-    (run / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    atomic_write_text(run / "summary.json", json.dumps(summary, indent=2) + "\n")
     venv.close()
     eval_env.close()
     return run

@@ -18,6 +18,7 @@ from shipsim.commands import (
     engine,
     evaluate,
     hydro,
+    policy,
     propeller,
     seakeeping,
     simulate,
@@ -28,7 +29,7 @@ from shipsim.commands import (
 __all__ = ["main", "build_parser", "COMMANDS"]
 
 COMMANDS = (demo, simulate, compare, waves, hydro, seakeeping, engine, propeller, train,
-            evaluate)
+            evaluate, policy)
 """The sub-command modules, each with a ``register(subparsers)`` function."""
 
 

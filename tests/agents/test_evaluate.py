@@ -106,6 +106,7 @@ def test_trained_policy_keeps_its_env_settings(tmp_path):
 
     from agents.evaluate import EVALUATION_ENV_FIELDS, policy_spec
     from agents.policy import resolve_policy_path
+    from agents.policy_format import write_manifest
     from ship_env.config import EnvConfig
 
     src = resolve_policy_path("ppo_pto_pti_head_hs6.5")
@@ -114,6 +115,7 @@ def test_trained_policy_keeps_its_env_settings(tmp_path):
     meta = yaml.safe_load((dst / "policy.yaml").read_text())
     meta["env"].update(machine_action="available", available_speed_margin=0.03)
     (dst / "policy.yaml").write_text(yaml.safe_dump(meta, sort_keys=False))
+    write_manifest(dst)
     spec = policy_spec(str(dst))
     names = {f.name for f in dataclasses.fields(EnvConfig)}
     assert set(spec.env) == names - set(EVALUATION_ENV_FIELDS)

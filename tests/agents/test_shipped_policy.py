@@ -23,7 +23,8 @@ def test_shipped_policy_files_and_configs(name):
     import yaml
 
     folder = SHIPPED_DIR / name
-    for f in ("model.zip", "vecnormalize.pkl", "policy.yaml", "train.yaml", "summary.json"):
+    for f in ("manifest.json", "weights.pt", "normalization.npz", "policy.yaml", "train.yaml",
+              "summary.json"):
         assert (folder / f).exists(), f
     assert sum(p.stat().st_size for p in folder.iterdir()) < 2_000_000   # "small"
     cfg = from_mapping(TrainConfig, yaml.safe_load((folder / "train.yaml").read_text()))
@@ -40,7 +41,7 @@ def test_shipped_policy_acts_within_bounds(name):
     pol = TrainedPolicy(name)
     venv = ShipPropulsionVectorEnv(2, **env_kwargs(pol.env_config))
     obs, _ = venv.reset(seed=[1, 2])
-    policy = pol.model.policy
+    policy = pol.policy
     for _ in range(5):
         a, _ = pol.predict(obs)
         assert a.shape == venv.action_space.shape

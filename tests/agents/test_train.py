@@ -65,11 +65,12 @@ def test_cli_train_smoke_then_resume(tiny_config, tmp_path):
     assert main(["train", str(cfg), "--total-timesteps", "128", "--out", str(out),
                  "--no-progress"]) == 0
     run = out / "tiny"
-    for f in ("train.yaml", "summary.json", "final/model.zip", "final/vecnormalize.pkl",
-              "final/policy.yaml", "best/model.zip", "eval/evaluations.npz",
-              "checkpoints/model_128_steps.zip",
-              "checkpoints/model_vecnormalize_128_steps.pkl"):
+    for f in ("train.yaml", "summary.json", "final/weights.pt", "final/normalization.npz",
+              "final/policy.yaml", "final/manifest.json", "best/manifest.json",
+              "eval/evaluations.npz", "checkpoints/step_128/manifest.json",
+              "checkpoints/step_128/optimizer.pt", "checkpoints/step_128/state.json"):
         assert (run / f).exists(), f
+    assert not list(run.rglob("*.pkl")) and not list(run.rglob("*.zip"))
     assert any((run / "tb").rglob("events.out.tfevents*"))
     s = json.loads((run / "summary.json").read_text())
     assert s["total_timesteps"] == 128 and s["seed"] == 0
@@ -89,7 +90,7 @@ def test_cli_train_smoke_then_resume(tiny_config, tmp_path):
     assert ev["timesteps"].tolist() == [128]
     ev["results"] = np.full_like(ev["results"], 1e6)
     np.savez(run / "eval" / "evaluations.npz", **ev)
-    best = (run / "best" / "model.zip").read_bytes()
+    best = (run / "best" / "weights.pt").read_bytes()
     assert main(["train", str(cfg), "--total-timesteps", "256", "--out", str(out),
                  "--no-progress", "--resume", "latest"]) == 0
     s = json.loads((run / "summary.json").read_text())
@@ -99,7 +100,7 @@ def test_cli_train_smoke_then_resume(tiny_config, tmp_path):
     ev = np.load(run / "eval" / "evaluations.npz")
     assert ev["timesteps"].tolist() == [128, 256] and ev["results"].shape == (2, 2)
     assert ev["ep_lengths"].shape == (2, 2)
-    assert (run / "best" / "model.zip").read_bytes() == best
+    assert (run / "best" / "weights.pt").read_bytes() == best
 
 
 def test_cli_train_bad_resume(tiny_config, tmp_path, capsys):
@@ -110,8 +111,8 @@ def test_cli_train_bad_resume(tiny_config, tmp_path, capsys):
 
 
 def _params(run):
-    model = TrainedPolicy(run / "final").model
-    return {k: v.clone() for k, v in model.policy.state_dict().items()}
+    policy = TrainedPolicy(run / "final").policy
+    return {k: v.clone() for k, v in policy.state_dict().items()}
 
 
 def test_same_seed_same_training(tiny_config, tmp_path):
@@ -193,7 +194,7 @@ def test_training_over_two_scenarios(tiny_config, tmp_path):
     assert min(speed[:2]) > max(speed[2:]) + 2.0
     venv.close()
     run = train(cfg, tmp_path, progress=False, tensorboard=False)
-    assert (run / "final" / "model.zip").exists()
+    assert (run / "final" / "manifest.json").exists()
     with pytest.raises(ConfigError, match="n_envs = 3"):
         load_train_config(tiny_config(name="bad.yaml", n_envs=3,
                                       extra_scenarios=["scenarios/parametric_roll.yaml"]))
@@ -202,7 +203,7 @@ def test_training_over_two_scenarios(tiny_config, tmp_path):
 def test_learning_rate_anneals_linearly(tiny_config, tmp_path):
     """ppo.learning_rate_final: the Adam step size goes linearly from learning_rate to it over
     total_timesteps (SB3 counts the progress over the whole run, resumed steps included); the
-    schedule is saved with the model."""
+    optimizer state is saved with the checkpoint."""
     from agents.train import LinearLearningRate
 
     sched = LinearLearningRate(3e-4, 3e-5)
@@ -212,11 +213,10 @@ def test_learning_rate_anneals_linearly(tiny_config, tmp_path):
     out = tmp_path / "runs"
     assert main(["train", str(cfg), "--total-timesteps", "128", "--out", str(out),
                  "--no-progress"]) == 0
-    model = TrainedPolicy(out / "tiny" / "final").model
-    assert model.lr_schedule(1.0) == pytest.approx(1e-3)
-    assert model.lr_schedule(0.5) == pytest.approx(5.5e-4)
+    opt = torch.load(out / "tiny" / "checkpoints" / "step_128" / "optimizer.pt",
+                     weights_only=True)
     # the one update (after the one rollout of 2 x 64 steps) ran at the end: the final rate
-    assert model.policy.optimizer.param_groups[0]["lr"] == pytest.approx(1e-4)
+    assert opt["policy"]["param_groups"][0]["lr"] == pytest.approx(1e-4)
     with pytest.raises(ConfigError, match="learning_rate_final"):
         from_mapping(TrainConfig, {"name": "x", "ppo": {"learning_rate_final": -1.0}})
 
@@ -243,16 +243,16 @@ def test_fine_tuning_starts_from_the_policy(tiny_config, tmp_path):
     pa = _params(src)
     for k, v in model.policy.state_dict().items():
         assert torch.equal(pa[k], v), k
-    vs = TrainedPolicy(init)._norm
-    np.testing.assert_array_equal(venv.obs_rms.mean, vs.obs_rms.mean)
-    assert venv.obs_rms.count == vs.obs_rms.count and venv.training
+    vs = TrainedPolicy(init).normalization
+    np.testing.assert_array_equal(venv.obs_rms.mean, vs.obs_mean)
+    assert venv.obs_rms.count == vs.obs_count and venv.training
     assert model.lr_schedule(1.0) == pytest.approx(1e-3) and model.n_epochs == 3
     venv.close()
     run = train(cfg, out, progress=False, tensorboard=False)
     assert any(not torch.equal(pa[k], v) for k, v in _params(run).items())
     s = json.loads((run / "summary.json").read_text())
     assert s["init_policy"] == init and s["total_timesteps"] == 128
-    assert TrainedPolicy(run / "final")._norm.obs_rms.count > vs.obs_rms.count
+    assert TrainedPolicy(run / "final").normalization.obs_count > vs.obs_count
     with pytest.raises(ValueError, match="net_arch"):
         train(tuned("arch.yaml", ppo={"net_arch": [8]}), out, progress=False,
               tensorboard=False)
@@ -261,7 +261,7 @@ def test_fine_tuning_starts_from_the_policy(tiny_config, tmp_path):
               progress=False, tensorboard=False)
     with pytest.raises(ValueError, match="'ppo' policy"):
         train(tuned("sac.yaml", algorithm="sac"), out, progress=False, tensorboard=False)
-    with pytest.raises(FileNotFoundError, match="init_policy.*missing"):
+    with pytest.raises(FileNotFoundError, match="init_policy.*no such folder"):
         train(load_train_config(tiny_config(name="none.yaml"), name="none",
                                 init_policy=str(tmp_path / "nowhere")), out,
               progress=False, tensorboard=False)

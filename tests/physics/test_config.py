@@ -212,5 +212,5 @@ def test_wheel_ships_the_configs_and_data(tmp_path):
     from agents.policy import shipped_policies
 
     for name in shipped_policies():
-        for f in ("model.zip", "vecnormalize.pkl", "policy.yaml", "train.yaml"):
+        for f in ("manifest.json", "weights.pt", "normalization.npz", "policy.yaml", "train.yaml"):
             assert f"agents/policies/{name}/{f}" in names

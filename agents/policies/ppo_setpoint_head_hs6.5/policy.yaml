@@ -64,3 +64,17 @@ env:
   obs_clip: 10.0
   history: 300.0
 seed: 0
+network:
+  policy: MlpPolicy
+  net_arch:
+  - 64
+  - 64
+  log_std_init: -1.0
+  activation: Tanh
+  n_observations: 28
+  action_low:
+  - -1.0
+  - -1.0
+  action_high:
+  - 1.0
+  - 1.0
