@@ -26,11 +26,13 @@ import hashlib
 import importlib.resources
 import json
 import os
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
+from physics.atomic import atomic_path, builder_lock
 from physics.config.base import to_mapping
 from physics.config.hull import ShipConfig
 from physics.constants import G
@@ -39,7 +41,8 @@ from physics.hull.mesh import HullMesh
 from physics.hull.ropax import ropax_hull
 
 __all__ = ["DOF_NAMES", "database_key", "cache_dir", "find_database", "load_database",
-           "build_database", "bem_frequencies", "bem_mesh", "FORMAT_VERSION"]
+           "build_database", "bem_frequencies", "bem_mesh", "FORMAT_VERSION", "DatabaseError",
+           "check_database", "stored_database_problem"]
 
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 FORMAT_VERSION = 2
@@ -97,17 +100,90 @@ def find_database(cfg: ShipConfig, key: str | None = None) -> Path | None:
     return None
 
 
+class DatabaseError(ValueError):
+    """A stored database that cannot be used: unreadable, or not what its key promises."""
+
+
+_PASSIVITY_TOL = 1.0e-6
+"""Relative tolerance of the damping check: the symmetric part of B(omega) may have
+eigenvalues down to -tol x its largest (the shipped database's least is -2e-9 of it, numerical
+noise at the lowest frequencies where B vanishes)."""
+
+
+def check_database(ds, cfg: ShipConfig, key: str, path: str | Path) -> None:
+    """Check a loaded database against what ``cfg`` and ``key`` require.
+
+    The stored key and format version, the frequency grid (:func:`bem_frequencies`), the
+    headings (``cfg.hydro.headings_deg``), every variable finite, and the radiation damping
+    passive (the symmetric part of B(omega) positive semi-definite to :data:`_PASSIVITY_TOL`,
+    so that radiation takes energy out of the motions, never puts it in).
+
+    Raises
+    ------
+    DatabaseError
+        Naming ``path`` and what failed.
+    """
+    where = f"hydrodynamic database {path}"
+    if ds.attrs.get("key") != key:
+        raise DatabaseError(f"{where}: its key {ds.attrs.get('key')!r} is not the file name's "
+                            f"and the ship's {key!r}")
+    if int(ds.attrs.get("format_version", -1)) != FORMAT_VERSION:
+        raise DatabaseError(f"{where}: format version {ds.attrs.get('format_version')!r}; "
+                            f"expected {FORMAT_VERSION}")
+    required = ("added_mass", "radiation_damping", "added_mass_inf", "added_mass_zero",
+                "excitation_re", "excitation_im", "froude_krylov_re", "froude_krylov_im",
+                "diffraction_re", "diffraction_im")
+    missing = [v for v in required if v not in ds.data_vars]
+    if missing:
+        raise DatabaseError(f"{where}: missing variables {', '.join(missing)}")
+    omega = np.asarray(ds.omega.values, float)
+    expected = bem_frequencies(cfg)
+    if omega.shape != expected.shape or not np.allclose(omega, expected, rtol=1e-9):
+        raise DatabaseError(f"{where}: its {omega.size} frequencies are not the config's "
+                            f"{expected.size} from {expected[0]} to {expected[-1]} rad/s")
+    headings = np.sort(np.asarray(ds.heading.values, float))
+    want = np.sort(np.radians(cfg.hydro.headings_deg))
+    if headings.shape != want.shape or not np.allclose(headings, want, atol=1e-9):
+        raise DatabaseError(f"{where}: headings {np.degrees(headings).round(3).tolist()} deg; "
+                            f"the config has {sorted(cfg.hydro.headings_deg)} deg")
+    for name in required:
+        if not np.all(np.isfinite(ds[name].values)):
+            raise DatabaseError(f"{where}: {name} holds non-finite values")
+    b = np.asarray(ds.radiation_damping.values, float)
+    sym = 0.5 * (b + np.swapaxes(b, 1, 2))
+    eig = np.linalg.eigvalsh(sym)
+    scale = np.maximum(np.abs(eig).max(axis=1), 1e-300)
+    worst = int(np.argmin(eig[:, 0] / scale))
+    if eig[worst, 0] < -_PASSIVITY_TOL * scale[worst]:
+        raise DatabaseError(f"{where}: radiation damping is not passive at omega = "
+                            f"{omega[worst]:.3f} rad/s (least eigenvalue of its symmetric "
+                            f"part {eig[worst, 0]:.3g}, largest {scale[worst]:.3g}): the "
+                            "radiation would feed energy into the motions")
+
+
+def _read(path: Path):
+    import xarray as xr
+
+    try:
+        with xr.open_dataset(path, engine="h5netcdf") as ds:
+            return ds.load()
+    except (OSError, ValueError, KeyError, RuntimeError) as exc:
+        raise DatabaseError(f"hydrodynamic database {path} cannot be read ({type(exc).__name__}"
+                            f": {str(exc)[:200]}); it is probably truncated or corrupt") from exc
+
+
 def load_database(cfg: ShipConfig):
-    """Open the ship's database (committed or cached) as an :class:`xarray.Dataset`.
+    """Open and check the ship's database (committed or cached) as an :class:`xarray.Dataset`.
 
     Raises
     ------
     FileNotFoundError
         If none is stored for this hull and these settings: it names the key and the command
         that builds it.
+    DatabaseError
+        If the stored file is unreadable or fails :func:`check_database`: it names the file
+        and how to rebuild it.
     """
-    import xarray as xr
-
     key = database_key(cfg)
     path = find_database(cfg, key)
     if path is None:
@@ -115,8 +191,22 @@ def load_database(cfg: ShipConfig):
             f"no hydrodynamic database for ship '{cfg.name}' with key {key} (hull mesh and hydro "
             f"settings) in {_package_dir()} or {cache_dir()}; build it with "
             f"`shipsim hydro build <ship.yaml>` (needs the 'hydro' extra, Capytaine)")
-    with xr.open_dataset(path, engine="h5netcdf") as ds:
-        return ds.load()
+    try:
+        ds = _read(path)
+        check_database(ds, cfg, key, path)
+    except DatabaseError as exc:
+        raise DatabaseError(f"{exc}. Rebuild it with `shipsim hydro build <ship.yaml>` (a "
+                            "corrupt cache file is replaced)") from None
+    return ds
+
+
+def stored_database_problem(cfg: ShipConfig, path: Path, key: str) -> str | None:
+    """Why the stored file ``path`` cannot be used for ``cfg`` (None if it can)."""
+    try:
+        check_database(_read(path), cfg, key, path)
+    except DatabaseError as exc:
+        return str(exc)
+    return None
 
 
 def _to_project_dataset(capy, cfg: ShipConfig, eq, key: str, n_panels: int, n_lid: int):
@@ -202,21 +292,40 @@ def build_database(cfg: ShipConfig, *, out_dir: str | Path | None = None,
     progress : callable, optional
         ``progress(done, total, elapsed_s)`` after each frequency.
     force : bool
-        Solve even if a database with the same key is stored.
+        Solve even if a valid database with the same key is stored (a stored file that fails
+        :func:`check_database` is solved again without it).
+
+    Concurrent builders of one database take turns (:func:`physics.atomic.builder_lock`); the
+    file is written under a unique temporary name and moved into place, so a reader finds a
+    whole database or none.
 
     Returns
     -------
     Path
         The NetCDF file.
     """
-    from physics.hydro.bem import bem_body, solve_database
-
     mesh = bem_mesh(cfg)
     key = database_key(cfg, mesh)
     folder = Path(out_dir) if out_dir is not None else cache_dir()
     path = folder / f"{cfg.name}-{key}.nc"
-    if path.is_file() and not force:
-        return path
+    with builder_lock(path):
+        # first writer wins: a builder that waited for the lock finds the finished file
+        if path.is_file() and not force:
+            problem = stored_database_problem(cfg, path, key)
+            if problem is None:
+                return path
+            warnings.warn(f"{problem}; solving it again", stacklevel=2)
+        ds = _solve(cfg, mesh, key, progress)
+        encoding = {v: {"zlib": True, "complevel": 4} for v in ds.data_vars}
+        with atomic_path(path) as tmp:
+            ds.to_netcdf(tmp, engine="h5netcdf", encoding=encoding)
+    return path
+
+
+def _solve(cfg: ShipConfig, mesh: HullMesh, key: str, progress):
+    """The BEM solve of :func:`build_database`, as the stored dataset."""
+    from physics.hydro.bem import bem_body, solve_database
+
     # the BEM mesh floats at the configured design draft and trim (the equilibrium of the mass
     # and CG on the default mesh, checked in the tests): its waterline row then lies exactly on
     # the free surface; re-solving the equilibrium on the coarser BEM mesh would move it by
@@ -228,10 +337,4 @@ def build_database(cfg: ShipConfig, *, out_dir: str | Path | None = None,
     capy = solve_database(body, bem_frequencies(cfg), np.radians(cfg.hydro.headings_deg),
                           rho=cfg.water_density, g=G, progress=progress)
     n_lid = 0 if body.lid_mesh is None else int(body.lid_mesh.nb_faces)
-    ds = _to_project_dataset(capy, cfg, eq, key, int(body.mesh.nb_faces), n_lid)
-    folder.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    encoding = {v: {"zlib": True, "complevel": 4} for v in ds.data_vars}
-    ds.to_netcdf(tmp, engine="h5netcdf", encoding=encoding)
-    tmp.replace(path)
-    return path
+    return _to_project_dataset(capy, cfg, eq, key, int(body.mesh.nb_faces), n_lid)

@@ -51,8 +51,10 @@ def _build(args) -> int:
         bem_frequencies,
         bem_mesh,
         build_database,
+        cache_dir,
         database_key,
         find_database,
+        stored_database_problem,
     )
 
     cfg = _load(args.ship)
@@ -60,8 +62,13 @@ def _build(args) -> int:
     key = database_key(cfg, mesh)
     found = find_database(cfg, key)
     if found is not None and not args.force and args.out is None:
-        print(f"database for '{cfg.name}' (key {key}) already stored: {found}")
-        return 0
+        problem = stored_database_problem(cfg, found, key)
+        if problem is None:
+            print(f"database for '{cfg.name}' (key {key}) already stored: {found}")
+            return 0
+        if found.parent != cache_dir():
+            raise ValueError(f"{problem}; it is part of the installed package: reinstall it")
+        print(f"{problem}; solving it again")
     n_w = len(bem_frequencies(cfg))
     n_problems = 6 * (n_w + 2) + len(cfg.hydro.headings_deg) * n_w
     # a rough a-priori estimate: a dense BEM solve costs about c N^2 per frequency (N the wet
