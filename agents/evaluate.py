@@ -192,10 +192,13 @@ SEED_LIMIT = 2**32
 
 
 def _check_duration(duration: float) -> None:
-    """Refuse a duration that is not a finite number > 0 [s]."""
+    """Refuse a duration that is not a number in (0, MAX_DURATION] [s]."""
+    from physics.config.scenario import MAX_DURATION
+
     if isinstance(duration, bool) or not isinstance(duration, int | float | np.number) \
-            or not (math.isfinite(duration) and duration > 0.0):
-        raise ValueError(f"duration = {duration!r} s; allowed: a finite number > 0 s")
+            or not (math.isfinite(duration) and 0.0 < duration <= MAX_DURATION):
+        raise ValueError(f"duration = {duration!r} s; allowed: 0 < duration <= "
+                         f"{MAX_DURATION:g} s")
 
 
 def _check_seeds(seeds: Sequence[int]) -> list[int]:
@@ -235,6 +238,11 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     if n_steps < 2:
         raise ValueError(f"duration = {duration} s is shorter than two control intervals")
     seeds = _check_seeds(seeds)
+    from physics.memory import check_memory
+
+    # about 20 recorded values per ship and control interval (the histories below)
+    check_memory(20.0 * 8 * n_steps * len(seeds), f"an evaluation of {len(seeds)} seeds x "
+                                                  f"{duration:g} s")
     venv = ShipPropulsionVectorEnv(len(seeds), scenario=scenario, parallel=parallel,
                                    max_episode_steps=n_steps + 1, **{k: v for k, v in
                                                                      env.items()

@@ -7,6 +7,11 @@ of two), which keeps both properties; the wave-sum kernel
 :func:`physics.waves.grid_kernels.grid_sum_factors` uses it. ``cache=True`` keeps
 compiled kernels on disk (``__pycache__``) so a second process starts fast.
 
+A cache file that cannot be read (truncated by a full disk or a killed process) is treated as
+a cache miss: the kernel is compiled again and the entry rewritten, with a warning naming the
+file (:func:`_recover_unreadable_cache`; numba itself would raise ``UnpicklingError`` at every
+later start).
+
 Set the environment variable ``SHIPSIM_DISABLE_JIT=1`` (or numba's own ``NUMBA_DISABLE_JIT=1``)
 to run the kernels as plain Python for debugging.
 """
@@ -14,8 +19,11 @@ to run the kernels as plain Python for debugging.
 from __future__ import annotations
 
 import os
+import pickle
+import warnings
 
 import numba
+from numba.core import caching
 
 __all__ = ["njit", "njit_parallel", "JIT_OPTIONS", "prange"]
 
@@ -25,6 +33,40 @@ JIT_OPTIONS = {"cache": True, "fastmath": False, "nogil": True, "error_model": "
 _DISABLED = os.environ.get("SHIPSIM_DISABLE_JIT", "0") == "1"
 
 prange = numba.prange
+
+_UNREADABLE = (pickle.UnpicklingError, EOFError, ValueError, TypeError, AttributeError,
+               ImportError, IndexError, KeyError)
+"""What unpickling a truncated or garbled numba cache file raises."""
+
+
+def _recover_unreadable_cache() -> None:
+    """Make numba's on-disk cache treat an unreadable index or data file as a miss."""
+    cls = caching.IndexDataCacheFile
+    if getattr(cls, "_shipsim_recovering", False):
+        return
+    load_index, load_data = cls._load_index, cls._load_data
+
+    def _load_index(self):
+        try:
+            return load_index(self)
+        except _UNREADABLE as exc:
+            warnings.warn(f"numba cache index {self._index_path} is unreadable "
+                          f"({type(exc).__name__}); compiling again and rewriting it",
+                          RuntimeWarning, stacklevel=2)
+            return {}
+
+    def _load_data(self, name):
+        try:
+            return load_data(self, name)
+        except _UNREADABLE as exc:
+            # numba's load() takes OSError as "the data file is gone": a cache miss
+            raise OSError(f"unreadable numba cache file {self._data_path(name)}") from exc
+
+    cls._load_index, cls._load_data = _load_index, _load_data
+    cls._shipsim_recovering = True
+
+
+_recover_unreadable_cache()
 
 
 def njit(func=None, **overrides):

@@ -92,6 +92,11 @@ def resolve_config(scenario: str | Path | ScenarioConfig | None = None,
     if cfg.hs_range is not None and not sc.sea_state.hs > 0:
         raise ValueError(f"hs_range = {cfg.hs_range} m needs a scenario sea with Hs > 0; "
                          f"'{sc.name}' has Hs = {sc.sea_state.hs} m")
+    if cfg.hs_range is not None:
+        from physics.config.sea import check_steepness
+
+        check_steepness(cfg.hs_range[1] * sc.wave_scale, sc.sea_state.peak_period,
+                        f"hs_range = {list(cfg.hs_range)} m (with the scenario's wave_scale)")
     return cfg, sc
 
 

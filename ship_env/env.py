@@ -111,7 +111,8 @@ class ShipPropulsionEnv(gym.Env):
     env's ``np_random``) and, with ``hs_range``, its Hs uniformly from that range.
 
     ## Episode End
-    - Termination: capsize, non-finite state, engine stall or overspeed trip, engine model
+    - Termination: capsize, non-finite state, engine stall or overspeed trip, turbocharger
+      overspeed, propeller windmilling, engine model
       failure (``info["status"]``: index into ``physics.plant.layout.STATUS_NAMES``), and, with
       ``terminate_on_soc``, the SOC outside ``soc_limits``.
     - Truncation: by the registry's ``TimeLimit`` (``ShipPropulsion-v0``: 1,200 steps, i.e.

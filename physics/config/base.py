@@ -20,13 +20,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import reprlib
 import types
 import typing
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-__all__ = ["ConfigError", "param", "from_mapping", "to_mapping", "describe_range"]
+__all__ = ["ConfigError", "param", "from_mapping", "to_mapping", "describe_range", "short"]
 
 
 class ConfigError(ValueError):
@@ -43,10 +44,24 @@ class ConfigError(ValueError):
     def __init__(self, message: str, *, file: str | Path | None = None, key: str = ""):
         self.file = None if file is None else str(file)
         self.key = key
+        if len(message) > MAX_MESSAGE:
+            message = message[:MAX_MESSAGE] + f"... ({len(message)} characters)"
         self.message = message
         where = f"{self.file}: " if self.file else ""
         at = f"'{key}': " if key else ""
         super().__init__(f"{where}{at}{message}")
+
+
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxtuple, _REPR.maxlist, _REPR.maxdict, _REPR.maxset = 2, 6, 6, 6, 6
+_REPR.maxstring, _REPR.maxother, _REPR.maxlong = 60, 60, 40
+MAX_MESSAGE = 2000
+"""Longest config error message [characters]; longer ones are cut."""
+
+
+def short(value: Any) -> str:
+    """A bounded ``repr`` of a config value for messages (long strings and lists cut)."""
+    return _REPR.repr(value)
 
 
 def param(
@@ -122,7 +137,7 @@ def _check_range(value: float, meta: Mapping[str, Any]) -> bool:
 def _fail_value(value: Any, meta: Mapping[str, Any], key: str, file: Any, what: str) -> None:
     unit = meta.get("unit", "-")
     raise ConfigError(
-        f"{what}: got {value!r} [{unit}]; allowed: {describe_range(meta)} [{unit}]",
+        f"{what}: got {short(value)} [{unit}]; allowed: {describe_range(meta)} [{unit}]",
         file=file, key=key,
     )
 
@@ -154,7 +169,7 @@ def _convert_section(value: Any, tp: type, key: str, file: Any) -> Any:
 
         return load_section(tp, value, relative_to=file, key=key)
     if not isinstance(value, Mapping):
-        raise ConfigError(f"expected a mapping (section {tp.__name__}), got {value!r}",
+        raise ConfigError(f"expected a mapping (section {tp.__name__}), got {short(value)}",
                           file=file, key=key)
     return from_mapping(tp, value, file=file, key=key)
 
@@ -162,13 +177,13 @@ def _convert_section(value: Any, tp: type, key: str, file: Any) -> Any:
 def _convert_tuple(value: Any, tp: Any, meta: Mapping[str, Any], key: str, file: Any) -> tuple:
     args = typing.get_args(tp)
     if not isinstance(value, list | tuple):
-        raise ConfigError(f"expected a list, got {value!r} [{meta.get('unit', '-')}]",
+        raise ConfigError(f"expected a list, got {short(value)} [{meta.get('unit', '-')}]",
                           file=file, key=key)
     if len(args) == 2 and args[1] is Ellipsis:
         return tuple(_convert(v, args[0], meta, f"{key}[{i}]", file)
                      for i, v in enumerate(value))
     if len(args) != len(value):
-        raise ConfigError(f"expected a list of {len(args)} values, got {value!r}",
+        raise ConfigError(f"expected a list of {len(args)} values, got {short(value)}",
                           file=file, key=key)
     return tuple(_convert(v, a, meta, f"{key}[{i}]", file)
                  for i, (v, a) in enumerate(zip(value, args, strict=True)))
@@ -180,10 +195,12 @@ def _convert_number(value: Any, tp: type, meta: Mapping[str, Any], key: str, fil
     if isinstance(value, bool) or not isinstance(value, ok_types):
         what = "a number" if tp is float else "an integer"
         raise ConfigError(
-            f"expected {what} [{unit}], got {value!r} ({type(value).__name__}); "
+            f"expected {what} [{unit}], got {short(value)} ({type(value).__name__}); "
             f"allowed: {describe_range(meta)}",
             file=file, key=key,
         )
+    if isinstance(value, int) and abs(value) >= 2**63:
+        _fail_value(value, meta, key, file, "an integer beyond the 64-bit range")
     value = tp(value)
     if not math.isfinite(value):
         _fail_value(value, meta, key, file, "not a finite number")
@@ -205,11 +222,11 @@ def _convert(value: Any, tp: Any, meta: Mapping[str, Any], key: str, file: Any) 
         return _convert_number(value, tp, meta, key, file)
     if tp is bool:
         if not isinstance(value, bool):
-            raise ConfigError(f"expected true or false, got {value!r}", file=file, key=key)
+            raise ConfigError(f"expected true or false, got {short(value)}", file=file, key=key)
         return value
     if tp is str:
         if not isinstance(value, str):
-            raise ConfigError(f"expected a string, got {value!r} ({type(value).__name__})",
+            raise ConfigError(f"expected a string, got {short(value)} ({type(value).__name__})",
                               file=file, key=key)
         if meta.get("choices") and value not in meta["choices"]:
             _fail_value(value, meta, key, file, "not an allowed choice")
@@ -242,14 +259,14 @@ def from_mapping(cls: type, data: Mapping[str, Any], *, file: Any = None, key: s
         deeper in it); it is re-raised with the file and the full key path.
     """
     if not isinstance(data, Mapping):
-        raise ConfigError(f"expected a mapping, got {data!r}", file=file, key=key)
+        raise ConfigError(f"expected a mapping, got {short(data)}", file=file, key=key)
     hints = typing.get_type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
     prefix = f"{key}." if key else ""
     unknown = [k for k in data if k not in fields]
     if unknown:
         raise ConfigError(
-            f"unknown key {unknown[0]!r} in section {cls.__name__}; known keys: "
+            f"unknown key {short(unknown[0])} in section {cls.__name__}; known keys: "
             + ", ".join(sorted(fields)),
             file=file, key=f"{prefix}{unknown[0]}",
         )

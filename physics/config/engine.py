@@ -323,8 +323,10 @@ class TurbineConfig:
 class TurbochargerConfig:
     """Turbocharger shaft (one equivalent turbocharger for the whole engine)."""
 
-    inertia: float = param(4.0, unit="kg m^2", gt=0.0, le=100.0,
-                           doc="rotor polar moment of inertia")
+    inertia: float = param(4.0, unit="kg m^2", ge=0.1, le=100.0,
+                           doc="rotor polar moment of inertia (a MW-class engine's rotors: "
+                               "1 to 10; lighter rotors are stiffer than the engine's time "
+                               "step resolves)")
     mechanical_efficiency: float = param(0.98, unit="-", gt=0.5, le=1.0,
                                          doc="bearing efficiency (share of turbine power kept)")
     compressor: CompressorConfig = param(CompressorConfig())

@@ -24,11 +24,18 @@ from physics.config.base import ConfigError, param
 from physics.config.engine import EngineConfig
 from physics.config.hull import ShipConfig
 from physics.config.propulsion import PropulsionConfig
-from physics.config.sea import SeaStateConfig
+from physics.config.sea import SeaStateConfig, check_steepness
 from physics.config.seakeeping import SeakeepingConfig
 from physics.constants import KNOT
 
-__all__ = ["SetpointRampConfig", "FidelityConfig", "ScenarioConfig", "SIMULATOR_DISCRETISATIONS"]
+__all__ = ["SetpointRampConfig", "FidelityConfig", "ScenarioConfig", "SIMULATOR_DISCRETISATIONS",
+           "MAX_EFFECTIVE_HS", "MAX_DURATION"]
+
+MAX_DURATION = 1.0e6
+"""Longest simulated time of one run [s] (about 11.6 days)."""
+MAX_EFFECTIVE_HS = 20.0
+"""Largest significant wave height a scenario may realise, Hs x wave_scale [m] (about the
+highest measured in the open ocean, 19 m)."""
 
 SIMULATOR_DISCRETISATIONS = ("wavenumber_grid",)
 """The ``sea_state.discretisation.method`` values a coupled simulation accepts (others are
@@ -59,7 +66,7 @@ class FidelityConfig:
                                      doc="wave components (null: the sea state's own number)")
     engine_model: str | None = param(None, choices=("cycle", "mean_value"),
                                      doc="engine variant (null: the engine config's own)")
-    motion_dt: float | None = param(None, unit="s", gt=0.0, le=0.5,
+    motion_dt: float | None = param(None, unit="s", ge=0.01, le=0.5,
                                     doc="time step of the 6-DoF motions, the coupled plant's "
                                         "outer step (null: the seakeeping config's dt)")
     propulsion_substeps: int = param(1, unit="-", ge=1, le=50,
@@ -86,8 +93,8 @@ class ScenarioConfig:
                             doc="calm-water speed the governor setpoint is chosen for")
     wave_scale: float = param(1.0, unit="-", ge=0.0, le=4.0,
                               doc="factor on the realised amplitudes (same phases, frequencies)")
-    duration: float = param(3600.0, unit="s", gt=0.0, le=1e6, doc="simulated time")
-    seed: int = param(1, unit="-", ge=0, doc="seed of the wave realisation")
+    duration: float = param(3600.0, unit="s", gt=0.0, le=MAX_DURATION, doc="simulated time")
+    seed: int = param(1, unit="-", ge=0, lt=2**32, doc="seed of the wave realisation")
     setpoint_ramp: SetpointRampConfig | None = param(None, doc="governor ramp test (or null)")
     fidelity: FidelityConfig = param(FidelityConfig())
     output_interval: float = param(0.5, unit="s", gt=0.0, le=60.0,
@@ -107,6 +114,8 @@ class ScenarioConfig:
                 "simulator's wave kernels need the equal wavenumber grid; write "
                 "'method: wavenumber_grid' in the sea state's discretisation section)",
                 key="sea_state.discretisation.method")
+        self._check_sea()
+        self._check_propeller_position()
         # the shaft line's engine rating (the propeller's design Reynolds number, the machine
         # sizes) must be the engine's own
         sl, geo = self.propulsion.shaft_line, self.engine.geometry
@@ -118,6 +127,33 @@ class ScenarioConfig:
             if abs(value / want - 1.0) > 0.005:
                 raise ValueError(f"{field} = {value:g} [{unit}] differs from the engine config's "
                                  f"{want:g} [{unit}]; allowed: within 0.5 % of it")
+
+    def _check_sea(self) -> None:
+        """The sea as realised (Hs x wave_scale): bounded, and not beyond breaking."""
+        hs = self.sea_state.hs * self.wave_scale
+        if hs > MAX_EFFECTIVE_HS:
+            raise ValueError(f"sea_state.hs x wave_scale = {self.sea_state.hs:g} x "
+                             f"{self.wave_scale:g} = {hs:g} m; allowed: <= {MAX_EFFECTIVE_HS:g} m "
+                             "(the highest seas measured)")
+        if self.wave_scale != 1.0:
+            check_steepness(hs, self.sea_state.peak_period, "sea_state.hs x wave_scale")
+
+    def _check_propeller_position(self) -> None:
+        """The port hub inside the hull's box: aft body, within the beam, below the waterline."""
+        hull, m = self.ship.hull, self.ship.mass
+        p = self.propulsion.propeller
+        x, y, z = p.position
+        hx, hy, hz = x + m.lcg, y + m.tcg, z + m.vcg          # hull frame
+        box = ((-0.55 * hull.lpp, 0.0, "x + lcg"), (0.0, 0.5 * hull.beam, "y + tcg"),
+               (-0.5 * p.diameter, hull.draft, "z + vcg"))
+        for value, (lo, hi, what) in zip((hx, hy, hz), box, strict=True):
+            if not lo <= value <= hi:
+                raise ValueError(
+                    f"propulsion.propeller.position = {list(p.position)} m puts the port hub at "
+                    f"{what} = {value:.2f} m in the hull frame (x from midships, y to port, z "
+                    f"above the keel); allowed: {lo:.2f} <= {what} <= {hi:.2f} m (the aft half "
+                    "of the hull, inside the beam, below the design waterline and at most half "
+                    "a diameter below the keel)")
 
     @property
     def speed(self) -> float:

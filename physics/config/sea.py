@@ -3,11 +3,58 @@
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 from physics.config.base import param
+from physics.constants import G
 
-__all__ = ["SpreadingConfig", "WaveDiscretisationConfig", "SeaStateConfig"]
+__all__ = ["SpreadingConfig", "WaveDiscretisationConfig", "SeaStateConfig", "wave_steepness",
+           "observed_steepness_limit", "check_steepness", "BREAKING_STEEPNESS"]
+
+BREAKING_STEEPNESS = 1.0 / 7.0
+"""Hs / Lp above which a sea state is refused: the breaking limit H / L of a regular wave
+(Michell); a real sea's significant steepness stays far below it."""
+
+
+def wave_steepness(hs: float, tp: float) -> float:
+    """Significant steepness Hs / Lp [-], Lp = g Tp^2 / (2 pi) the deep-water peak wavelength."""
+    return hs * 2.0 * math.pi / (G * tp * tp)
+
+
+def observed_steepness_limit(tp: float) -> float:
+    """The highest Hs / Lp observed in the open ocean at peak period ``tp`` [s] [-].
+
+    DNV-RP-C205 (3.5.5.4): 1/15 for Tp <= 8 s, 1/25 for Tp >= 15 s, linear in Tp between.
+    """
+    if tp <= 8.0:
+        return 1.0 / 15.0
+    if tp >= 15.0:
+        return 1.0 / 25.0
+    return 1.0 / 15.0 + (tp - 8.0) / 7.0 * (1.0 / 25.0 - 1.0 / 15.0)
+
+
+def check_steepness(hs: float, tp: float, what: str = "sea_state") -> None:
+    """Refuse a sea steeper than :data:`BREAKING_STEEPNESS`; warn above the observed limit.
+
+    Raises
+    ------
+    ValueError
+        Naming ``what``, Hs [m], Tp [s], the steepness and the limit.
+    """
+    if hs <= 0.0:
+        return
+    s = wave_steepness(hs, tp)
+    if s > BREAKING_STEEPNESS:
+        raise ValueError(f"{what}: Hs = {hs:g} m at Tp = {tp:.3g} s is a steepness Hs/Lp = "
+                         f"{s:.3f}, beyond the breaking limit {BREAKING_STEEPNESS:.3f} (1/7): no "
+                         "such sea exists; allowed: Hs/Lp <= 1/7 (open-ocean seas stay below "
+                         f"{observed_steepness_limit(tp):.3f} at this Tp)")
+    limit = observed_steepness_limit(tp)
+    if s > limit:
+        warnings.warn(f"{what}: Hs = {hs:g} m at Tp = {tp:.3g} s has Hs/Lp = {s:.3f}, steeper "
+                      f"than open-ocean seas get at this Tp ({limit:.3f}, DNV-RP-C205); linear "
+                      "wave kinematics are doubtful there", UserWarning, stacklevel=3)
 
 
 @dataclass(frozen=True)
@@ -89,6 +136,16 @@ class SeaStateConfig:
                 "give exactly one of 'tz' and 'tp' [s]; got "
                 f"tz={self.tz!r}, tp={self.tp!r}"
             )
+        check_steepness(self.hs, self.peak_period)
+
+    @property
+    def peak_period(self) -> float:
+        """Peak period Tp [s] (given, or from ``tz`` and the spectral shape)."""
+        if self.tp is not None:
+            return self.tp
+        from physics.waves.spectrum import period_ratios
+
+        return self.tz * period_ratios(self.gamma, self.sigma_a, self.sigma_b)["tp_over_tz"]
 
     @property
     def heading(self) -> float:

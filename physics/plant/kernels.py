@@ -260,6 +260,27 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
 
 
 @njit
+def side_status(eo, po, omega_e, ctl):
+    """Status code of one side's engine and propeller.
+
+    :data:`physics.plant.layout.ST_OK`, or why the plant left its envelope: engine model
+    failure, stall, overspeed trip, turbocharger overspeed, windmilling (negative propeller
+    torque).
+    """
+    if eo[EL.O_STATUS] != 0.0:
+        return L.ST_ENGINE
+    if omega_e < ctl[L.K_STALL_SPEED]:
+        return L.ST_STALL
+    if omega_e > ctl[L.K_TRIP_SPEED]:
+        return L.ST_OVERSPEED
+    if eo[EL.O_TC_SPEED] > ctl[L.K_TC_TRIP]:
+        return L.ST_TC_OVERSPEED
+    if po[PK.O_TORQUE] < 0.0:
+        return L.ST_WINDMILLING
+    return L.ST_OK
+
+
+@njit
 def write_outputs(model, sk, pw, state, control, dt, out):
     """Fill the output vector and the status code from the state and the work arrays.
 
@@ -327,12 +348,7 @@ def write_outputs(model, sk, pw, state, control, dt, out):
         out[o + L.S_FUEL_USED] = pw.fuel_acc[side]
         out[o + L.S_PROP_ENERGY] = pw.energy_acc[side]
         if status == L.ST_OK:
-            if eo[EL.O_STATUS] != 0.0:
-                status = L.ST_ENGINE
-            elif omega_e < ctl[L.K_STALL_SPEED]:
-                status = L.ST_STALL
-            elif omega_e > ctl[L.K_TRIP_SPEED]:
-                status = L.ST_OVERSPEED
+            status = side_status(eo, po, omega_e, ctl)
     out[L.B_SOC] = pw.hyb_out0[HK.O_SOC]
     out[L.B_POWER] = pw.hyb_out0[HK.O_BATTERY_POWER]
     out[L.B_HOTEL_UNSERVED] = pw.hyb_out0[HK.O_HOTEL_UNSERVED]

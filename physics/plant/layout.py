@@ -48,7 +48,8 @@ K_STALL_SPEED = 3      # engine speed below which the engine stalls [rad/s]
 K_TRIP_SPEED = 4       # overspeed trip [rad/s]
 K_DT = 5               # outer step: the motion step [s]
 K_SUBSTEPS = 6         # propulsion sub-steps per outer step [-] (an integer >= 1)
-N_CTL = 7
+K_TC_TRIP = 7          # turbocharger overspeed limit [rad/s]
+N_CTL = 8
 
 # --- outputs (per step): the column numbers of the schema (physics.plant.signals) ---------------
 # ship
@@ -117,5 +118,12 @@ ST_NONFINITE = 2
 ST_STALL = 3
 ST_OVERSPEED = 4
 ST_ENGINE = 5
+ST_TC_OVERSPEED = 6
+ST_WINDMILLING = 7
 STATUS_NAMES = ("ok", "capsize", "non-finite state", "engine stall", "engine overspeed trip",
-                "engine model failure")
+                "engine model failure", "turbocharger overspeed", "propeller windmilling")
+"""Why a plant run stops. Outside the physical envelope: the engine below 20 % or above 115 %
+of its rated speed, the turbocharger above 125 % of the compressor's design speed, a propeller
+that takes power from the water (negative torque: windmilling)."""
+TC_TRIP_RATIO = 1.25
+"""Turbocharger overspeed limit over the compressor's design speed [-]."""

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from physics.config.scenario import ScenarioConfig
+from physics.constants import RPM
 from physics.engine import layout as EL
 from physics.engine.model import Engine
 from physics.governor import kernels as GK
@@ -163,6 +164,8 @@ class PlantBuilder:
         rated = self.engine.rated_speed
         ctl[L.K_STALL_SPEED] = 0.2 * rated
         ctl[L.K_TRIP_SPEED] = 1.15 * rated
+        ctl[L.K_TC_TRIP] = (L.TC_TRIP_RATIO * RPM
+                            * scenario.engine.turbocharger.compressor.design_speed_rpm)
         ctl[L.K_DT] = float(sk.params[SL.P_DT])
         ctl[L.K_SUBSTEPS] = float(fid.propulsion_substeps)
         self.model = PlantModel(sk=sk, prop=prop, shaft=shaft, hybrid=hybrid,

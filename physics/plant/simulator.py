@@ -24,8 +24,9 @@ import xarray as xr
 
 from physics.config.base import to_mapping
 from physics.config.loader import load
-from physics.config.scenario import ScenarioConfig
+from physics.config.scenario import MAX_DURATION, ScenarioConfig
 from physics.constants import KNOT, RPM
+from physics.memory import check_memory
 from physics.plant import layout as L
 from physics.plant import settling
 from physics.plant.kernels import run_plant
@@ -71,8 +72,14 @@ class Simulator:
         b = self.builder
         sc = self.scenario
         duration = sc.duration if duration is None else float(duration)
-        if not duration > 0:
-            raise ValueError(f"duration = {duration!r} s is outside the allowed range > 0 s")
+        if not 0 < duration <= MAX_DURATION:
+            raise ValueError(f"duration = {duration!r} s; allowed: 0 < duration <= "
+                             f"{MAX_DURATION:g} s")
+        n_rec = int(round(duration / self.dt)) // max(
+            1, int(round(sc.output_interval / self.dt))) + 1
+        # the record, and about two more copies while the dataset is built from it
+        check_memory(3.0 * n_rec * L.N_OUTPUTS * 8, f"simulating {duration:g} s with output "
+                                                    f"every {sc.output_interval:g} s")
         comps = b.sea(self.seed)
         if control is None:
             ctrl = np.zeros(L.N_CONTROLS)

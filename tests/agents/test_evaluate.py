@@ -225,7 +225,7 @@ def test_evaluation_rejects_bad_seeds_and_durations():
     with pytest.raises(ValueError, match="seed = 4294967296"):
         evaluate_policies(["pi"], ["head_hs6.5"], [2**32], duration=10.0, warmup=0.0,
                           progress=False)
-    with pytest.raises(ValueError, match="duration = inf s; allowed: a finite number > 0 s"):
+    with pytest.raises(ValueError, match=r"duration = inf s; allowed: 0 < duration <= 1e\+06 s"):
         evaluate_policies(["pi"], ["head_hs6.5"], [1], duration=math.inf, warmup=0.0,
                           progress=False)
     with pytest.raises(ValueError, match="warmup = 20.0 s"):

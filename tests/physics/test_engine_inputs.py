@@ -123,7 +123,7 @@ UNIT_SLIPS = {
         r"allowed: 1000 <= value <= 300000 \[rpm\]"),
     "turbocharger inertia x1000": (
         _set("turbocharger", "inertia", 4000.0),
-        r"'turbocharger\.inertia': out of range: got 4000\.0 \[kg m\^2\]; allowed: 0 < value "
+        r"'turbocharger\.inertia': out of range: got 4000\.0 \[kg m\^2\]; allowed: 0\.1 <= value "
         r"<= 100 \[kg m\^2\]"),
     "exhaust valve open over a cycle": (
         _set("exhaust_valves", "closes_deg", 900.0),
