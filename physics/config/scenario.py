@@ -132,11 +132,14 @@ class ScenarioConfig:
         """The sea as realised (Hs x wave_scale): bounded, and not beyond breaking."""
         hs = self.sea_state.hs * self.wave_scale
         if hs > MAX_EFFECTIVE_HS:
-            raise ValueError(f"sea_state.hs x wave_scale = {self.sea_state.hs:g} x "
+            raise ConfigError(f"sea_state.hs x wave_scale = {self.sea_state.hs:g} x "
                              f"{self.wave_scale:g} = {hs:g} m; allowed: <= {MAX_EFFECTIVE_HS:g} m "
-                             "(the highest seas measured)")
+                              "(the highest seas measured)", key="wave_scale")
         if self.wave_scale != 1.0:
-            check_steepness(hs, self.sea_state.peak_period, "sea_state.hs x wave_scale")
+            try:
+                check_steepness(hs, self.sea_state.peak_period, "sea_state.hs x wave_scale")
+            except ValueError as exc:
+                raise ConfigError(str(exc), key="wave_scale") from None
 
     def _check_propeller_position(self) -> None:
         """The port hub inside the hull's box: aft body, within the beam, below the waterline."""
@@ -148,12 +151,12 @@ class ScenarioConfig:
                (-0.5 * p.diameter, hull.draft, "z + vcg"))
         for value, (lo, hi, what) in zip((hx, hy, hz), box, strict=True):
             if not lo <= value <= hi:
-                raise ValueError(
-                    f"propulsion.propeller.position = {list(p.position)} m puts the port hub at "
+                raise ConfigError(
+                    f"{list(p.position)} m puts the port hub at "
                     f"{what} = {value:.2f} m in the hull frame (x from midships, y to port, z "
                     f"above the keel); allowed: {lo:.2f} <= {what} <= {hi:.2f} m (the aft half "
                     "of the hull, inside the beam, below the design waterline and at most half "
-                    "a diameter below the keel)")
+                    "a diameter below the keel)", key="propulsion.propeller.position")
 
     @property
     def speed(self) -> float:

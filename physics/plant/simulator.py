@@ -73,7 +73,7 @@ class Simulator:
         sc = self.scenario
         duration = sc.duration if duration is None else float(duration)
         if not 0 < duration <= MAX_DURATION:
-            raise ValueError(f"duration = {duration!r} s; allowed: 0 < duration <= "
+            raise ValueError(f"duration = {duration:g} s; allowed: 0 < duration <= "
                              f"{MAX_DURATION:g} s")
         n_rec = int(round(duration / self.dt)) // max(
             1, int(round(sc.output_interval / self.dt))) + 1
