@@ -55,6 +55,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import io
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -63,7 +64,9 @@ from typing import Any
 
 import numpy as np
 
+from physics.atomic import atomic_write_text, save_figure
 from physics.constants import KNOT, RPM
+from physics.limits import check_duration, check_seed
 
 __all__ = ["EVAL_SCENARIOS", "PolicySpec", "policy_spec", "unique_labels", "run_episodes",
            "episode_metrics", "summarise", "evaluate_policies", "write_tables",
@@ -187,29 +190,16 @@ def _interval(spec: PolicySpec) -> float:
     return float(spec.env.get("control_interval") or EnvConfig().control_interval)
 
 
-SEED_LIMIT = 2**32
-"""Reset seeds of the evaluation are integers in [0, SEED_LIMIT)."""
 
 
 def _check_duration(duration: float) -> None:
     """Refuse a duration that is not a number in (0, MAX_DURATION] [s]."""
-    from physics.config.scenario import MAX_DURATION
-
-    if isinstance(duration, bool) or not isinstance(duration, int | float | np.number) \
-            or not (math.isfinite(duration) and 0.0 < duration <= MAX_DURATION):
-        raise ValueError(f"duration = {duration!r} s; allowed: 0 < duration <= "
-                         f"{MAX_DURATION:g} s")
+    check_duration(duration)
 
 
 def _check_seeds(seeds: Sequence[int]) -> list[int]:
     """The reset seeds as ints; each must be an integer in [0, 2**32)."""
-    out = []
-    for s in seeds:
-        if isinstance(s, bool) or not isinstance(s, int | np.integer) \
-                or not 0 <= int(s) < SEED_LIMIT:
-            raise ValueError(f"seed = {s!r}; allowed: an integer in [0, 2**32)")
-        out.append(int(s))
-    return out
+    return [check_seed(s) for s in seeds]
 
 
 def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration: float, *,
@@ -470,18 +460,20 @@ def write_tables(result: dict[str, Any], out: str | Path, stem: str = "evaluatio
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     paths = [out / f"{stem}.csv", out / f"{stem}_per_seed.csv", out / f"{stem}.md"]
-    with open(paths[0], "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(result["rows"][0]))
-        w.writeheader()
-        w.writerows(result["rows"])
-    with open(paths[1], "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["scenario", "policy", "seed", *METRICS])
-        for (sc, lab), m in result["per_seed"].items():
-            for i, seed in enumerate(result["seeds"]):
-                w.writerow([sc, lab, seed, *(repr(float(m[k][i])) for k in METRICS)])
+    buf = io.StringIO(newline="")
+    w = csv.DictWriter(buf, fieldnames=list(result["rows"][0]))
+    w.writeheader()
+    w.writerows(result["rows"])
+    atomic_write_text(paths[0], buf.getvalue())
+    buf = io.StringIO(newline="")
+    w = csv.writer(buf)
+    w.writerow(["scenario", "policy", "seed", *METRICS])
+    for (sc, lab), m in result["per_seed"].items():
+        for i, seed in enumerate(result["seeds"]):
+            w.writerow([sc, lab, seed, *(repr(float(m[k][i])) for k in METRICS)])
+    atomic_write_text(paths[1], buf.getvalue())
     md = [markdown_table(result, sc) for sc in result["scenarios"]]
-    paths[2].write_text("\n\n".join(md) + "\n")
+    atomic_write_text(paths[2], "\n\n".join(md) + "\n")
     return paths
 
 
@@ -522,7 +514,7 @@ def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "eva
             a.grid(alpha=0.3)
         fig.tight_layout()
         p = out / f"{stem}_{sc}_time.png"
-        fig.savefig(p, dpi=110)
+        save_figure(fig, p, dpi=110)
         plt.close(fig)
         paths.append(p)
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
@@ -544,7 +536,7 @@ def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "eva
             a.grid(alpha=0.3)
         fig.tight_layout()
         p = out / f"{stem}_{sc}_distribution.png"
-        fig.savefig(p, dpi=110)
+        save_figure(fig, p, dpi=110)
         plt.close(fig)
         paths.append(p)
     return paths

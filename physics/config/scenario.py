@@ -27,12 +27,11 @@ from physics.config.propulsion import PropulsionConfig
 from physics.config.sea import SeaStateConfig, check_steepness
 from physics.config.seakeeping import SeakeepingConfig
 from physics.constants import KNOT
+from physics.limits import MAX_DURATION, SEED_LIMIT
 
 __all__ = ["SetpointRampConfig", "FidelityConfig", "ScenarioConfig", "SIMULATOR_DISCRETISATIONS",
            "MAX_EFFECTIVE_HS", "MAX_DURATION"]
 
-MAX_DURATION = 1.0e6
-"""Longest simulated time of one run [s] (about 11.6 days)."""
 MAX_EFFECTIVE_HS = 20.0
 """Largest significant wave height a scenario may realise, Hs x wave_scale [m] (about the
 highest measured in the open ocean, 19 m)."""
@@ -94,7 +93,7 @@ class ScenarioConfig:
     wave_scale: float = param(1.0, unit="-", ge=0.0, le=4.0,
                               doc="factor on the realised amplitudes (same phases, frequencies)")
     duration: float = param(3600.0, unit="s", gt=0.0, le=MAX_DURATION, doc="simulated time")
-    seed: int = param(1, unit="-", ge=0, lt=2**32, doc="seed of the wave realisation")
+    seed: int = param(1, unit="-", ge=0, lt=SEED_LIMIT, doc="seed of the wave realisation")
     setpoint_ramp: SetpointRampConfig | None = param(None, doc="governor ramp test (or null)")
     fidelity: FidelityConfig = param(FidelityConfig())
     output_interval: float = param(0.5, unit="s", gt=0.0, le=60.0,

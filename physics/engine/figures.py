@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from physics.atomic import save_figure
 from physics.constants import BAR, RPM
 
 __all__ = ["steady_figure", "governor_ramp_figure", "load_step_figure"]
@@ -61,7 +62,7 @@ def steady_figure(points, path: str | Path, mv_points=None) -> Path:
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
     return path
 
@@ -86,7 +87,7 @@ def governor_ramp_figure(result, path: str | Path) -> Path:
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
     return path
 
@@ -114,6 +115,6 @@ def load_step_figure(results: dict, path: str | Path) -> Path:
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
     return path

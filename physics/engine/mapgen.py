@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from physics.atomic import atomic_path
 from physics.config.engine import EngineConfig
 from physics.engine import layout as L
 from physics.engine.cycle_kernels import engine_cycle_advance
@@ -108,7 +109,7 @@ def save_maps(cfg: EngineConfig, maps, grid, path: str | Path | None = None) -> 
     from physics.engine.params import cycle_config_hash
 
     path = Path(path) if path is not None else default_map_path(cfg)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, engine=cfg.name, config_hash=cycle_config_hash(cfg), **maps,
-                        **{k: float(v) for k, v in grid.items()})
+    with atomic_path(path) as tmp:
+        np.savez_compressed(tmp, engine=cfg.name, config_hash=cycle_config_hash(cfg), **maps,
+                            **{k: float(v) for k, v in grid.items()})
     return path

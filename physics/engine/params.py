@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -63,10 +64,15 @@ def load_mv_maps(path, cfg: EngineConfig | None = None):
     from another engine configuration are refused (regenerate them with ``shipsim engine
     maps``).
     """
-    with np.load(path) as d:
-        maps = {k: np.asarray(d[k], dtype=float) for k in ("etav", "imep", "texh")}
-        grid = {k: float(d[k]) for k in MV_GRID}
-        stored = str(d["config_hash"]) if "config_hash" in d.files else None
+    try:
+        with np.load(path, allow_pickle=False) as d:
+            maps = {k: np.asarray(d[k], dtype=float) for k in ("etav", "imep", "texh")}
+            grid = {k: float(d[k]) for k in MV_GRID}
+            stored = str(d["config_hash"]) if "config_hash" in d.files else None
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile) as exc:
+        raise ValueError(f"mean-value maps {path} cannot be read ({type(exc).__name__}: "
+                         f"{str(exc)[:200]}): truncated or not a maps file; regenerate them "
+                         "with `shipsim engine maps`") from None
     if cfg is not None:
         want = cycle_config_hash(cfg)
         if stored != want:
@@ -80,6 +86,8 @@ def load_mv_maps(path, cfg: EngineConfig | None = None):
     for k, v in maps.items():
         if v.shape != shape:
             raise ValueError(f"mean-value map {path}: '{k}' has shape {v.shape}, expected {shape}")
+        if not np.all(np.isfinite(v)):
+            raise ValueError(f"mean-value map {path}: '{k}' holds non-finite values")
     return maps, grid
 
 

@@ -29,6 +29,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from physics.atomic import save_figure
+
 __all__ = ["wave_trains_figure", "motions_figure", "propeller_figure", "engine_figure",
            "compressor_map_figure", "port_starboard_figure", "governor_figure", "run_figures",
            "comparison_figures", "compressor_map_lines", "figure_families"]
@@ -84,7 +86,7 @@ def _save(fig, path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return path
 

@@ -21,6 +21,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from physics.atomic import atomic_path
+
 __all__ = ["KEY_VARIABLES", "write_run", "read_run", "scenario_mapping", "label",
            "statistics", "port_starboard_correlation", "summary_table", "same_realisation"]
 
@@ -36,13 +38,12 @@ KEY_VARIABLES = (
 def write_run(ds: xr.Dataset, path: str | Path) -> Path:
     """Write a run to NetCDF-4 with every attribute (``engine="h5netcdf"``); returns the path.
 
-    The parent folder is created if needed; an existing file is replaced.
+    The parent folder is created if needed; an existing file is replaced atomically (a
+    reader sees the old file or the new one, :func:`physics.atomic.atomic_path`).
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    if path.exists():
-        path.unlink()
-    ds.to_netcdf(path, engine="h5netcdf")
+    with atomic_path(path) as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf")
     return path
 
 

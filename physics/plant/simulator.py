@@ -24,8 +24,9 @@ import xarray as xr
 
 from physics.config.base import to_mapping
 from physics.config.loader import load
-from physics.config.scenario import MAX_DURATION, ScenarioConfig
+from physics.config.scenario import ScenarioConfig
 from physics.constants import KNOT, RPM
+from physics.limits import check_duration
 from physics.memory import check_memory
 from physics.plant import layout as L
 from physics.plant import settling
@@ -71,10 +72,7 @@ class Simulator:
         """
         b = self.builder
         sc = self.scenario
-        duration = sc.duration if duration is None else float(duration)
-        if not 0 < duration <= MAX_DURATION:
-            raise ValueError(f"duration = {duration:g} s; allowed: 0 < duration <= "
-                             f"{MAX_DURATION:g} s")
+        duration = sc.duration if duration is None else check_duration(duration)
         n_rec = int(round(duration / self.dt)) // max(
             1, int(round(sc.output_interval / self.dt))) + 1
         # the record, and about two more copies while the dataset is built from it

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from physics.atomic import save_figure
 from physics.propeller import propeller_kernels as pk
 from physics.propeller.openwater import extended_blocks, open_water_efficiency, wageningen_kt_kq
 from physics.propeller.openwater_kernels import E_J0
@@ -74,7 +75,7 @@ def plot_open_water(path: str | Path, area_ratio: float, blades: int,
     ax.legend(fontsize=7, ncol=2)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
+    save_figure(fig, path, dpi=120, bbox_inches="tight")
     plt.close(fig)
     return path
 
@@ -141,6 +142,6 @@ def plot_loss_factor(path: str | Path, params: np.ndarray, operating_points,
     ax.legend(fontsize=7)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
+    save_figure(fig, path, dpi=120, bbox_inches="tight")
     plt.close(fig)
     return path

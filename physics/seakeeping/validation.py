@@ -12,6 +12,7 @@ import math
 import numpy as np
 import xarray as xr
 
+from physics.atomic import save_figure
 from physics.constants import KNOT, G
 from physics.seakeeping import layout as L
 from physics.seakeeping.dynamics_kernels import resistance
@@ -309,7 +310,7 @@ def plot_rao_comparison(ds: xr.Dataset, path) -> None:
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
     fig.suptitle("Head seas: heave and pitch RAOs, small regular waves")
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -336,7 +337,7 @@ def plot_added_resistance_comparison(omega, model, empirical, lpp: float, path, 
     ax.grid(alpha=0.3)
     ax.legend()
     ax.set_title(f"Added resistance in regular head waves, {speed_kn:.0f} kn")
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -507,5 +508,5 @@ def plot_decay_comparison(ds: xr.Dataset, path) -> None:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.suptitle("Single-DOF free decay in calm water, zero speed")
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)

@@ -7,6 +7,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from physics.atomic import save_figure
+
 __all__ = ["plot_waves"]
 
 
@@ -48,6 +50,6 @@ def plot_waves(ds: xr.Dataset, path: str | Path, *, trace_seconds: float = 600.0
     ax2.grid(alpha=0.3)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return path

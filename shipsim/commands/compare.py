@@ -30,6 +30,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run_compare(paths, *, out, stem: str = "compare", skip: float = 0.0,
                 figures: bool = True):
     """Compare the runs in ``paths`` (NetCDF files); returns (summary text, figure paths)."""
+    from physics.atomic import atomic_write_text
     from physics.plant.figures import comparison_figures
     from physics.plant.results import read_run, summary_table
 
@@ -37,7 +38,7 @@ def run_compare(paths, *, out, stem: str = "compare", skip: float = 0.0,
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     table = summary_table(runs, skip=skip)
-    (out / f"{stem}_summary.txt").write_text(table + "\n")
+    atomic_write_text(out / f"{stem}_summary.txt", table + "\n")
     pngs = comparison_figures(runs, out, stem) if figures else []
     print(table)
     print(f"compared {len(runs)} runs; wrote {out / f'{stem}_summary.txt'}"

@@ -97,6 +97,7 @@ def _gz(args) -> int:
     import matplotlib.pyplot as plt
     import numpy as np
 
+    from physics.atomic import save_figure
     from physics.hull.equilibrium import gz_curve
     from physics.hull.ropax import ropax_hull
 
@@ -119,7 +120,7 @@ def _gz(args) -> int:
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(args.out, dpi=120)
+    save_figure(fig, args.out, dpi=120)
     plt.close(fig)
     i = int(np.argmax(c.gz))
     print(f"wrote {args.out}: GM {c.gm:.3f} m, max GZ {c.gz[i]:.3f} m at {c.heel_deg[i]:.0f} deg")

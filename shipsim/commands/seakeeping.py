@@ -46,6 +46,7 @@ def register(subparsers) -> None:
 def _validate(args) -> int:
     import numpy as np
 
+    from physics.atomic import atomic_path
     from physics.config import load
     from physics.config.hull import ShipConfig
     from physics.config.seakeeping import SeakeepingConfig
@@ -77,9 +78,10 @@ def _validate(args) -> int:
     decays = decay_comparison(ship, sk, progress=True)
     plot_decay_comparison(decays, out / "seakeeping_decays.png")
     nc = out / "seakeeping_validation.nc"
-    for i, (group, ds) in enumerate((("raos", raos), ("added_resistance", ar),
-                                     ("decays", decays))):
-        ds.to_netcdf(nc, group=group, mode="w" if i == 0 else "a")
+    with atomic_path(nc) as tmp:
+        for i, (group, ds) in enumerate((("raos", raos), ("added_resistance", ar),
+                                         ("decays", decays))):
+            ds.to_netcdf(tmp, group=group, mode="w" if i == 0 else "a")
     err = np.abs(raos["pitch_td"] / raos["pitch_fd"] - 1.0).where(
         raos["pitch_fd"] > 0.1 * raos["pitch_fd"].max("omega"))
     print(f"pitch RAO: largest relative difference {float(err.max()):.1%} "

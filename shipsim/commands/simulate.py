@@ -113,6 +113,7 @@ def run_simulation(scenario, *, out, settle: float | None = None, figures: bool 
     (Dataset, Path, list of Path)
         The run, its NetCDF file and the figure files.
     """
+    from physics.atomic import atomic_write_text
     from physics.plant.figures import run_figures
     from physics.plant.results import summary_table, write_run
     from physics.plant.simulator import Simulator
@@ -130,7 +131,7 @@ def run_simulation(scenario, *, out, settle: float | None = None, figures: bool 
     ds.attrs["wall_time_s"] = wall
     nc = write_run(ds, out / f"{stem}.nc")
     table = summary_table(ds)
-    (out / f"{stem}_summary.txt").write_text(table + "\n")
+    atomic_write_text(out / f"{stem}_summary.txt", table + "\n")
     pngs = run_figures(ds, out, stem) if figures else []
     t_end = float(ds["time"].values[-1]) if ds.sizes["time"] else 0.0
     print(table)

@@ -22,14 +22,22 @@ def run_waves(seastate: str, *, duration: float, dt: float, seed: int, out: str 
     """Realise ``seastate`` with ``seed``; write ``<name>.nc`` and ``<name>.png`` into ``out``."""
     import numpy as np
 
+    from physics.atomic import atomic_path
     from physics.config import SeaStateConfig, load
+    from physics.limits import check_duration, check_seed
+    from physics.memory import check_memory
     from physics.waves.dataset import wave_dataset
     from physics.waves.figures import plot_waves
     from physics.waves.realisation import realise
 
-    if not duration > 0 or not dt > 0 or dt > duration:
-        raise ValueError(f"need 0 < dt <= duration [s]; got dt={dt}, duration={duration}")
+    check_duration(duration, "--duration")
+    check_seed(seed, "--seed")
+    if not (np.isfinite(dt) and 0 < dt <= duration):
+        raise ValueError(f"--dt = {dt} s; allowed: 0 < dt <= duration = {duration} s")
     sea = load(SeaStateConfig, seastate)
+    n_t = int(duration / dt) + 1
+    # the elevation and its spectrum estimate, a few arrays of the trace's length
+    check_memory(8.0 * 8 * n_t, f"a wave trace of {n_t} samples")
     comps = realise(sea, np.random.default_rng(seed))
     t = np.arange(0.0, duration + 0.5 * dt, dt)
     ds = wave_dataset(sea, comps, t, seed=seed)
@@ -37,7 +45,8 @@ def run_waves(seastate: str, *, duration: float, dt: float, seed: int, out: str 
     out.mkdir(parents=True, exist_ok=True)
     name = Path(seastate).stem
     nc = out / f"{name}.nc"
-    ds.to_netcdf(nc, engine="h5netcdf")
+    with atomic_path(nc) as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf")
     png = plot_waves(ds, out / f"{name}.png")
     eta = ds["eta"].values
     print(f"{name}: Hs target {sea.hs:.2f} m, realised 4 std {4 * eta.std():.2f} m; "

@@ -194,7 +194,7 @@ def test_runs_that_would_not_fit_in_memory_are_refused_up_front(monkeypatch):
     with pytest.raises(MemoryError, match="would need about .* GiB; this machine has 1 GiB"):
         sim.run(900_000.0)
     assert time.perf_counter() - t0 < 1.0
-    with pytest.raises(ValueError, match="duration = 1e\\+12 s; allowed"):
+    with pytest.raises(ValueError, match=r"duration = 1e\+12 s; allowed: 0 < duration <= 1e\+06"):
         sim.run(1e12)
 
 
