@@ -57,6 +57,7 @@ import csv
 import dataclasses
 import io
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -477,6 +478,16 @@ def write_tables(result: dict[str, Any], out: str | Path, stem: str = "evaluatio
     return paths
 
 
+def file_label(scenario: str) -> str:
+    """A scenario as a file-name part.
+
+    A YAML path gives its stem; characters other than letters, digits, '.', '_' and '-' become
+    '_' (a path once landed in the figure's name and the write failed after the whole run).
+    """
+    name = Path(scenario).stem if str(scenario).endswith((".yaml", ".yml")) else str(scenario)
+    return re.sub(r"[^A-Za-z0-9._-]", "_", name)[:100] or "scenario"
+
+
 def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "evaluation"
                        ) -> list[Path]:
     """Figures per scenario: time histories and distributions of every policy.
@@ -513,7 +524,7 @@ def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "eva
         for a in ax:
             a.grid(alpha=0.3)
         fig.tight_layout()
-        p = out / f"{stem}_{sc}_time.png"
+        p = out / f"{stem}_{file_label(sc)}_time.png"
         save_figure(fig, p, dpi=110)
         plt.close(fig)
         paths.append(p)
@@ -535,7 +546,7 @@ def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "eva
         for a in ax:
             a.grid(alpha=0.3)
         fig.tight_layout()
-        p = out / f"{stem}_{sc}_distribution.png"
+        p = out / f"{stem}_{file_label(sc)}_distribution.png"
         save_figure(fig, p, dpi=110)
         plt.close(fig)
         paths.append(p)

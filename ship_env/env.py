@@ -9,6 +9,7 @@ import numpy as np
 from gymnasium import spaces
 
 from physics.config.scenario import FidelityConfig, ScenarioConfig
+from physics.limits import check_seed
 from physics.plant import layout as L
 from physics.seakeeping import layout as SL
 from ship_env.batch import REWARD_PARTS, PlantFacts, ShipBatch, resolve_config
@@ -231,8 +232,11 @@ class ShipPropulsionEnv(gym.Env):
         return v
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
-        """Start an episode: a new sea from ``np_random`` and the settled start state."""
-        super().reset(seed=seed)
+        """Start an episode: a new sea from ``np_random`` and the settled start state.
+
+        ``seed``: an integer in [0, 2**32) (:func:`physics.limits.check_seed`) or None.
+        """
+        super().reset(seed=None if seed is None else check_seed(seed))
         b = self._batch
         b.reset_ship(0, self.np_random)
         self._started = True

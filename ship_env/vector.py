@@ -10,6 +10,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from physics.config.scenario import FidelityConfig, ScenarioConfig
+from physics.limits import check_seed
 from ship_env.batch import ShipBatch, resolve_config
 from ship_env.config import RewardConfig, as_tuple
 from ship_env.env import ShipPropulsionEnv
@@ -131,6 +132,8 @@ class ShipPropulsionVectorEnv(VectorEnv):
             if len(seeds) != self.num_envs:
                 raise ValueError(f"seed has {len(seeds)} entries; expected num_envs = "
                                  f"{self.num_envs}")
+        seeds = [None if s is None else check_seed(s, f"seed of ship {i}")
+                 for i, s in enumerate(seeds)]
         b = self._batch
         for i, s in enumerate(seeds):
             if s is not None or not self._started:

@@ -11,7 +11,7 @@ shipped policy, e.g. ``ppo_pto_pti_head_hs6.5``) on the scenarios given (``head_
 from __future__ import annotations
 
 import argparse
-import math
+from pathlib import Path
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -42,6 +42,7 @@ def run(args: argparse.Namespace) -> int:
     """Command body."""
     from agents.evaluate import comparison_figures, evaluate_policies, markdown_table, write_tables
     from agents.policy import shipped_policies
+    from physics.limits import check_duration
 
     if args.seeds < 1:
         raise ValueError(f"--seeds {args.seeds}: allowed: >= 1")
@@ -49,8 +50,11 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"--first-seed {args.first_seed}: allowed: 0 <= first-seed and "
                          f"first-seed + seeds <= 2**32 (reset seeds are in [0, 2**32); "
                          f"--seeds {args.seeds})")
-    if not (math.isfinite(args.duration) and args.duration > 0.0):
-        raise ValueError(f"--duration {args.duration} s: allowed: a finite number > 0 s")
+    check_duration(args.duration, "--duration")
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"--out {args.out}: a file, not a folder (the tables and figures go "
+                         "into a folder)")
     if not 0.0 <= args.warmup < args.duration:
         raise ValueError(f"--warmup {args.warmup} s: allowed 0 <= warmup < duration "
                          f"({args.duration} s)")

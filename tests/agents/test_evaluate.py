@@ -231,3 +231,22 @@ def test_evaluation_rejects_bad_seeds_and_durations():
     with pytest.raises(ValueError, match="warmup = 20.0 s"):
         evaluate_policies(["pi"], ["head_hs6.5"], [1], duration=10.0, warmup=20.0,
                           progress=False)
+
+
+def test_cli_evaluate_with_a_scenario_path_writes_its_figures(tmp_path, capsys):
+    """A scenario given as a YAML path: the figures are named by its stem (the path once
+    landed in the file name and the write failed after the whole run); an --out that is a
+    file is refused before the run."""
+    from physics.config.loader import config_root
+
+    path = str(config_root() / "scenarios" / "head_hs6.5.yaml")
+    out = tmp_path / "ev"
+    assert main(["evaluate", "--policies", "pi", "--scenarios", path, "--seeds", "1",
+                 "--duration", "4", "--warmup", "0", "--out", str(out)]) == 0
+    assert (out / "evaluation_head_hs6.5_time.png").is_file()
+    assert (out / "evaluation_head_hs6.5_distribution.png").is_file()
+    f = tmp_path / "a_file"
+    f.write_text("x")
+    assert main(["evaluate", "--policies", "pi", "--seeds", "1", "--duration", "4",
+                 "--warmup", "0", "--out", str(f)]) == 2
+    assert "a file, not a folder" in capsys.readouterr().err

@@ -222,3 +222,20 @@ def test_truncated_numba_cache_is_recompiled(tmp_path):
     assert second.stdout.strip() == "5.0" and "unreadable" in second.stderr
     third = subprocess.run(run, env=env, capture_output=True, text=True, check=True)
     assert "unreadable" not in third.stderr        # rewritten
+
+
+# --- seeds of the envs --------------------------------------------------------------------------
+def test_env_seeds_are_bounded_like_every_other_seed():
+    import gymnasium
+
+    import ship_env  # noqa: F401
+    from ship_env.vector import ShipPropulsionVectorEnv
+
+    fid = {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mean_value",
+           "motion_dt": 0.5, "propulsion_substeps": 5}
+    env = gymnasium.make("ShipPropulsion-v0", settle=5.0, fidelity=fid)
+    with pytest.raises(ValueError, match=r"seed = 18446744073709551616; allowed: an integer in"):
+        env.reset(seed=2**64)
+    venv = ShipPropulsionVectorEnv(2, settle=5.0, fidelity=fid)
+    with pytest.raises(ValueError, match=r"seed of ship 1 = 4294967296"):
+        venv.reset(seed=2**32 - 1)
