@@ -89,9 +89,14 @@ METRICS = {  # name: (unit, description)
     "fuel_equivalent": ("kg", "fuel + fuel equivalent of battery energy drawn or stored"),
     "rpm_std_port": ("rpm", "std of engine speed, port"),
     "rpm_std_stbd": ("rpm", "std of engine speed, starboard"),
+    "soc_start": ("-", "SOC at the start"),
+    "soc_end": ("-", "SOC at the end"),
+    "soc_change": ("-", "SOC at the end - at the start"),
     "soc_min": ("-", "lowest SOC"),
     "soc_max": ("-", "highest SOC"),
     "soc_range": ("-", "SOC range"),
+    "soc_limit_touched": ("-", "1: the SOC came within 0.005 of a battery limit"),
+    "charge_sustained": ("-", "1: the end SOC within +-0.05 of the start, no limit touched"),
     "above_mcr": ("%", "share of time with an engine above MCR"),
     "violations": ("-", "control instants with a limit violated (whole episode)"),
     "over_limit": ("-", "of which an engine above 110 % MCR"),
@@ -100,11 +105,19 @@ METRICS = {  # name: (unit, description)
     "mean_speed": ("kn", "mean ship speed"),
     "max_roll": ("deg", "largest roll angle"),
     "power_std_change": ("%", "paired change of brake-power std vs the first policy"),
+    "fuel_equivalent_change": ("kg", "paired change of fuel_equivalent vs the first policy"),
 }
 """The table's metrics (see the module docstring)."""
 
 OVERLOAD_LIMIT = 1.1
 """Engine overload limit of the violation count, a share of MCR (110 %, ISO 3046-1)."""
+CHARGE_TOLERANCE = 0.05
+"""A voyage is charge-sustaining when its end SOC is within this of its start SOC [-] ..."""
+SOC_LIMIT_MARGIN = 0.005
+"""... and its SOC never comes within this of the battery's limits [-]."""
+DEFAULT_DURATION = 3600.0
+"""Episode length of an evaluation [s]: a voyage hour, long enough that a policy cannot win by
+filling or emptying the battery (:data:`CHARGE_TOLERANCE`)."""
 
 HISTORY_INFOS = {
     "time": ("time",),
@@ -241,7 +254,7 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     p_mcr = venv.plant_facts.rated_power
     p_limit = OVERLOAD_LIMIT * p_mcr
     policy = spec.factory(venv)
-    obs, _ = venv.reset(seed=seeds)
+    obs, info0 = venv.reset(seed=seeds)
     n = len(seeds)
     h = {k: np.zeros((n_steps, n, 2)) for k in ("power", "speed")}
     h.update({k: np.zeros((n_steps, n)) for k in ("time", "soc", "ship_speed", "roll", "fuel",
@@ -280,6 +293,8 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
             progress(1)
     venv.close()
     h["terminated"] = ended
+    h["soc_start"] = np.asarray(info0["soc"], float).copy()
+    h["soc_limits"] = np.array(venv.plant_facts.soc_limits)
     return h
 
 
@@ -320,11 +335,32 @@ def episode_metrics(h: dict[str, np.ndarray], warmup: float) -> dict[str, np.nda
                                                                 "above_mcr")}, 0, rows)
         for name in _STATISTICS:
             m[name][i] = mi[name][0]
+    m.update(_charge(h, n_alive))
     m["violations"] = h["violation"].sum(axis=0).astype(float)
     m["over_limit"] = h["over_limit"].sum(axis=0).astype(float)
     m["curtailed"] = h["curtailed"].sum(axis=0).astype(float)
     m["soc_out"] = h["soc_out"].sum(axis=0).astype(float)
     return {name: m[name] for name in METRICS if name in m}
+
+
+def _charge(h: dict[str, np.ndarray], n_alive: np.ndarray) -> dict[str, np.ndarray]:
+    """The charge metrics over the whole episode: start, end, change, limit touched, sustained.
+
+    An episode that ended early is not charge-sustaining.
+    """
+    n = n_alive.shape[0]
+    start = h.get("soc_start", h["soc"][0])
+    end = np.array([h["soc"][max(n_alive[i] - 1, 0), i] for i in range(n)])
+    lo, hi = h.get("soc_limits", (0.0, 1.0))
+    soc = np.where(h["alive"] if "alive" in h else True, h["soc"], np.nan)
+    with np.errstate(invalid="ignore"):
+        touched = np.any((soc <= lo + SOC_LIMIT_MARGIN) | (soc >= hi - SOC_LIMIT_MARGIN),
+                         axis=0)
+    ended = h.get("terminated", np.zeros(n, bool))
+    sustained = (np.abs(end - start) <= CHARGE_TOLERANCE) & ~touched & ~ended
+    return {"soc_start": start, "soc_end": end, "soc_change": end - start,
+            "soc_limit_touched": touched.astype(float),
+            "charge_sustained": sustained.astype(float)}
 
 
 _MASKED = tuple(HISTORY_INFOS)
@@ -375,7 +411,7 @@ def summarise(values: np.ndarray) -> tuple[float, float, float]:
 
 
 def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: Sequence[int],
-                      *, duration: float = 600.0, warmup: float = 60.0,
+                      *, duration: float = DEFAULT_DURATION, warmup: float = 60.0,
                       parallel: bool = False, fidelity=None, settle: float | None = None,
                       progress: bool = True, keep_histories: bool = True) -> dict[str, Any]:
     """Run every policy on every scenario and seed (see the module docstring).
@@ -419,6 +455,7 @@ def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: 
             m = per_seed[(sc, spec.label)]
             std = 0.5 * (m["power_std_port"] + m["power_std_stbd"])
             m["power_std_change"] = 100.0 * (std / base_std - 1.0)
+            m["fuel_equivalent_change"] = m["fuel_equivalent"] - base["fuel_equivalent"]
             for name in METRICS:
                 mean, lo, hi = summarise(m[name])
                 rows.append({"scenario": sc, "policy": spec.label, "metric": name,
@@ -438,13 +475,20 @@ def _fmt(x: float) -> str:
     return f"{x:.3f}" if a < 10 else (f"{x:.1f}" if a < 1000 else f"{x:.0f}")
 
 
+def charge_sustained(result: dict[str, Any], scenario: str, label: str) -> bool:
+    """True if ``label`` sustained the charge on every seed of ``scenario``."""
+    return bool(np.all(result["per_seed"][(scenario, label)]["charge_sustained"] == 1.0))
+
+
 def markdown_table(result: dict[str, Any], scenario: str) -> str:
     """The Markdown table of one scenario: a row per metric, a column per policy."""
     labels = result["labels"]
     rows = [r for r in result["rows"] if r["scenario"] == scenario]
+    flagged = [lab + (" **(charge not sustained)**" if not charge_sustained(result, scenario, lab)
+                      else "") for lab in labels]
     lines = [f"### {scenario}: {len(result['seeds'])} seeds, {result['duration']:.0f} s "
              f"(statistics after {result['warmup']:.0f} s); mean [95 % interval]", "",
-             "| metric | unit | " + " | ".join(labels) + " |",
+             "| metric | unit | " + " | ".join(flagged) + " |",
              "|---|---|" + "---|" * len(labels)]
     for name, (unit, _doc) in METRICS.items():
         cells = []
@@ -512,6 +556,8 @@ def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "eva
         fig, ax = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
         for lab, h in zip(labels, hs, strict=True):
             t = h["time"][:, 0]
+            if not charge_sustained(result, sc, lab):
+                lab = f"{lab} (charge not sustained)"
             ax[0].plot(t, h["power"][:, 0, 0] / 1e6, lw=0.8, label=lab)
             ax[1].plot(t, h["power"][:, 0, 1] / 1e6, lw=0.8, label=lab)
             ax[2].plot(t, h["soc"][:, 0], lw=0.8, label=lab)
@@ -531,7 +577,11 @@ def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "eva
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
         data = [0.5 * (result["per_seed"][(sc, lab)]["power_std_port"]
                        + result["per_seed"][(sc, lab)]["power_std_stbd"]) for lab in labels]
-        ax[0].boxplot(data, tick_labels=labels)
+        ax[0].boxplot(data, tick_labels=[lab if charge_sustained(result, sc, lab) else f"{lab}*"
+                                         for lab in labels])
+        if not all(charge_sustained(result, sc, lab) for lab in labels):
+            ax[0].set_xlabel("* charge not sustained (end SOC beyond +-0.05 of the start, or "
+                             "a SOC limit touched)", fontsize=7)
         ax[0].set_ylabel("brake power std, mean of engines [MW]")
         ax[0].set_title(f"{sc}: {len(result['seeds'])} seeds")
         for lab, h in zip(labels, hs, strict=True):

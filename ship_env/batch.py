@@ -52,6 +52,7 @@ class PlantFacts:
     machine_action: str            # the env's machine_action ("rated", "available", ...)
     torque_per_action: float       # machine torque of action 1 with "rated" [N m] (else nan)
     control_interval: float        # [s]
+    soc_limits: tuple[float, float]  # the battery's allowed SOC range [-]
     fuel_equivalent: FuelEquivalent  # fuel per J of battery energy drawn / stored [kg/J]
     observation_scales: Mapping[str, float]  # output change of observation +1, per name
     #                                          (the output's unit; wave preview in m)
@@ -226,6 +227,7 @@ class ShipBatch:
             torque_per_action=(float(self.act_scale[0]) if cfg.machine_action == "rated"
                                and cfg.action_mode != "setpoint" else math.nan),
             control_interval=float(cfg.control_interval),
+            soc_limits=(float(battery.soc_min), float(battery.soc_max)),
             fuel_equivalent=self.fuel_equivalent,
             observation_scales=MappingProxyType(dict(zip(self.obs_names, map(float, self.scale),
                                                          strict=True))))

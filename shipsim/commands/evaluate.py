@@ -27,8 +27,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--first-seed", type=int, default=10_000,
                    help="first reset seed; seed i is first-seed + i, all in [0, 2**32) "
                         "(10000)")
-    p.add_argument("--duration", type=float, default=600.0,
-                   help="episode length [s], finite and > 0 (600)")
+    p.add_argument("--duration", type=float, default=3600.0,
+                   help="episode length [s] (3600: a voyage hour; a policy whose end SOC "
+                        "leaves +-0.05 of its start, or that touches a SOC limit, is flagged)")
     p.add_argument("--warmup", type=float, default=60.0,
                    help="time left out of the statistics [s] (60)")
     p.add_argument("--parallel", action="store_true",

@@ -208,9 +208,9 @@ def test_policies_of_the_same_name_are_told_apart_by_folder(tmp_path):
 @pytest.mark.parametrize("argv, match", [
     (["--first-seed", "-1"], "--first-seed -1"),
     (["--first-seed", str(2**32 - 1), "--seeds", "2"], "first-seed \\+ seeds <= 2\\*\\*32"),
-    (["--duration", "inf"], "--duration inf s"),
-    (["--duration", "nan"], "--duration nan s"),
-    (["--duration", "-5"], "--duration -5.0 s"),
+    (["--duration", "inf"], "--duration = inf s"),
+    (["--duration", "nan"], "--duration = nan s"),
+    (["--duration", "-5"], "--duration = -5 s"),
 ])
 def test_cli_evaluate_rejects_bad_seeds_and_durations(argv, match, capsys):
     assert main(["evaluate", "--policies", "pi", "--seeds", "1", *argv]) == 2
@@ -250,3 +250,52 @@ def test_cli_evaluate_with_a_scenario_path_writes_its_figures(tmp_path, capsys):
     assert main(["evaluate", "--policies", "pi", "--seeds", "1", "--duration", "4",
                  "--warmup", "0", "--out", str(f)]) == 2
     assert "a file, not a folder" in capsys.readouterr().err
+
+
+def test_charge_flags_on_synthetic_histories():
+    """End SOC within +-0.05 of the start and no limit touched: sustained; a drift beyond the
+    tolerance, a limit touched (0.005 from it) or an early end: not."""
+    from agents.evaluate import _charge
+
+    n_steps = 5
+    soc = np.array([[0.60, 0.60, 0.60, 0.60],
+                    [0.62, 0.64, 0.70, 0.61],
+                    [0.64, 0.66, 0.897, 0.62],
+                    [0.64, 0.66, 0.70, 0.62],
+                    [0.649, 0.651, 0.60, 0.62]])
+    h = {"soc": soc, "alive": np.ones((n_steps, 4), bool), "soc_start": np.full(4, 0.60),
+         "soc_limits": np.array([0.2, 0.9]), "terminated": np.array([False, False, False, True])}
+    m = _charge(h, np.full(4, n_steps))
+    np.testing.assert_allclose(m["soc_change"], [0.049, 0.051, 0.0, 0.02])
+    assert m["soc_limit_touched"].tolist() == [0.0, 0.0, 1.0, 0.0]
+    assert m["charge_sustained"].tolist() == [1.0, 0.0, 0.0, 0.0]
+
+
+class _ConstantTorque:
+    """Every machine at a constant action (-1: full generating, charging the battery)."""
+
+    def __init__(self, space, value):
+        self.shape, self.value = space.shape, value
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        return np.full((obs.shape[0], *self.shape), self.value, np.float32), state
+
+
+def test_a_charging_policy_is_flagged_and_credited_at_equal_energy():
+    """Constant full PTO fills the battery: flagged as not charge-sustaining, with more fuel
+    burnt than the PI baseline but the stored energy credited in fuel_equivalent (the paired
+    change is fuel_equivalent's, and fuel_equivalent = fuel + the battery's fuel equivalent)."""
+    from agents.evaluate import PolicySpec, charge_sustained, episode_metrics, run_episodes
+
+    spec = PolicySpec("charge", lambda v: _ConstantTorque(v.single_action_space, -1.0),
+                      {"action_mode": "pto_pti", "machine_action": "rated"})
+    h = run_episodes(spec, "scenarios/head_hs6.5.yaml", [3], 600.0, fidelity=FID, settle=10.0)
+    m = episode_metrics(h, 0.0)
+    assert m["soc_change"][0] > 0.05 and m["charge_sustained"][0] == 0.0
+    assert m["fuel_equivalent"][0] < m["fuel"][0]          # stored energy credited
+    stored = float(np.sum(h["fuel_eq"] - h["fuel"]))
+    assert m["fuel_equivalent"][0] - m["fuel"][0] == pytest.approx(stored, rel=1e-9)
+    r = evaluate_policies(["pi"], ["head_hs6.5"], [3], duration=60.0, warmup=0.0, fidelity=FID,
+                          settle=10.0, progress=False, keep_histories=False)
+    assert charge_sustained(r, "head_hs6.5", "PI governor")
+    assert r["per_seed"][("head_hs6.5", "PI governor")]["fuel_equivalent_change"][0] == 0.0
