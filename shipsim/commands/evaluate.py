@@ -34,7 +34,14 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="time left out of the statistics [s] (60)")
     p.add_argument("--parallel", action="store_true",
                    help="step the ships in numba threads (first use compiles for minutes)")
-    p.add_argument("--out", default="results/evaluation", help="output folder")
+    p.add_argument("--out", default=None,
+                   help="output folder (results/evaluation; with --matrix results/matrix)")
+    p.add_argument("--matrix", default=None,
+                   help="weather-matrix YAML (e.g. evaluation/weather_matrix.yaml): every "
+                        "policy over its grid of operating points (agents.matrix); resumes a "
+                        "stopped run in the same --out; --policies replaces its policies")
+    p.add_argument("--workers", type=int, default=None,
+                   help="matrix cells run at once, one process each (default: the cores)")
     p.add_argument("--no-figures", action="store_true", help="tables only")
     p.set_defaults(func=run)
 
@@ -45,6 +52,9 @@ def run(args: argparse.Namespace) -> int:
     from agents.policy import shipped_policies
     from physics.limits import check_duration
 
+    if args.matrix is not None:
+        return _matrix(args)
+    args.out = args.out or "results/evaluation"
     if args.seeds < 1:
         raise ValueError(f"--seeds {args.seeds}: allowed: >= 1")
     if not 0 <= args.first_seed <= 2**32 - args.seeds:
@@ -71,4 +81,26 @@ def run(args: argparse.Namespace) -> int:
         print(markdown_table(result, sc))
         print()
     print(f"wrote {len(paths)} files to {args.out}")
+    return 0
+
+
+def _matrix(args: argparse.Namespace) -> int:
+    """``--matrix``: run or resume the weather matrix."""
+    import dataclasses
+
+    from agents.matrix import load_matrix_config, run_matrix
+
+    cfg = load_matrix_config(args.matrix)
+    if args.policies:
+        cfg = dataclasses.replace(cfg, policies=tuple(args.policies))
+        cfg._validate()
+    if args.workers is not None and not 1 <= args.workers <= 256:
+        raise ValueError(f"--workers {args.workers}: allowed: 1 to 256")
+    out = args.out or "results/matrix"
+    result = run_matrix(cfg, out, workers=args.workers)
+    for lab, o in result["overall"].items():
+        print(f"{lab}: median change {o['median_change']:+.1f} % over {result['n_cells']} "
+              f"cells; worse than {result['labels'][0]} in {o['cells_worse_than_reference']}, "
+              f"charge not sustained in {o['cells_not_sustained']}")
+    print(f"wrote {out}/matrix.csv, matrix.nc, matrix.md and the heat maps")
     return 0

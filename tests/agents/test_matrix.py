@@ -1,0 +1,76 @@
+"""The weather matrix: cells, left-out seas, outputs, and resuming without redoing cells."""
+
+from __future__ import annotations
+
+import csv
+
+import pytest
+
+from agents.matrix import MatrixConfig, matrix_cells, run_matrix
+from physics.config import ConfigError
+from physics.config.base import from_mapping
+
+FID = {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mean_value", "motion_dt": 0.5,
+       "propulsion_substeps": 5}
+
+
+def _cfg(**changes):
+    data = dict(hs=[2.5, 12.0], tz=[4.0, 10.0], headings_deg=[180.0], speeds_kn=[20.0],
+                policies=["pi", "peak_shaving"], n_seeds=2, duration=20.0, warmup=5.0,
+                fidelity=FID, settle=10.0)
+    data.update(changes)
+    return from_mapping(MatrixConfig, data)
+
+
+def test_shipped_matrix_and_its_cells():
+    from agents.matrix import load_matrix_config
+
+    cfg = load_matrix_config("evaluation/weather_matrix.yaml")
+    cells, left_out = matrix_cells(cfg)
+    assert len(cells) + len(left_out) == 4 * 3 * 3 * 3
+    assert cfg.first_seed >= 50_000            # disjoint from training and evaluate seeds
+    cells, left_out = matrix_cells(_cfg())
+    # Hs 12 m at Tz 4 s (Tp 5.2 s) is beyond breaking (Hs/Lp 0.29): left out, and listed
+    assert [c.name for c, _ in left_out] == ["hs12_tz4_h180_v20"]
+    assert "breaking" in left_out[0][1] and len(cells) == 3
+
+
+def test_bad_matrix_configs_name_the_key():
+    with pytest.raises(ConfigError, match="policies"):
+        _cfg(policies=["pi", "pi"])
+    with pytest.raises(ConfigError, match="warmup"):
+        _cfg(warmup=30.0)
+    with pytest.raises(ConfigError, match="hs"):
+        _cfg(hs=[])
+
+
+def test_matrix_runs_writes_and_resumes_without_redoing_cells(tmp_path):
+    cfg = _cfg()
+    out = tmp_path / "m"
+    r = run_matrix(cfg, out, workers=2, progress=False)      # two processes
+    assert r["n_cells"] == 3 and r["labels"] == ["PI governor", "peak shaving"]
+    for f in ("matrix.csv", "matrix.nc", "matrix.md", "matrix_peak_shaving.png"):
+        assert (out / f).is_file(), f
+    with open(out / "matrix.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 3 * 2 * 2                              # cells x policies x seeds
+    assert {float(r["power_std_change"]) for r in rows if r["policy"] == "PI governor"} == {0.0}
+    md = (out / "matrix.md").read_text()
+    assert "hs12_tz4_h180_v20" in md and "breaking" in md
+    import xarray as xr
+
+    with xr.open_dataset(out / "matrix.nc", engine="h5netcdf") as ds:
+        assert ds["power_std_change"].dims == ("hs", "tz", "heading_deg", "speed_kn", "policy",
+                                               "seed")
+    # resume: a finished matrix runs no cell; a lost cell file is the only one run again
+    ran = []
+    run_matrix(cfg, out, workers=1, progress=False, on_cell=ran.append)
+    assert ran == []
+    (out / "cells" / "hs2p5_tz10_h180_v20.json").unlink()
+    run_matrix(cfg, out, workers=1, progress=False, on_cell=ran.append)
+    assert [c.name for c in ran] == ["hs2p5_tz10_h180_v20"]
+    with open(out / "matrix.csv") as f:
+        assert list(csv.DictReader(f)) == rows                 # same seeds, same numbers
+    # a cell file of another matrix is refused, not mixed in
+    with pytest.raises(ValueError, match="belongs to another matrix"):
+        run_matrix(_cfg(duration=25.0), out, workers=1, progress=False)
