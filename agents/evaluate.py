@@ -148,6 +148,21 @@ class PolicySpec:
     source: Path | None = None   # a trained policy's folder (None: a baseline)
 
 
+PEAK_SHAVING_CONFIG = "baselines/peak_shaving.yaml"
+"""The tuned peak-shaving parameters (``shipsim tune peak-shaving``), in the configs folder."""
+
+
+def peak_shaving_parameters():
+    """The parameters ``peak_shaving`` runs with: the tuned ones of :data:`PEAK_SHAVING_CONFIG`.
+
+    Returns an :class:`agents.baselines.tuning.PeakShavingConfig`.
+    """
+    from agents.baselines.tuning import PeakShavingConfig
+    from physics.config.loader import load
+
+    return load(PeakShavingConfig, PEAK_SHAVING_CONFIG)
+
+
 def policy_spec(token: str) -> PolicySpec:
     """``pi``, ``peak_shaving``, or a trained policy (folder or shipped name)."""
     from agents.baselines import PeakShavingPolicy, PIGovernorPolicy
@@ -156,7 +171,8 @@ def policy_spec(token: str) -> PolicySpec:
         return PolicySpec("PI governor", lambda v: PIGovernorPolicy(v.single_action_space),
                           {"action_mode": "pto_pti"})
     if token in ("peak_shaving", "peak-shaving"):
-        return PolicySpec("peak shaving", PeakShavingPolicy.from_env,
+        kw = dataclasses.asdict(peak_shaving_parameters())
+        return PolicySpec("peak shaving", lambda v: PeakShavingPolicy.from_env(v, **kw),
                           {"action_mode": "pto_pti"})
     from agents.policy import TrainedPolicy
 

@@ -23,6 +23,7 @@ from numba import typed
 from physics.config.base import from_mapping
 from physics.config.loader import load
 from physics.config.scenario import ScenarioConfig
+from physics.hybrid import battery_kernels as BK
 from physics.hybrid import hybrid_kernels as HK
 from physics.hybrid.fuel_equivalent import FuelEquivalent, fuel_equivalent_factors
 from physics.hybrid.hybrid_kernels import command_range
@@ -98,6 +99,17 @@ def resolve_config(scenario: str | Path | ScenarioConfig | None = None,
 
         check_steepness(cfg.hs_range[1] * sc.wave_scale, sc.sea_state.peak_period,
                         f"hs_range = {list(cfg.hs_range)} m (with the scenario's wave_scale)")
+    dom = cfg.domain
+    if dom is not None and (dom.hs is not None or dom.tz is not None):
+        from physics.config.sea import check_steepness
+        from physics.waves.spectrum import period_ratios
+
+        sea = sc.sea_state
+        hs = sea.hs if dom.hs is None else dom.hs[1]
+        tp = sea.peak_period if dom.tz is None else dom.tz[0] * period_ratios(
+            sea.gamma, sea.sigma_a, sea.sigma_b)["tp_over_tz"]
+        check_steepness(hs * sc.wave_scale, tp, "domain: the steepest draw (highest hs, "
+                        "shortest tz)")
     return cfg, sc
 
 
@@ -169,13 +181,13 @@ class ShipBatch:
         rp[K.R_W_LOAD] = rc.load
         rp[K.R_W_FUEL] = rc.fuel
         rp[K.R_W_SOC] = rc.soc
+        rp[K.R_W_SOC_PRICE] = rc.soc_price
         rp[K.R_W_LIMITS] = rc.limits
         rp[K.R_TERMINATION] = rc.termination
         rp[K.R_LOAD_SCALE] = rc.load_scale * p_mcr
         rp[K.R_ALPHA] = min(1.0, dt / rc.load_time_constant)
         rp[K.R_FUEL_REF] = fuel_ref
-        rp[K.R_SOC_TARGET] = out0[L.B_SOC] if rc.soc_target is None \
-            else rc.soc_target
+        rp[K.R_SOC_TARGET] = math.nan if rc.soc_target is None else rc.soc_target
         rp[K.R_SOC_HALF] = 0.5 * (battery.soc_max - battery.soc_min)
         lo, hi = (battery.soc_min, battery.soc_max) if cfg.soc_limits is None \
             else cfg.soc_limits
@@ -247,11 +259,29 @@ class ShipBatch:
         """Simulated time of every ship since its episode start [s], (N,) (a copy)."""
         return self.states[:, self.plant.builder.idx[L.I_TIME]].copy()
 
+    def _domain_sea(self, rng: np.random.Generator):
+        """The sea state of an episode under ``domain`` (None: the scenario's own)."""
+        dom = self.cfg.domain
+        if dom is None or (dom.hs is None and dom.tz is None and dom.heading_deg is None):
+            return None
+        sea = self.scenario.sea_state
+        hs = sea.hs if dom.hs is None else float(rng.uniform(*dom.hs))
+        tz, tp = (sea.tz, sea.tp) if dom.tz is None else (float(rng.uniform(*dom.tz)), None)
+        heading = sea.heading_deg
+        if dom.heading_deg is not None:
+            heading = float(rng.uniform(*dom.heading_deg)) * (1.0 if rng.random() < 0.5
+                                                               else -1.0)
+        return dataclasses.replace(sea, hs=hs, tz=tz, tp=tp, heading_deg=heading)
+
     def reset_ship(self, i: int, rng: np.random.Generator) -> None:
-        """Start ship ``i``'s episode: a new sea drawn from ``rng``, the settled state."""
+        """Start ship ``i``'s episode: a new sea drawn from ``rng``, the settled state.
+
+        With ``domain`` the sea (Hs, Tz, heading) and the initial SOC
+        are drawn too (:class:`ship_env.config.DomainConfig`), in a fixed order from ``rng``.
+        """
         b = self.plant.builder
         seed = int(rng.integers(0, 2**63 - 1))
-        comps = b.sea(seed)
+        comps = b.sea(seed, sea_state=self._domain_sea(rng))
         hs = 4.0 * math.sqrt(comps.variance)
         if self.cfg.hs_range is not None:
             lo, hi = self.cfg.hs_range
@@ -267,6 +297,14 @@ class ShipBatch:
         self.controls[i] = 0.0
         self.accs[i] = 0.0
         out0 = self.plant.out
+        dom = self.cfg.domain
+        soc0 = float(out0[L.B_SOC])
+        if dom is not None and dom.soc is not None:
+            soc0 = float(rng.uniform(*dom.soc))
+            self.states[i, b.idx[L.I_BATTERY] + BK.S_SOC] = soc0
+            self.outs[i, L.B_SOC] = soc0
+        target = self.rp[K.R_SOC_TARGET]
+        self.aux[i, K.X_SOC_TARGET] = soc0 if math.isnan(target) else target
         for side in range(2):
             self.aux[i, K.X_P_MEAN + side] = out0[column("engine_power", side)]
             self.aux[i, K.X_W_MEAN + side] = out0[column("engine_rpm", side)]

@@ -14,7 +14,8 @@ import numpy as np
 from physics.config.base import param
 from physics.config.scenario import FidelityConfig
 
-__all__ = ["ACTION_MODES", "TRAINING_FIDELITY", "RewardConfig", "EnvConfig", "as_tuple"]
+__all__ = ["ACTION_MODES", "TRAINING_FIDELITY", "RewardConfig", "DomainConfig", "EnvConfig",
+           "as_tuple"]
 
 ACTION_MODES = ("pto_pti", "setpoint", "both")
 """``pto_pti``: torque of each shaft machine; ``setpoint``: governor setpoint offsets; both."""
@@ -53,8 +54,48 @@ class RewardConfig:
     load_time_constant: float = param(30.0, unit="s", gt=0.0, le=3600.0,
                                       doc="time constant of the moving mean the power "
                                           "fluctuation is measured from")
+    soc_price: float = param(
+        0.0, unit="-", ge=0.0, le=1e7,
+        doc="weight of the change over each interval of the potential -d^2, d the SOC "
+            "deviation from its target over half the SOC range (potential-based shaping: a "
+            "price on charging away from the target that a short discount horizon feels)")
     soc_target: float | None = param(None, unit="-", gt=0.0, lt=1.0,
                                      doc="SOC the soc part pulls towards (null: the initial SOC)")
+
+
+def _check_range(name: str, pair) -> None:
+    if pair is not None and not pair[0] <= pair[1]:
+        raise ValueError(f"{name} = {list(pair)}: low must be <= high")
+
+
+@dataclass(frozen=True)
+class DomainConfig:
+    """Domain randomisation: what each episode draws at reset (uniformly, from the env's rng).
+
+    Every range is ``[low, high]`` (null: the scenario's value). The sea keeps the scenario's
+    spectral shape (gamma, peak widths) and number of components; a draw beyond the breaking
+    limit is refused when the env is built (the range's steepest corner is checked). Two
+    dimensions are not drawn per episode: the speed setting (it sets the governor setpoint and
+    the settled start of a whole batch: train over several speeds with ``extra_scenarios``),
+    and short- against long-crested seas (the coupled plant's Froude-Krylov recurrence sums a
+    long-crested sea; a short-crested one is refused by :func:`physics.seakeeping.model
+    .build_sea`).
+    """
+
+    hs: tuple[float, float] | None = param(None, unit="m", gt=0.0, le=20.0,
+                                           doc="significant wave height range")
+    tz: tuple[float, float] | None = param(None, unit="s", gt=0.0, le=40.0,
+                                           doc="zero-upcrossing period range")
+    heading_deg: tuple[float, float] | None = param(
+        None, unit="deg", ge=0.0, le=180.0,
+        doc="wave heading range (180: head seas; a draw is mirrored to port or starboard "
+            "with equal chance)")
+    soc: tuple[float, float] | None = param(None, unit="-", gt=0.0, lt=1.0,
+                                            doc="initial SOC range (the SOC target follows it)")
+
+    def _validate(self) -> None:
+        for name in ("hs", "tz", "heading_deg", "soc"):
+            _check_range(name, getattr(self, name))
 
 
 @dataclass(frozen=True)
@@ -102,6 +143,7 @@ class EnvConfig:
             "within this fraction of the speed at the interval start, so that a full action "
             "stays uncurtailed while the shaft speeds up or slows down by that much within "
             "the interval (0: the range at the start speed)")
+    domain: DomainConfig | None = param(None, doc="domain randomisation at reset (null: none)")
     terminate_on_soc: bool = param(False, doc="terminate when the SOC leaves soc_limits")
     soc_limits: tuple[float, float] | None = param(
         None, unit="-", ge=0.0, le=1.0,
@@ -124,6 +166,8 @@ class EnvConfig:
                 seen.add(name)
         if self.hs_range is not None and not self.hs_range[0] <= self.hs_range[1]:
             raise ValueError(f"hs_range = {self.hs_range} m: low must be <= high")
+        if self.hs_range is not None and self.domain is not None and self.domain.hs is not None:
+            raise ValueError("hs_range and domain.hs both draw Hs: give one of them")
         if self.soc_limits is not None and not self.soc_limits[0] < self.soc_limits[1]:
             raise ValueError(f"soc_limits = {self.soc_limits}: low must be < high")
         if self.episode_length is not None and self.episode_length < self.control_interval:

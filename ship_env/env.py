@@ -13,7 +13,7 @@ from physics.limits import check_seed
 from physics.plant import layout as L
 from physics.seakeeping import layout as SL
 from ship_env.batch import REWARD_PARTS, PlantFacts, ShipBatch, resolve_config
-from ship_env.config import RewardConfig, as_tuple
+from ship_env.config import DomainConfig, RewardConfig, as_tuple
 from ship_env.render import Dashboard
 from ship_env.spaces import observation_table
 
@@ -109,7 +109,10 @@ class ShipPropulsionEnv(gym.Env):
     ## Starting State
     The plant settled ``settle`` seconds (120 s) in calm water at zero control, time reset to
     0 (the same for every seed). Each ``reset`` draws a new wave realisation (a seed from the
-    env's ``np_random``) and, with ``hs_range``, its Hs uniformly from that range.
+    env's ``np_random``) and, with ``hs_range``, its Hs uniformly from that range; with
+    ``domain`` (:class:`ship_env.config.DomainConfig`) Hs, Tz, the heading and the initial
+    SOC (the reward's SOC target then follows it; the
+    observation ``soc_deviation`` shows the SOC against it).
 
     ## Episode End
     - Termination: capsize, non-finite state, engine stall or overspeed trip, turbocharger
@@ -134,7 +137,9 @@ class ShipPropulsionEnv(gym.Env):
       mapping changes only the fields it names, the others keep the training fidelity's);
     - ``reward`` (RewardConfig | mapping): weights and scales above;
     - ``observations`` (sequence of names | None), ``wave_preview`` (distances, m);
-    - ``hs_range`` ((low, high) m | None); ``max_setpoint_offset`` (-, of rated speed, 0.03);
+    - ``hs_range`` ((low, high) m | None); ``domain`` (DomainConfig | mapping | None: ranges
+      of ``hs`` [m], ``tz`` [s], ``heading_deg`` and the initial ``soc``);
+      ``max_setpoint_offset`` (-, of rated speed, 0.03);
       ``max_machine_torque`` (-, of rated torque, 1.0); ``machine_action`` ("rated" |
       "available": action 1 = the torque the machine can add at its speed and the SOC at the
       interval start with both machines alike, hotel share included, so that neither the
@@ -166,6 +171,7 @@ class ShipPropulsionEnv(gym.Env):
                  observations: tuple[str, ...] | list[str] | None = None,
                  wave_preview: tuple[float, ...] | list[float] | None = None,
                  hs_range: tuple[float, float] | list[float] | None = None,
+                 domain: DomainConfig | dict | None = None,
                  max_setpoint_offset: float | None = None,
                  max_machine_torque: float | None = None, machine_action: str | None = None,
                  available_speed_margin: float | None = None,
@@ -178,7 +184,7 @@ class ShipPropulsionEnv(gym.Env):
             episode_length=episode_length, fidelity=fidelity, reward=reward,
             observations=as_tuple(observations),
             wave_preview=as_tuple(wave_preview),
-            hs_range=as_tuple(hs_range),
+            hs_range=as_tuple(hs_range), domain=domain,
             max_setpoint_offset=max_setpoint_offset, max_machine_torque=max_machine_torque,
             machine_action=machine_action, available_speed_margin=available_speed_margin,
             terminate_on_soc=terminate_on_soc,

@@ -49,7 +49,7 @@ R_TERMINATION = 4   # penalty of a terminating step [-]
 R_LOAD_SCALE = 5    # power fluctuation that costs 1 [W]
 R_ALPHA = 6         # moving-mean gain per plant step, dt / tau [-]
 R_FUEL_REF = 7      # calm-water fuel of both engines per plant step [kg]
-R_SOC_TARGET = 8    # [-]
+R_SOC_TARGET = 8    # configured SOC target (NaN: each episode's initial SOC) [-]
 R_SOC_HALF = 9      # half the allowed SOC range [-]
 R_SOC_MIN = 10      # [-]
 R_SOC_MAX = 11      # [-]
@@ -59,18 +59,20 @@ R_TERM_SOC = 14     # 1: terminate when the SOC leaves [min, max]
 R_FUEL_EQ = 15      # fuel equivalent of battery energy drawn [kg/J] (calm SFOC / eta_gen)
 R_FUEL_EQ_CHG = 16  # fuel equivalent of battery energy stored [kg/J] (calm SFOC x eta_motor)
 R_PROP_REF = 17     # calm-water propeller energy of both shafts per plant step [J]
-N_R = 18
+R_W_SOC_PRICE = 18  # weight of the SOC potential's change (the SOC price) [-]
+N_R = 19
 
 # --- env-side state (aux) ---------------------------------------------------------------------
 X_P_MEAN = 0        # + side: moving mean of the brake power [W]
 X_W_MEAN = 2        # + side: moving mean of the engine speed [rad/s]
 X_Q_MEAN = 4        # + side: moving mean of the propeller torque [N m]
-N_AUX = 6
+X_SOC_TARGET = 6    # the episode's SOC target of the reward's SOC part [-]
+N_AUX = 7
 
 # --- interval results (acc) --------------------------------------------------------------------
 A_LOAD = 0          # reward part: - w mean over steps and sides of ((P - P_mean) / scale)^2
 A_FUEL = 1          # reward part: - w (specific fuel per propeller energy / calm-water one - 1)
-A_SOC = 2           # reward part: - w ((SOC - target) / half range)^2
+A_SOC = 2           # reward part: - w d^2 - w_price (d^2 - d0^2), d = (SOC - target) / half
 A_LIMITS = 3        # reward part: - w (overload + curtailment + SOC out of range) - penalty
 A_REWARD = 4        # ((A_LOAD + A_FUEL) + A_SOC) + A_LIMITS
 A_FUEL_KG = 5       # fuel burnt by both engines over the interval [kg]
@@ -177,6 +179,7 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
     status = L.ST_OK
     fuel_eq = 0.0
     e_prop = 0.0
+    d0 = (out[L.B_SOC] - aux[X_SOC_TARGET]) / rp[R_SOC_HALF]     # at the interval start
     for _ in range(n_sub):
         plant_step(model, sea, scr, pw, state, memory, control, out)
         acc[A_STEPS] += 1.0
@@ -219,8 +222,11 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
     soc_out = 0.0
     if not terminated:
         soc = out[L.B_SOC]
-        d = (soc - rp[R_SOC_TARGET]) / rp[R_SOC_HALF]
-        soc_part = -rp[R_W_SOC] * d * d
+        d = (soc - aux[X_SOC_TARGET]) / rp[R_SOC_HALF]
+        # the squared deviation, and the change of the potential -w_price d^2 over the
+        # interval: a price on charging away from the target (and a reward for charging
+        # towards it) that acts within the step, not only through the slow deviation
+        soc_part = -rp[R_W_SOC] * d * d - rp[R_W_SOC_PRICE] * (d * d - d0 * d0)
         if soc < rp[R_SOC_MIN] or soc > rp[R_SOC_MAX]:
             soc_out = 1.0
             if rp[R_TERM_SOC] != 0.0:

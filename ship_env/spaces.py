@@ -24,7 +24,7 @@ __all__ = ["Observation", "OBSERVATIONS", "WAVE_SCALE", "observation_arrays", "a
 WAVE_SCALE = 3.0
 """Scale of the wave-preview observations [m]."""
 
-_REFERENCES = ("settled", "zero", "mean")
+_REFERENCES = ("settled", "zero", "mean", "target")
 _SCALES = ("settled", "mcr", "machine", "abs")
 _SCALE_TEXT = {"settled": "{f:g} x settled", "mcr": "{f:g} x MCR", "machine": "{f:g} x rated "
                "torque", "abs": "{f:g} {unit}"}
@@ -34,9 +34,10 @@ class Observation(NamedTuple):
     """One observation: a plant output (:mod:`physics.plant.signals`), referenced and scaled.
 
     The observation is ``(output - reference) / scale``. ``reference``: "settled" (the
-    calm-water settled output), "zero", or "mean" (the moving mean the env keeps of that
+    calm-water settled output), "zero", "mean" (the moving mean the env keeps of that
     output, time constant of the reward's load part; its column of the env's aux state is
-    ``mean_column``). ``scale``: "settled" (``factor`` x |settled value|), "mcr" (``factor``
+    ``mean_column``) or "target" (the episode's target the env keeps in that column).
+    ``scale``: "settled" (``factor`` x |settled value|), "mcr" (``factor``
     x engine rated power), "machine" (``factor`` x machine rated torque) or "abs" (``factor``
     itself, in the output's unit). ``description`` defaults to the output's.
     """
@@ -94,6 +95,10 @@ OBSERVATIONS: dict[str, Observation] = {**_side_observations(0), **_side_observa
 """Every observation the env offers, in the default order (``observations`` selects)."""
 OBSERVATIONS.update({
     "soc": Observation("soc", None, "settled", "abs", 0.35),
+    "soc_deviation": Observation("soc", None, "target", "abs", 0.05,
+                                 "SOC minus the episode's SOC target (the reward's SOC part: "
+                                 "the initial SOC unless reward.soc_target is set)",
+                                 K.X_SOC_TARGET),
     "ship_speed": Observation("speed", None, "settled", "settled", 0.1),
     "heave": Observation("heave", None, "settled", "abs", 2.0,
                          "heave of the CG from its calm-water level"),
@@ -110,7 +115,8 @@ def _check_table() -> None:
     for name, ob in OBSERVATIONS.items():
         per_side = is_per_side(ob.signal)
         if per_side != (ob.side is not None) or ob.reference not in _REFERENCES \
-                or ob.scale not in _SCALES or (ob.reference == "mean") != (ob.mean_column >= 0) \
+                or ob.scale not in _SCALES \
+                or (ob.reference in ("mean", "target")) != (ob.mean_column >= 0) \
                 or not ob.factor > 0:
             raise RuntimeError(f"observation {name!r}: inconsistent entry {ob}")
 

@@ -12,7 +12,7 @@ from gymnasium.vector.utils import batch_space
 from physics.config.scenario import FidelityConfig, ScenarioConfig
 from physics.limits import check_seed
 from ship_env.batch import ShipBatch, resolve_config
-from ship_env.config import RewardConfig, as_tuple
+from ship_env.config import DomainConfig, RewardConfig, as_tuple
 from ship_env.env import ShipPropulsionEnv
 
 __all__ = ["ShipPropulsionVectorEnv"]
@@ -55,6 +55,7 @@ class ShipPropulsionVectorEnv(VectorEnv):
                  observations: tuple[str, ...] | list[str] | None = None,
                  wave_preview: tuple[float, ...] | list[float] | None = None,
                  hs_range: tuple[float, float] | list[float] | None = None,
+                 domain: DomainConfig | dict | None = None,
                  max_setpoint_offset: float | None = None,
                  max_machine_torque: float | None = None, machine_action: str | None = None,
                  available_speed_margin: float | None = None,
@@ -81,7 +82,7 @@ class ShipPropulsionVectorEnv(VectorEnv):
             episode_length=episode_length, fidelity=fidelity, reward=reward,
             observations=as_tuple(observations),
             wave_preview=as_tuple(wave_preview),
-            hs_range=as_tuple(hs_range),
+            hs_range=as_tuple(hs_range), domain=domain,
             max_setpoint_offset=max_setpoint_offset, max_machine_torque=max_machine_torque,
             machine_action=machine_action, available_speed_margin=available_speed_margin,
             terminate_on_soc=terminate_on_soc,

@@ -23,13 +23,14 @@ from shipsim.commands import (
     seakeeping,
     simulate,
     train,
+    tune,
     waves,
 )
 
 __all__ = ["main", "build_parser", "COMMANDS"]
 
 COMMANDS = (demo, simulate, compare, waves, hydro, seakeeping, engine, propeller, train,
-            evaluate, policy)
+            evaluate, tune, policy)
 """The sub-command modules, each with a ``register(subparsers)`` function."""
 
 

@@ -202,12 +202,16 @@ class PlantBuilder:
                               engine_speed=gear * omega, thrust=float(out[PK.O_THRUST]),
                               propeller_torque=float(out[PK.O_TORQUE]), engine_load=load)
 
-    def sea(self, seed: int | None = None) -> WaveComponents:
-        """The scenario's wave realisation for ``seed`` (default: the scenario's), scaled."""
+    def sea(self, seed: int | None = None, *, sea_state=None) -> WaveComponents:
+        """The scenario's wave realisation for ``seed`` (default: the scenario's), scaled.
+
+        ``sea_state``: another :class:`~physics.config.SeaStateConfig` realised instead of the
+        scenario's (domain randomisation), with the scenario's number of components and scale.
+        """
         import dataclasses
 
         sc = self.scenario
-        sea_cfg = sc.sea_state
+        sea_cfg = sc.sea_state if sea_state is None else sea_state
         disc = sea_cfg.discretisation
         if disc.method != "wavenumber_grid":
             # a loaded scenario is refused earlier (ScenarioConfig); this catches one built

@@ -26,6 +26,8 @@ FAST = {"fidelity": {"mesh_scale": 0.3, "n_components": 10, "engine_model": "mea
 def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_mean):
     """Reward parts of one interval by the documented formulas (plain Python)."""
     rp = batch.rp
+    target = p_mean[K.X_SOC_TARGET]
+    d0 = (batch.outs[0][L.B_SOC] - target) / rp[K.R_SOC_HALF]    # SOC at the interval start
     load, fuel, over, curt, n = 0.0, 0.0, 0.0, 0.0, 0
     fuel_eq, e_prop = 0.0, 0.0
     out = np.zeros(L.N_OUTPUTS)
@@ -53,7 +55,8 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
         "load": -rp[K.R_W_LOAD] * load / n,
         "fuel": -rp[K.R_W_FUEL] * (((fuel + fuel_eq) / e_prop)
                                    / (rp[K.R_FUEL_REF] / rp[K.R_PROP_REF]) - 1.0),
-        "soc": -rp[K.R_W_SOC] * ((soc - rp[K.R_SOC_TARGET]) / rp[K.R_SOC_HALF]) ** 2,
+        "soc": -rp[K.R_W_SOC] * ((soc - target) / rp[K.R_SOC_HALF]) ** 2
+        - rp[K.R_W_SOC_PRICE] * (((soc - target) / rp[K.R_SOC_HALF]) ** 2 - d0 ** 2),
         "limits": -rp[K.R_W_LIMITS] * (over / n + curt / n + soc_out),
         "fuel_kg": fuel,
         "battery_fuel_kg": fuel_eq,
@@ -62,7 +65,8 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
 
 @pytest.mark.parametrize("action", [(0.0, 0.0), (1.0, -0.6), (-1.0, -1.0)])
 def test_interval_against_reference(action):
-    env = ship_env.ShipPropulsionEnv(wave_preview=(0.0, 40.0), **FAST)
+    env = ship_env.ShipPropulsionEnv(wave_preview=(0.0, 40.0), reward={"soc_price": 50.0},
+                                     domain={"soc": [0.5, 0.7]}, **FAST)
     env.reset(seed=2)
     b = env.unwrapped._batch
     sea, _, _ = b.ships[0]
@@ -99,7 +103,7 @@ def test_observe_against_table_and_direct_wave_sum():
     for j, name in enumerate(b.obs_names[:n]):
         ob = ship_env.spaces.OBSERVATIONS[name]
         col = ob.column
-        if ob.reference == "mean":        # a fluctuation about the env's moving mean
+        if ob.reference in ("mean", "target"):    # about the env's moving mean or target
             ref = b.aux[0, ob.mean_column]
         else:
             ref = b.plant.out[col] if ob.reference == "settled" else 0.0
