@@ -110,8 +110,12 @@ def score(params: PeakShavingConfig, references: list[dict[str, np.ndarray]],
 def tune(start: PeakShavingConfig = PeakShavingConfig(), *,
          points: Sequence[TuningPoint] = TUNING_POINTS, seeds: Sequence[int] = (0, 1, 2, 3),
          duration: float = 900.0, warmup: float = 60.0, sweeps: int = 2, fidelity=None,
+         candidates: dict[str, Sequence[float]] | None = None,
          log: Callable[[str], None] | None = print) -> dict[str, Any]:
-    """Coordinate search (module docstring); returns the best parameters and the search log."""
+    """Coordinate search (module docstring); returns the best parameters and the search log.
+
+    ``candidates`` replaces :data:`CANDIDATES` (parameter name -> values).
+    """
     from agents.baselines import PIGovernorPolicy
     from agents.evaluate import PolicySpec, episode_metrics, run_episodes
 
@@ -135,7 +139,7 @@ def tune(start: PeakShavingConfig = PeakShavingConfig(), *,
     best_score = evaluate(best)
     for sweep in range(sweeps):
         changed = False
-        for name, values in CANDIDATES.items():
+        for name, values in (CANDIDATES if candidates is None else candidates).items():
             for v in values:
                 c = dataclasses.replace(best, **{name: v})
                 s = evaluate(c)
