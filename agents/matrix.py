@@ -65,6 +65,10 @@ class MatrixConfig:
     speeds_kn: tuple[float, ...] = param((16.0, 20.0, 24.0), unit="kn", gt=0.0, le=30.0,
                                          doc="speed settings (calm-water speed of the governor "
                                              "setpoint)")
+    cells: tuple[tuple[float, float, float, float], ...] | None = param(
+        None, unit="m, s, deg, kn",
+        doc="explicit cells [hs, tz, heading_deg, speed_kn] instead of the whole grid (each "
+            "value must be one of the grid's, which the heat maps lay out)")
     policies: tuple[str, ...] = param(
         ("pi", "peak_shaving", "ppo_pto_pti_head_hs6.5"),
         doc="policies (pi, peak_shaving, a policy folder or shipped name); the first is the "
@@ -90,10 +94,16 @@ class MatrixConfig:
                              "allowed: <= 2**32")
         if len(set(self.policies)) != len(self.policies) or not self.policies:
             raise ValueError(f"policies = {list(self.policies)}: give each policy once")
-        for name, values in (("hs", self.hs), ("tz", self.tz),
-                             ("headings_deg", self.headings_deg), ("speeds_kn", self.speeds_kn)):
+        grid = (("hs", self.hs), ("tz", self.tz), ("headings_deg", self.headings_deg),
+                ("speeds_kn", self.speeds_kn))
+        for name, values in grid:
             if not values or len(set(values)) != len(values):
                 raise ValueError(f"{name} = {list(values)}: give at least one value, each once")
+        for cell in self.cells or ():
+            for (name, values), v in zip(grid, cell, strict=True):
+                if v not in values:
+                    raise ValueError(f"cells: {list(cell)} has {name} {v:g}, not one of "
+                                     f"{name} = {list(values)}")
 
     @property
     def seeds(self) -> list[int]:
@@ -147,19 +157,19 @@ def matrix_cells(cfg: MatrixConfig) -> tuple[list[Cell], list[tuple[Cell, str]]]
     sea = load(ScenarioConfig, cfg.base_scenario).sea_state
     tp_over_tz = period_ratios(sea.gamma, sea.sigma_a, sea.sigma_b)["tp_over_tz"]
     cells, left_out = [], []
-    for speed in cfg.speeds_kn:
-        for heading in cfg.headings_deg:
-            for tz in cfg.tz:
-                for hs in cfg.hs:
-                    cell = Cell(hs, tz, heading, speed)
-                    try:
-                        with warnings.catch_warnings():
-                            warnings.simplefilter("ignore", UserWarning)
-                            check_steepness(hs, tz * tp_over_tz, cell.name)
-                    except ValueError as exc:
-                        left_out.append((cell, str(exc)))
-                        continue
-                    cells.append(cell)
+    grid = [Cell(hs, tz, heading, speed) for speed in cfg.speeds_kn
+            for heading in cfg.headings_deg for tz in cfg.tz for hs in cfg.hs]
+    if cfg.cells is not None:
+        grid = [Cell(*c) for c in cfg.cells]
+    for cell in grid:
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                check_steepness(cell.hs, cell.tz * tp_over_tz, cell.name)
+        except ValueError as exc:
+            left_out.append((cell, str(exc)))
+            continue
+        cells.append(cell)
     return cells, left_out
 
 

@@ -14,8 +14,8 @@ import numpy as np
 from physics.config.base import param
 from physics.config.scenario import FidelityConfig
 
-__all__ = ["ACTION_MODES", "TRAINING_FIDELITY", "RewardConfig", "DomainConfig", "EnvConfig",
-           "as_tuple"]
+__all__ = ["ACTION_MODES", "TRAINING_FIDELITY", "FULL_FIDELITY", "RewardConfig", "DomainConfig",
+           "EnvConfig", "as_tuple"]
 
 ACTION_MODES = ("pto_pti", "setpoint", "both")
 """``pto_pti``: torque of each shaft machine; ``setpoint``: governor setpoint offsets; both."""
@@ -29,6 +29,12 @@ propulsion chain in 5 sub-steps of 0.1 s within each (:mod:`physics.plant.kernel
 multi-rate step makes an env step several times cheaper than everything at 0.1 s
 (``benchmarks/env.py``; ``--fidelity 0.5,40,mean_value,0.1,1`` for the comparison; the last
 figures and their agreement with the single-rate step are in ``docs/performance.md``)."""
+
+
+FULL_FIDELITY = FidelityConfig(mesh_scale=1.0, n_components=100, engine_model="mean_value",
+                               motion_dt=0.5, propulsion_substeps=5)
+"""The full-fidelity plant a policy trained at :data:`TRAINING_FIDELITY` is proven on: the
+default hull mesh and 100 wave components, the same multi-rate step and engine variant."""
 
 
 @dataclass(frozen=True)

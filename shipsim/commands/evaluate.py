@@ -32,6 +32,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "leaves +-0.05 of its start, or that touches a SOC limit, is flagged)")
     p.add_argument("--warmup", type=float, default=60.0,
                    help="time left out of the statistics [s] (60)")
+    p.add_argument("--fidelity", choices=("training", "full"), default="training",
+                   help="plant fidelity of every policy: the env's training fidelity, or the "
+                        "full one (default mesh, 100 wave components; training)")
     p.add_argument("--parallel", action="store_true",
                    help="step the ships in numba threads (first use compiles for minutes)")
     p.add_argument("--out", default=None,
@@ -71,8 +74,13 @@ def run(args: argparse.Namespace) -> int:
                          f"({args.duration} s)")
     policies = args.policies or ["pi", "peak_shaving", *shipped_policies()]
     seeds = [args.first_seed + i for i in range(args.seeds)]
+    import dataclasses
+
+    from ship_env.config import FULL_FIDELITY
+
+    fidelity = dataclasses.asdict(FULL_FIDELITY) if args.fidelity == "full" else None
     result = evaluate_policies(policies, args.scenarios, seeds, duration=args.duration,
-                               warmup=args.warmup, parallel=args.parallel,
+                               warmup=args.warmup, parallel=args.parallel, fidelity=fidelity,
                                keep_histories=not args.no_figures)
     paths = write_tables(result, args.out)
     if not args.no_figures:
