@@ -95,10 +95,6 @@ OBSERVATIONS: dict[str, Observation] = {**_side_observations(0), **_side_observa
 """Every observation the env offers, in the default order (``observations`` selects)."""
 OBSERVATIONS.update({
     "soc": Observation("soc", None, "settled", "abs", 0.35),
-    "soc_deviation": Observation("soc", None, "target", "abs", 0.05,
-                                 "SOC minus the episode's SOC target (the reward's SOC part: "
-                                 "the initial SOC unless reward.soc_target is set)",
-                                 K.X_SOC_TARGET),
     "ship_speed": Observation("speed", None, "settled", "settled", 0.1),
     "heave": Observation("heave", None, "settled", "abs", 2.0,
                          "heave of the CG from its calm-water level"),
@@ -107,7 +103,18 @@ OBSERVATIONS.update({
     "heave_velocity": Observation("heave_velocity", None, "zero", "abs", 2.0),
     "roll_rate": Observation("roll_rate", None, "zero", "abs", 0.1),
     "pitch_rate": Observation("pitch_rate", None, "zero", "abs", 0.05),
+    "soc_deviation": Observation("soc", None, "target", "abs", 0.05,
+                                 "SOC minus the episode's SOC target (the reward's SOC part: "
+                                 "the initial SOC unless reward.soc_target is set)",
+                                 K.X_SOC_TARGET),
 })
+
+
+OPT_IN_OBSERVATIONS = ("soc_deviation",)
+"""Observations given only when named (added after policies and configs relied on the default
+set: the default set stays what it was)."""
+DEFAULT_OBSERVATIONS = tuple(n for n in OBSERVATIONS if n not in OPT_IN_OBSERVATIONS)
+"""The observations of ``observations: null``."""
 
 
 def _check_table() -> None:
@@ -127,10 +134,12 @@ _check_table()
 def observation_table() -> str:
     """The observation table as reStructuredText (the env's docstring shows it)."""
     rows = [("idx", "name", "unit", "reference", "scale", "measures")]
-    for i, (name, ob) in enumerate(OBSERVATIONS.items()):
-        rows.append((str(i), name, ob.unit, ob.reference,
+    for name, ob in OBSERVATIONS.items():
+        i = str(DEFAULT_OBSERVATIONS.index(name)) if name in DEFAULT_OBSERVATIONS else "opt-in"
+        rows.append((i, name, ob.unit, ob.reference,
                      _SCALE_TEXT[ob.scale].format(f=ob.factor, unit=ob.unit).rstrip(" -"), ob.text))
-    rows.append((f"{len(OBSERVATIONS)}+", "wave_preview_<d>m", "m", "zero", f"{WAVE_SCALE:g} m",
+    rows.append((f"{len(DEFAULT_OBSERVATIONS)}+", "wave_preview_<d>m", "m", "zero",
+                 f"{WAVE_SCALE:g} m",
                  "incident-wave elevation d m ahead of the bow (``wave_preview``)"))
     widths = [max(len(r[k]) for r in rows) for k in range(len(rows[0]))]
     rule = "  ".join("=" * w for w in widths)
@@ -143,7 +152,9 @@ def observation_table() -> str:
 
 def observation_arrays(names, settled_out: np.ndarray, rated_power: float,
                        machine_torque: float):
-    """(names, src, ref, mref, scale) of the observations ``names`` (None: all, table order).
+    """(names, src, ref, mref, scale) of the observations ``names`` (None: the defaults).
+
+    The defaults are :data:`DEFAULT_OBSERVATIONS` in table order.
 
     ``mref`` (int) is -1 for a fixed reference ``ref``, else the aux column of the moving mean
     the observation is taken from (``ref`` then holds the settled value, unused).
@@ -159,7 +170,7 @@ def observation_arrays(names, settled_out: np.ndarray, rated_power: float,
     machine_torque : float
         PTO/PTI machine rated torque [N m].
     """
-    names = tuple(OBSERVATIONS) if names is None else tuple(names)
+    names = DEFAULT_OBSERVATIONS if names is None else tuple(names)
     if len(names) == 0:
         raise ValueError("observations = () selects nothing; allowed: a non-empty subset of "
                          + ", ".join(OBSERVATIONS))

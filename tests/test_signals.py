@@ -126,8 +126,11 @@ def test_observations_follow_the_schema_and_the_docstring_shows_them():
     table = observation_table()
     doc = ship_env.ShipPropulsionEnv.__doc__
     assert table.splitlines()[3] in doc
-    for i, (name, ob) in enumerate(OBSERVATIONS.items()):
-        row = next(r for r in table.splitlines() if r.split()[:2] == [str(i), name])
+    from ship_env.spaces import DEFAULT_OBSERVATIONS
+
+    for name, ob in OBSERVATIONS.items():
+        i = str(DEFAULT_OBSERVATIONS.index(name)) if name in DEFAULT_OBSERVATIONS else "opt-in"
+        row = next(r for r in table.splitlines() if r.split()[:2] == [i, name])
         assert row.split()[2] == ob.unit.split()[0]
 
 

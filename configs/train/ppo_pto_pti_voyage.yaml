@@ -26,7 +26,7 @@ env:
   reward:
     load_time_constant: 300.0
     soc: 20.0
-    soc_price: 3000.0
+    soc_price: 30000.0
   observations: [engine_speed_port, fuel_rack_port, brake_power_port, charge_air_port,
                  tc_speed_port, machine_torque_port, shaft_torque_port,
                  brake_power_fluctuation_port, engine_speed_fluctuation_port,
@@ -40,7 +40,7 @@ env:
 extra_scenarios: [scenarios/head_hs6.5_20kn.yaml, scenarios/head_hs6.5_16kn.yaml]
 episode_steps: 1200           # 600 s episodes
 n_envs: 12                    # 4 ships per speed setting
-total_timesteps: 2400000
+total_timesteps: 1800000
 seed: 0
 ppo:
   learning_rate: 3.0e-4

@@ -20,7 +20,7 @@ def test_make_vec_uses_native_vector_env():
     assert isinstance(venv, ship_env.ShipPropulsionVectorEnv)
     assert venv.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
     assert venv.max_episode_steps == ship_env.MAX_EPISODE_STEPS
-    assert venv.observation_space.shape == (3, len(ship_env.spaces.OBSERVATIONS))
+    assert venv.observation_space.shape == (3, len(ship_env.spaces.DEFAULT_OBSERVATIONS))
     assert venv.action_space.shape == (3, 2)
 
 
@@ -142,7 +142,7 @@ def test_sb3_adapter_trains_without_subprocvecenv():
     venv = make_sb3_vec_env("ShipPropulsion-v0", 2, max_episode_steps=8, **FAST)
     assert isinstance(venv, VecEnv)
     obs = venv.reset()
-    assert obs.shape == (2, len(ship_env.spaces.OBSERVATIONS))
+    assert obs.shape == (2, len(ship_env.spaces.DEFAULT_OBSERVATIONS))
     dones_seen = False
     for _ in range(8):
         obs, rew, dones, infos = venv.step(np.zeros((2, 2), np.float32))
