@@ -11,8 +11,10 @@ and listed. Every policy runs every cell on the same reset seeds (:func:`agents.
 
 :func:`run_matrix` runs the cells in worker processes (``workers``, default one per core) and
 writes each finished cell to ``<out>/cells/<cell>.json`` atomically, stamped with the
-matrix's hash: a stopped matrix resumes where it stopped, redoing no finished cell (a cell
-file of another matrix is refused). When all cells are done it writes
+matrix's hash and holding each policy's results under a key of what the policy is
+(:func:`policy_key`): a stopped matrix resumes where it stopped, redoing no finished cell, and
+a policy added later runs alone (a cell file of another matrix is refused). When all cells
+are done it writes
 
 - ``matrix.csv``: the tidy table, one row per cell, policy and seed (every metric);
 - ``matrix.nc``: the same as an :class:`xarray.Dataset` over (hs, tz, heading, speed, policy,
@@ -44,7 +46,7 @@ from physics.config.scenario import FidelityConfig
 from physics.limits import MAX_DURATION, SEED_LIMIT
 
 __all__ = ["MatrixConfig", "Cell", "matrix_cells", "run_matrix", "load_matrix_config",
-           "summary"]
+           "summary", "policy_key"]
 
 _CELLS = "cells"
 
@@ -111,8 +113,14 @@ class MatrixConfig:
         return [self.first_seed + i for i in range(self.n_seeds)]
 
     def digest(self) -> str:
-        """Hash of everything that changes a cell's result (stamped on the cell files)."""
-        data = json.dumps(to_mapping(self), sort_keys=True, default=str)
+        """Hash of what changes every policy's result in a cell (stamped on the cell files).
+
+        The policies are not part of it: each policy's results are kept under its own key
+        (:func:`policy_key`), so a policy can be added to a finished matrix.
+        """
+        data = to_mapping(self)
+        data.pop("policies")
+        data = json.dumps(data, sort_keys=True, default=str)
         return hashlib.sha256(data.encode()).hexdigest()[:16]
 
 
@@ -173,9 +181,30 @@ def matrix_cells(cfg: MatrixConfig) -> tuple[list[Cell], list[tuple[Cell, str]]]
     return cells, left_out
 
 
-def _run_cell(cfg_data: dict[str, Any], cell: Cell) -> dict[str, Any]:
-    """Every policy on one cell (in a worker process): per-seed metrics by policy label."""
-    from agents.evaluate import episode_metrics, policy_spec, run_episodes, unique_labels
+def policy_key(token: str) -> str:
+    """What identifies a policy's results in a cell file: its token and a hash of what it is.
+
+    ``pi``; ``peak_shaving`` with its parameters; a trained policy with the SHA-256 of its
+    manifest (the checksums of its files): a retrained policy of the same name is run again.
+    """
+    from agents.evaluate import peak_shaving_parameters
+    from agents.policy import resolve_policy_path
+    from agents.policy_format import MANIFEST
+
+    if token == "pi":
+        return "pi"
+    if token in ("peak_shaving", "peak-shaving"):
+        params = json.dumps(dataclasses.asdict(peak_shaving_parameters()), sort_keys=True)
+        return "peak_shaving:" + hashlib.sha256(params.encode()).hexdigest()[:16]
+    folder = resolve_policy_path(token)
+    digest = hashlib.sha256((folder / MANIFEST).read_bytes()).hexdigest()[:16]
+    return f"{folder.name}:{digest}"
+
+
+def _run_cell(cfg_data: dict[str, Any], cell: Cell,
+              work: list[tuple[str, str, str]]) -> dict[str, Any]:
+    """The policies ``work`` [(token, key, label)] on one cell (in a worker process)."""
+    from agents.evaluate import episode_metrics, policy_spec, run_episodes
     from physics.config.base import from_mapping
     from physics.config.loader import load
     from physics.config.scenario import ScenarioConfig
@@ -183,16 +212,14 @@ def _run_cell(cfg_data: dict[str, Any], cell: Cell) -> dict[str, Any]:
     cfg = from_mapping(MatrixConfig, cfg_data)
     base = load(ScenarioConfig, cfg.base_scenario)
     scenario = cell.scenario(base)
-    specs = [policy_spec(p) for p in cfg.policies]
-    labels = unique_labels(specs)
     fid = None if cfg.fidelity is None else to_mapping(cfg.fidelity)
     out = {}
-    for spec, label in zip(specs, labels, strict=True):
-        h = run_episodes(spec, scenario, cfg.seeds, cfg.duration, fidelity=fid,
+    for token, key, label in work:
+        h = run_episodes(policy_spec(token), scenario, cfg.seeds, cfg.duration, fidelity=fid,
                          settle=cfg.settle)
         m = episode_metrics(h, cfg.warmup)
-        out[label] = {k: [float(x) for x in v] for k, v in m.items()}
-    return {"cell": dataclasses.asdict(cell), "labels": labels, "metrics": out}
+        out[key] = {"label": label, "metrics": {k: [float(x) for x in v] for k, v in m.items()}}
+    return out
 
 
 def _cell_file(out: Path, cell: Cell) -> Path:
@@ -200,7 +227,7 @@ def _cell_file(out: Path, cell: Cell) -> Path:
 
 
 def _read_cell(path: Path, digest: str) -> dict[str, Any] | None:
-    """A finished cell's record, or None if unreadable (it is then run again)."""
+    """A cell's record (its policies' results), or None if absent or unreadable."""
     try:
         data = json.loads(path.read_text())
     except (OSError, ValueError):
@@ -211,59 +238,85 @@ def _read_cell(path: Path, digest: str) -> dict[str, Any] | None:
     return data
 
 
+def _execute(todo, data, workers: int, store, on_cell) -> None:
+    """Run the cells' missing policies, in this process or in ``workers`` processes."""
+    if workers == 1:
+        for cell, work in todo:
+            if on_cell is not None:
+                on_cell(cell, [w[0] for w in work])
+            store(cell, _run_cell(data, cell, work))
+        return
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    ctx = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(workers, mp_context=ctx) as pool:
+        futures = {}
+        for cell, work in todo:
+            if on_cell is not None:
+                on_cell(cell, [w[0] for w in work])
+            futures[pool.submit(_run_cell, data, cell, work)] = cell
+        for f in as_completed(futures):
+            store(futures[f], f.result())
+
+
 def run_matrix(cfg: MatrixConfig, out: str | Path, *, workers: int | None = None,
                progress: bool = True,
-               on_cell: Callable[[Cell], None] | None = None) -> dict[str, Any]:
+               on_cell: Callable[[Cell, list[str]], None] | None = None) -> dict[str, Any]:
     """Run (or resume) the matrix into ``out``; returns :func:`summary`'s result.
 
-    ``workers``: processes (default: the cores, at most the cells left; 1 runs in this
-    process). ``on_cell(cell)`` is called before each cell is run (tests count them).
+    A cell file keeps each policy's results under :func:`policy_key`: a resumed run, or one
+    with a policy added, runs only the (cell, policy) pairs not in the files. ``workers``:
+    processes (default: the cores, at most the cells with work left; 1 runs in this process).
+    ``on_cell(cell, tokens)`` is called before a cell's missing policies are run (tests count
+    them).
     """
+    from agents.evaluate import policy_spec, unique_labels
+
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise ValueError(f"--out {out}: a file, not a folder")
     (out / _CELLS).mkdir(parents=True, exist_ok=True)
     digest = cfg.digest()
     cells, left_out = matrix_cells(cfg)
-    done = {c.name: r for c in cells
-            if (r := _read_cell(_cell_file(out, c), digest)) is not None}
-    todo = [c for c in cells if c.name not in done]
+    labels = unique_labels([policy_spec(p) for p in cfg.policies])
+    keys = [policy_key(p) for p in cfg.policies]
+    records = {}
+    for c in cells:
+        r = _read_cell(_cell_file(out, c), digest)
+        records[c.name] = r if r is not None else {"matrix": digest,
+                                                   "cell": dataclasses.asdict(c),
+                                                   "policies": {}}
+    todo = []
+    for c in cells:
+        have = records[c.name]["policies"]
+        work = [(t, k, lab) for t, k, lab in zip(cfg.policies, keys, labels, strict=True)
+                if k not in have]
+        if work:
+            todo.append((c, work))
     data = to_mapping(cfg)
     workers = max(1, min(workers or os.cpu_count() or 1, len(todo) or 1))
     bar = None
     if progress:
         from tqdm.auto import tqdm
 
-        bar = tqdm(total=len(cells), initial=len(done), desc="matrix", unit="cell")
+        bar = tqdm(total=len(cells), initial=len(cells) - len(todo), desc="matrix",
+                   unit="cell")
 
     def store(cell: Cell, result: dict[str, Any]) -> None:
-        result["matrix"] = digest
-        atomic_write_text(_cell_file(out, cell), json.dumps(result) + "\n")
-        done[cell.name] = result
+        rec = records[cell.name]
+        rec["policies"].update(result)
+        atomic_write_text(_cell_file(out, cell), json.dumps(rec) + "\n")
         if bar is not None:
             bar.update(1)
 
-    if workers == 1:
-        for cell in todo:
-            if on_cell is not None:
-                on_cell(cell)
-            store(cell, _run_cell(data, cell))
-    else:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor, as_completed
-
-        ctx = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(workers, mp_context=ctx) as pool:
-            futures = {}
-            for cell in todo:
-                if on_cell is not None:
-                    on_cell(cell)
-                futures[pool.submit(_run_cell, data, cell)] = cell
-            for f in as_completed(futures):
-                store(futures[f], f.result())
+    _execute(todo, data, workers, store, on_cell)
     if bar is not None:
         bar.close()
-    result = summary(cfg, [done[c.name] for c in cells], left_out)
+    table = [{"cell": records[c.name]["cell"], "labels": labels,
+              "metrics": {lab: records[c.name]["policies"][k]["metrics"]
+                          for k, lab in zip(keys, labels, strict=True)}} for c in cells]
+    result = summary(cfg, table, left_out)
     write_outputs(result, out)
     return result
 

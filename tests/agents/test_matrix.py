@@ -64,13 +64,24 @@ def test_matrix_runs_writes_and_resumes_without_redoing_cells(tmp_path):
                                                "seed")
     # resume: a finished matrix runs no cell; a lost cell file is the only one run again
     ran = []
-    run_matrix(cfg, out, workers=1, progress=False, on_cell=ran.append)
+
+    def log(cell, tokens):
+        ran.append((cell.name, tokens))
+
+    run_matrix(cfg, out, workers=1, progress=False, on_cell=log)
     assert ran == []
     (out / "cells" / "hs2p5_tz10_h180_v20.json").unlink()
-    run_matrix(cfg, out, workers=1, progress=False, on_cell=ran.append)
-    assert [c.name for c in ran] == ["hs2p5_tz10_h180_v20"]
+    run_matrix(cfg, out, workers=1, progress=False, on_cell=log)
+    assert ran == [("hs2p5_tz10_h180_v20", ["pi", "peak_shaving"])]
     with open(out / "matrix.csv") as f:
         assert list(csv.DictReader(f)) == rows                 # same seeds, same numbers
+    # a policy added later runs alone, in every cell; the others are kept
+    ran.clear()
+    r = run_matrix(_cfg(policies=["pi", "peak_shaving", "ppo_pto_pti_head_hs6.5"]), out,
+                   workers=1, progress=False, on_cell=log)
+    assert ran == [(c, ["ppo_pto_pti_head_hs6.5"]) for c in
+                   ("hs2p5_tz4_h180_v20", "hs2p5_tz10_h180_v20", "hs12_tz10_h180_v20")]
+    assert r["labels"][-1] == "ppo_pto_pti_head_hs6.5"
     # a cell file of another matrix is refused, not mixed in
     with pytest.raises(ValueError, match="belongs to another matrix"):
         run_matrix(_cfg(duration=25.0), out, workers=1, progress=False)
