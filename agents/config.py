@@ -86,6 +86,16 @@ class EvalConfig:
                           "seas at every evaluation)")
 
 
+@dataclass(frozen=True)
+class ResidualConfig:
+    """A residual policy: the network corrects a rule-based base controller (agents.residual)."""
+
+    base: str = param("peak_shaving", choices=("peak_shaving",),
+                      doc="the base controller (the tuned peak shaving)")
+    scale: float = param(0.5, unit="-", gt=0.0, le=2.0,
+                         doc="action change of a residual action of 1")
+
+
 _RUN_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}")
 """A run name: one folder name inside ``--out``."""
 
@@ -110,6 +120,8 @@ class TrainConfig:
                 "over env.scenario and these (each in its own native vector env, at its own "
                 "sea state and speed setting; env.hs_range applies to env.scenario only)")
     parallel: bool = param(False, doc="step the ships in numba threads (prange)")
+    residual: ResidualConfig | None = param(
+        None, doc="train a residual on the tuned peak shaving (null: the network acts alone)")
     total_timesteps: int = param(200_000, unit="env steps", ge=1, le=1_000_000_000,
                                  doc="env steps of the whole run (all ships)")
     seed: int = param(0, unit="-", ge=0, lt=2**32,
@@ -158,6 +170,11 @@ class TrainConfig:
                              f"{ENV_IDS[self.env_id]!r}, but env.scenario = "
                              f"{self.env.scenario!r}; set env.scenario to match, or use "
                              "env_id ShipPropulsion-v0 with any env.scenario")
+        if self.residual is not None and (self.env.machine_action != "rated"
+                                          or self.env.action_mode != "pto_pti"):
+            raise ValueError("residual: the base peak shaving commands machine torque: it "
+                             "needs env.action_mode 'pto_pti' and env.machine_action 'rated'; "
+                             f"got {self.env.action_mode!r}, {self.env.machine_action!r}")
         n_groups = 1 + len(self.extra_scenarios)
         if self.n_envs % n_groups:
             raise ValueError(f"n_envs = {self.n_envs} does not split evenly over the {n_groups} "

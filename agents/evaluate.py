@@ -180,6 +180,11 @@ def policy_spec(token: str) -> PolicySpec:
     e = pol.env_config
     env = {f.name: getattr(e, f.name) for f in dataclasses.fields(e)
            if f.name not in EVALUATION_ENV_FIELDS}
+    if "residual" in pol.meta:
+        from agents.residual import ResidualPolicy
+
+        return PolicySpec(pol.name, lambda v: ResidualPolicy(pol, v), env,
+                          source=Path(pol.path).resolve())
     return PolicySpec(pol.name, lambda v: pol, env, source=Path(pol.path).resolve())
 
 

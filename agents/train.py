@@ -110,8 +110,12 @@ def make_training_env(cfg: TrainConfig, n_envs: int, *, fixed_seed: int | None =
         venv = ShipPropulsionVectorEnv(
             per, max_episode_steps=cfg.episode_steps,
             autoreset_mode=AutoresetMode.SAME_STEP, parallel=cfg.parallel, **kw)
-        envs.append(SB3VecEnv(venv, fixed_seed=None if fixed_seed is None
-                              else fixed_seed + g * per))
+        env = SB3VecEnv(venv, fixed_seed=None if fixed_seed is None else fixed_seed + g * per)
+        if cfg.residual is not None:
+            from agents.residual import ResidualVecEnv
+
+            env = ResidualVecEnv(env, cfg.residual.scale)
+        envs.append(env)
     return envs[0] if len(envs) == 1 else ConcatVecEnv(envs)
 
 
@@ -285,8 +289,15 @@ def _policy_meta(cfg: TrainConfig) -> dict[str, Any]:
         e, sc = resolve_config(**env_kwargs(cfg.env))
         batch = ShipBatch(e, sc, 1)
         env["observations"] = list(batch.obs_names[:len(batch.src)])
-    return {"algorithm": cfg.algorithm, "env_id": cfg.env_id, "name": cfg.name,
+    meta = {"algorithm": cfg.algorithm, "env_id": cfg.env_id, "name": cfg.name,
             "env": env, "seed": cfg.seed}
+    if cfg.residual is not None:
+        from agents.evaluate import peak_shaving_parameters
+        from agents.residual import residual_meta
+
+        meta["residual"] = residual_meta(cfg.residual.scale,
+                                         dataclasses.asdict(peak_shaving_parameters()))
+    return meta
 
 
 def _save_policy(model, venv, folder: Path, cfg: TrainConfig,

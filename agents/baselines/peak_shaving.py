@@ -8,7 +8,8 @@ damps the fast part of the shaft-speed fluctuation that makes the governor move 
                 + k_soc x (SOC - SOC_0) / 0.35 x T_max
 
 with HP(s) = tau s / (tau s + 1) a first-order high-pass (designed with python-control and
-discretised at the control interval by the Tustin rule, ``control.c2d``), P_b the measured
+discretised at the control interval by the Tustin rule, ``control.c2d``), SOC_0 the settled
+SOC (or, when the env observes ``soc_deviation``, the episode's SOC target), P_b the measured
 brake power (observation), omega_machine the machine's speed at the calm-water point. When the
 wave load raises the engine's power, the machine motors (PTI, from the battery) and the
 governor takes fuel off; when it drops, the machine generates (PTO) and the governor adds fuel:
@@ -89,13 +90,16 @@ class PeakShavingPolicy:
         Action per observation unit (5 % of the settled speed) of high-passed engine speed
         [-]; needs the observations ``engine_speed_port``, ``engine_speed_stbd`` when > 0.
     soc_gain : float
-        Action per observation unit of SOC deviation [-].
+        Action per 0.35 of SOC deviation [-] (one unit of the ``soc`` observation).
+    soc_scale : float
+        SOC per unit of the SOC observation used: ``soc_deviation`` (the deviation from the
+        episode's target) when the env observes it, else ``soc`` (from the settled SOC) [-].
     """
 
     def __init__(self, observation_names, action_mode: str, control_interval: float,
                  power_scale: float, torque_of_action: float, machine_speed: float, *,
                  tau: float = 5.0, share: float = 0.5, speed_gain: float = 1.5,
-                 soc_gain: float = 0.5):
+                 soc_gain: float = 0.5, soc_scale: float = 0.35):
         names = list(observation_names)
         need = ("brake_power_port", "brake_power_stbd", "soc")
         if speed_gain != 0.0:
@@ -117,11 +121,13 @@ class PeakShavingPolicy:
                                  names.index("engine_speed_stbd")]) if speed_gain != 0.0 \
             else self.i_power
         self.speed_gain = float(speed_gain)
-        self.i_soc = names.index("soc")
+        self.i_soc = names.index("soc_deviation" if "soc_deviation" in names else "soc")
         self.n_act = 2 if action_mode == "pto_pti" else 4
         self.b, self.a = highpass_coefficients(tau, control_interval)
         self.gain = share * power_scale / (machine_speed * torque_of_action)
-        self.soc_gain = float(soc_gain)
+        if not soc_scale > 0:
+            raise ValueError(f"soc_scale = {soc_scale!r} is outside the allowed range > 0")
+        self.soc_gain = float(soc_gain) * float(soc_scale) / 0.35
         self._state = None
 
     @classmethod
@@ -143,10 +149,12 @@ class PeakShavingPolicy:
                              "with 'available' or 'tracking' action 1 is a fraction of a "
                              "range that varies with shaft speed and SOC")
         facts = core.plant_facts
+        scales = facts.observation_scales
+        soc = "soc_deviation" if "soc_deviation" in scales else "soc"
+        kwargs.setdefault("soc_scale", scales.get(soc, 0.35))
         # a missing observation is refused by the constructor, before the scale is checked
         return cls(core.observation_names, cfg.action_mode, cfg.control_interval,
-                   facts.observation_scales.get("brake_power_port", math.nan),
-                   facts.torque_per_action,
+                   scales.get("brake_power_port", math.nan), facts.torque_per_action,
                    facts.machine_speed_ratio * facts.setpoint_speed, **kwargs)
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):

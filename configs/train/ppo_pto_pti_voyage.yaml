@@ -1,5 +1,8 @@
 # PPO on the PTO/PTI torque of both shaft machines, for the whole operating envelope and a
-# voyage's charge balance (the candidate successor of ppo_pto_pti_head_hs6.5).
+# voyage's charge balance: a residual on the tuned peak shaving (agents/residual.py: the action
+# is the peak shaving's, configs/baselines/peak_shaving.yaml, plus 0.5 x the network's, so the
+# untrained policy is the best simple controller and the network learns what it misses; the
+# machine actions are then torques, machine_action "rated").
 #
 # Domain randomisation: every episode draws its sea (Hs 2-7.5 m, Tz 7.5-13 s, heading
 # 80-180 deg to either side, long-crested JONSWAP) and its initial SOC (0.45-0.75); the ships
@@ -17,7 +20,7 @@ env:
   scenario: scenarios/head_hs6.5.yaml
   action_mode: pto_pti
   control_interval: 0.5
-  machine_action: tracking
+  machine_action: rated
   domain:
     hs: [2.0, 7.5]
     tz: [7.5, 13.0]
@@ -38,9 +41,11 @@ env:
                  soc, soc_deviation, ship_speed, heave, roll, pitch, heave_velocity, roll_rate,
                  pitch_rate]
 extra_scenarios: [scenarios/head_hs6.5_20kn.yaml, scenarios/head_hs6.5_16kn.yaml]
+residual:
+  scale: 0.5
 episode_steps: 1200           # 600 s episodes
 n_envs: 12                    # 4 ships per speed setting
-total_timesteps: 1800000
+total_timesteps: 1500000
 seed: 0
 ppo:
   learning_rate: 3.0e-4
