@@ -45,20 +45,20 @@ residual:
   scale: 0.5
 episode_steps: 1200           # 600 s episodes
 n_envs: 12                    # 4 ships per speed setting
-total_timesteps: 1500000
+total_timesteps: 1200000
 seed: 0
-ppo:
-  learning_rate: 3.0e-4
-  learning_rate_final: 3.0e-5
-  n_steps: 256
-  batch_size: 256
-  n_epochs: 10
-  gamma: 0.9
-  gae_lambda: 0.9
-  log_std_init: -1.0
+ppo:                          # conservative updates: the base is good, keep near it
+  learning_rate: 1.0e-4
+  learning_rate_final: 1.0e-5
+  n_steps: 1024               # 12,288 steps per update over the randomised seas
+  batch_size: 1024
+  n_epochs: 5
+  gamma: 0.95
+  gae_lambda: 0.95
+  log_std_init: -1.5
   net_arch: [64, 64]
 eval:
-  freq: 120000
+  freq: 98304
   n_episodes: 6
   seed: 900000
-checkpoint_freq: 120000
+checkpoint_freq: 98304
