@@ -13,7 +13,7 @@ cells:                          # [hs, tz, heading_deg, speed_kn]
   - [4.0, 10.0, 135.0, 20.0]
   - [4.0, 8.0, 90.0, 16.0]
   - [2.5, 12.5, 180.0, 24.0]
-policies: [pi, peak_shaving, ppo_pto_pti_head_hs6.5]
+policies: [pi, peak_shaving, ppo_pto_pti_voyage]
 n_seeds: 3
 first_seed: 50000
 duration: 1800.0

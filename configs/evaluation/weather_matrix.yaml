@@ -7,7 +7,7 @@ hs: [2.5, 4.0, 5.5, 7.0]            # m
 tz: [8.0, 10.0, 12.5]               # s
 headings_deg: [180.0, 135.0, 90.0]  # 180: head seas
 speeds_kn: [16.0, 20.0, 24.0]
-policies: [pi, peak_shaving, ppo_pto_pti_head_hs6.5]
+policies: [pi, peak_shaving, ppo_pto_pti_head_hs6.5, ppo_pto_pti_voyage]
 n_seeds: 3
 first_seed: 50000                   # disjoint from training, validation and evaluate seeds
 duration: 1800.0                    # s
