@@ -131,11 +131,12 @@ HISTORY_INFOS = {
 whose units they keep): history key -> info entries (two: port, starboard)."""
 
 
-EVALUATION_ENV_FIELDS = ("scenario", "episode_length", "fidelity", "hs_range",
+EVALUATION_ENV_FIELDS = ("scenario", "episode_length", "fidelity", "hs_range", "domain",
                          "terminate_on_soc", "settle", "history")
-"""Env settings the evaluation sets alike for every policy (the sea, the plant's fidelity and
-settling, the episode); a trained policy keeps every other setting of its training env (what
-its actions mean, what it observes, its reward)."""
+"""Env settings the evaluation sets alike for every policy (the sea, with no randomisation of
+it or of the initial SOC, the plant's fidelity and settling, the episode); a trained policy
+keeps every other setting of its training env (what its actions mean, what it observes, its
+reward)."""
 
 
 @dataclass

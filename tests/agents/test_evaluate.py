@@ -299,3 +299,18 @@ def test_a_charging_policy_is_flagged_and_credited_at_equal_energy():
                           settle=10.0, progress=False, keep_histories=False)
     assert charge_sustained(r, "head_hs6.5", "PI governor")
     assert r["per_seed"][("head_hs6.5", "PI governor")]["fuel_equivalent_change"][0] == 0.0
+
+
+def test_a_domain_randomised_policy_is_evaluated_in_the_evaluation_sea():
+    """A policy trained with domain randomisation runs in the scenario's sea and initial SOC,
+    like every other policy (an earlier version kept the policy's ``domain``: it met seas and
+    SOCs drawn from its training ranges)."""
+    from agents.evaluate import policy_spec
+
+    spec = policy_spec("ppo_pto_pti_voyage")
+    assert "domain" not in spec.env
+    r = evaluate_policies(["pi", "ppo_pto_pti_voyage"], ["head_hs6.5"], [3, 4], duration=4.0,
+                          warmup=0.0, fidelity=FID, settle=10.0, progress=False,
+                          keep_histories=False)
+    for lab in r["labels"]:
+        np.testing.assert_array_equal(r["per_seed"][("head_hs6.5", lab)]["soc_start"], 0.6)
