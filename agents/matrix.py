@@ -424,6 +424,11 @@ def markdown(result: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
+HEAT_MAP_RANGE = 100.0
+"""The heat maps' colour scale runs from -100 % to +100 % (larger changes saturate; every cell
+is labelled with its value)."""
+
+
 def heat_maps(result: dict[str, Any], out: Path) -> list[Path]:
     """``matrix_<policy>.png`` per policy but the reference (see the module docstring)."""
     import matplotlib
@@ -435,8 +440,7 @@ def heat_maps(result: dict[str, Any], out: Path) -> list[Path]:
     by_cell = {(e["cell"].hs, e["cell"].tz, e["cell"].heading_deg, e["cell"].speed_kn): e
                for e in result["per_cell"]}
     paths = []
-    vmax = max(1.0, max(abs(e["change"][lab]) for e in result["per_cell"]
-                        for lab in result["labels"][1:]))
+    vmax = HEAT_MAP_RANGE
     for lab in result["labels"][1:]:
         nr, nc = len(cfg.headings_deg), len(cfg.speeds_kn)
         fig, axes = plt.subplots(nr, nc, figsize=(3.2 * nc + 1.2, 2.6 * nr + 0.8),
@@ -466,7 +470,7 @@ def heat_maps(result: dict[str, Any], out: Path) -> list[Path]:
                     ax.set_xlabel("Tz [s]")
                 if j == 0:
                     ax.set_ylabel("Hs [m]")
-        fig.colorbar(image, ax=axes, shrink=0.8,
+        fig.colorbar(image, ax=axes, shrink=0.8, extend="both",
                      label=f"brake-power std change vs {result['labels'][0]} [%]")
         fig.suptitle(f"{lab} against {result['labels'][0]}\n(* charge not sustained)",
                      fontsize=10)
