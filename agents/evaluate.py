@@ -254,8 +254,14 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     is not part of the evaluation). ``fidelity`` and ``settle`` set the plant (None: the env
     defaults), the same for every policy; the policy's own env settings do not change them.
     """
+    import sys
+
     from ship_env.vector import ShipPropulsionVectorEnv
 
+    if "torch" in sys.modules:
+        # the policies' networks are small: one thread is ~20 x faster per call than two
+        # competing with the plant (measured 0.42 against 8.9 ms for a 3-ship batch)
+        sys.modules["torch"].set_num_threads(1)
     env = dict(spec.env)
     env["fidelity"] = fidelity        # None: the env default, for every policy
     env["settle"] = settle
