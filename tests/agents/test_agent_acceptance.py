@@ -1,11 +1,16 @@
-"""Acceptance of the shipped PTO/PTI policy on held-out seas (slow): targets vs the baselines.
+"""Acceptance of the shipped PTO/PTI policies on held-out seas (slow): targets vs the baselines.
 
-20 held-out seeds (10000-10019) of Hs 6.5 m, Tz 12.5 s head seas, 600 s episodes (statistics
-after 60 s) at the environments' training fidelity, the machines at their 1.8 MW (15 % MCR)
-rating for every policy. ``shipsim evaluate --seeds 20 --duration 600`` writes the same table.
-Every target is asserted; the measured values are in the docstrings (propeller emergence drops
-the torque by more than a 15 % machine can supply: a static, clairvoyant estimate for a machine
-of that rating is -41.2 %, test_static_clairvoyant_estimate).
+20 held-out seeds (10000-10019) of Hs 6.5 m, Tz 12.5 s head seas at the environments' training
+fidelity, the machines at their 1.8 MW (15 % MCR) rating for every policy.
+
+- ``ppo_pto_pti_voyage`` over a voyage hour (3,600 s, the evaluation's default): the charge
+  sustained on every seed, the load smoother than with the PI and the tuned peak shaving
+  (``shipsim evaluate --seeds 20`` writes the same table);
+- ``ppo_pto_pti_head_hs6.5`` over 600 s (a sprint, kept as the record of what it was trained
+  and first judged on: over an hour it fills the battery and is flagged, see the model card).
+
+Propeller emergence drops the torque by more than a 15 % machine can supply: a static,
+clairvoyant estimate for a machine of that rating is -41.2 % (test_static_clairvoyant_estimate).
 """
 
 from __future__ import annotations
@@ -113,3 +118,24 @@ def test_shipped_policy_generalises(scenario):
     pi, ppo = res["per_seed"][(scenario, "PI governor")], res["per_seed"][(scenario, POLICY)]
     print(f"\n{scenario}: std PI {_std(pi).mean():.4f} MW, policy {_std(ppo).mean():.4f} MW")
     assert _std(ppo).mean() <= _std(pi).mean()
+
+
+VOYAGE = "ppo_pto_pti_voyage"
+
+
+@pytest.fixture(scope="module")
+def voyage():
+    res = evaluate_policies(["pi", "peak_shaving", VOYAGE], ["head_hs6.5"], SEEDS,
+                            duration=3600.0, warmup=60.0, progress=False, keep_histories=False)
+    return {k[1]: v for k, v in res["per_seed"].items()}
+
+
+def test_voyage_policy_sustains_the_charge_and_smooths_the_load(voyage):
+    """Measured: -26.7 % [-27.4, -26.1] against the PI, 1.3 % below the tuned peak shaving on
+    average and below it on every seed; SOC -0.022 over the hour; 66 kg more fuel than the PI
+    at equal stored energy (the peak shaving 70 kg)."""
+    pi, ps, rl = voyage["PI governor"], voyage["peak shaving"], voyage[VOYAGE]
+    assert np.all(rl["charge_sustained"] == 1.0) and np.all(rl["soc_limit_touched"] == 0.0)
+    assert np.all(_std(rl) < 0.8 * _std(pi))
+    assert np.all(_std(rl) < _std(ps))
+    assert rl["fuel_equivalent"].mean() <= ps["fuel_equivalent"].mean()
