@@ -19,15 +19,12 @@ on brake power alone acts with the governor's lag; the speed term takes the wave
 shaft before the governor reacts. The high-pass has zero mean, so the battery is cycled, not
 drained; the proportional SOC term pulls the SOC back to its start value against the losses.
 
-Default gains (tau 5 s, share 0.5, k_speed 1.5, k_soc 0.5) were chosen from a small grid on
-three 200 s head-sea (Hs 6.5 m) episodes (seeds 100, 105, 107) at the training fidelity: the
-power term alone (share 1) lowered the brake-power standard deviation by ~4 % on average over
-10 seeds and raised it on 3 of them; with the speed term it falls on every seed (slow test).
-The gains were chosen on an earlier version of the plant model and kept (model versions:
-``docs/experiments.md``); what peak shaving then does to the brake-power std against the PI
-governor on the held-out seeds is in ``docs/agents/evaluation_head_hs6.5.md`` (Hs 6.5 m) and
-``docs/agents/evaluation_generalisation.md`` (Hs 3.25 m and the parametric-roll case), row
-``power_std_change``.
+The constructor's default gains (tau 5 s, share 0.5, k_speed 1.5, k_soc 0.5) are the untuned
+starting point; ``shipsim evaluate`` runs ``peak_shaving`` with the gains tuned on training
+seeds under the charge-sustaining rule (``agents/baselines/tuning.py``,
+``configs/baselines/peak_shaving.yaml``). With the speed term the brake-power std falls on
+every seed of a 10-seed head-sea test (slow test); what the tuned policy does against the PI
+governor on held-out seeds is in ``docs/agents/`` (row ``power_std_change``).
 
 The torque of action 1 is a fixed torque, so the policy needs an env with
 ``machine_action='rated'`` (action 1 = ``max_machine_torque`` x the rated torque); with

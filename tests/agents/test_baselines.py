@@ -126,10 +126,11 @@ def test_from_env_refuses_a_range_machine_action(machine_action):
 
 @pytest.mark.slow
 def test_peak_shaving_lowers_brake_power_std_hs65_ten_seeds():
-    """Hs 6.5 m head seas, 10 seeds (200-209; the gains were chosen on seeds 0, 1, 100, 105,
-    107), 300 s episodes at the default training fidelity (statistics after 60 s): the peak
-    shaving policy lowers the standard deviation of both engines' brake power against the PI
-    governor alone on every seed, with the SOC inside [0.2, 0.9]."""
+    """Hs 6.5 m head seas, 10 seeds (200-209; the tuned gains of
+    configs/baselines/peak_shaving.yaml were chosen on seeds 0-3), 300 s episodes at the
+    default training fidelity (statistics after 60 s): the peak shaving policy lowers the
+    standard deviation of both engines' brake power against the PI governor alone on every
+    seed, with the SOC inside [0.2, 0.9]."""
     from agents.evaluate import episode_metrics, policy_spec, run_episodes
 
     seeds = list(range(200, 210))
