@@ -14,6 +14,7 @@ import re
 from dataclasses import dataclass
 
 from physics.config.base import param
+from physics.limits import SEED_LIMIT
 from ship_env.config import EnvConfig
 
 __all__ = ["ALGORITHMS", "PPOConfig", "SACConfig", "EvalConfig", "TrainConfig"]
@@ -124,7 +125,7 @@ class TrainConfig:
         None, doc="train a residual on the tuned peak shaving (null: the network acts alone)")
     total_timesteps: int = param(200_000, unit="env steps", ge=1, le=1_000_000_000,
                                  doc="env steps of the whole run (all ships)")
-    seed: int = param(0, unit="-", ge=0, lt=2**32,
+    seed: int = param(0, unit="-", ge=0, lt=SEED_LIMIT,
                       doc="seed of the networks, the sampling and the training seas (ship i "
                           "resets with seed + i); below 2**32 (NumPy's legacy seeding in SB3)")
     torch_threads: int = param(1, unit="-", ge=1, le=256,

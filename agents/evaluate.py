@@ -227,17 +227,6 @@ def _interval(spec: PolicySpec) -> float:
 
 
 
-
-def _check_duration(duration: float) -> None:
-    """Refuse a duration that is not a number in (0, MAX_DURATION] [s]."""
-    check_duration(duration)
-
-
-def _check_seeds(seeds: Sequence[int]) -> list[int]:
-    """The reset seeds as ints; each must be an integer in [0, 2**32)."""
-    return [check_seed(s) for s in seeds]
-
-
 def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration: float, *,
                  parallel: bool = False, fidelity=None, settle: float | None = None,
                  progress=None) -> dict[str, np.ndarray]:
@@ -265,11 +254,11 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     env = dict(spec.env)
     env["fidelity"] = fidelity        # None: the env default, for every policy
     env["settle"] = settle
-    _check_duration(duration)
+    check_duration(duration)
     n_steps = int(round(duration / _interval(spec)))
     if n_steps < 2:
         raise ValueError(f"duration = {duration} s is shorter than two control intervals")
-    seeds = _check_seeds(seeds)
+    seeds = [check_seed(s) for s in seeds]
     from physics.memory import check_memory
 
     # about 20 recorded values per ship and control interval (the histories below)
@@ -363,7 +352,7 @@ def episode_metrics(h: dict[str, np.ndarray], warmup: float) -> dict[str, np.nda
                                                                 "above_mcr")}, 0, rows)
         for name in _STATISTICS:
             m[name][i] = mi[name][0]
-    m.update(_charge(h, n_alive))
+    m.update(_charge(h, alive, n_alive))
     m["violations"] = h["violation"].sum(axis=0).astype(float)
     m["over_limit"] = h["over_limit"].sum(axis=0).astype(float)
     m["curtailed"] = h["curtailed"].sum(axis=0).astype(float)
@@ -371,21 +360,21 @@ def episode_metrics(h: dict[str, np.ndarray], warmup: float) -> dict[str, np.nda
     return {name: m[name] for name in METRICS if name in m}
 
 
-def _charge(h: dict[str, np.ndarray], n_alive: np.ndarray) -> dict[str, np.ndarray]:
+def _charge(h: dict[str, np.ndarray], alive: np.ndarray,
+            n_alive: np.ndarray) -> dict[str, np.ndarray]:
     """The charge metrics over the whole episode: start, end, change, limit touched, sustained.
 
-    An episode that ended early is not charge-sustaining.
+    ``alive`` (n_steps, n) marks each ship's own episode, ``n_alive`` its length. An episode
+    that ended early is not charge-sustaining.
     """
-    n = n_alive.shape[0]
-    start = h.get("soc_start", h["soc"][0])
-    end = np.array([h["soc"][max(n_alive[i] - 1, 0), i] for i in range(n)])
-    lo, hi = h.get("soc_limits", (0.0, 1.0))
-    soc = np.where(h["alive"] if "alive" in h else True, h["soc"], np.nan)
+    start = h["soc_start"]
+    end = h["soc"][np.maximum(n_alive - 1, 0), np.arange(n_alive.shape[0])]
+    lo, hi = h["soc_limits"]
+    soc = np.where(alive, h["soc"], np.nan)
     with np.errstate(invalid="ignore"):
         touched = np.any((soc <= lo + SOC_LIMIT_MARGIN) | (soc >= hi - SOC_LIMIT_MARGIN),
                          axis=0)
-    ended = h.get("terminated", np.zeros(n, bool))
-    sustained = (np.abs(end - start) <= CHARGE_TOLERANCE) & ~touched & ~ended
+    sustained = (np.abs(end - start) <= CHARGE_TOLERANCE) & ~touched & ~h["terminated"]
     return {"soc_start": start, "soc_end": end, "soc_change": end - start,
             "soc_limit_touched": touched.astype(float),
             "charge_sustained": sustained.astype(float)}
@@ -453,10 +442,10 @@ def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: 
     specs = [policy_spec(p) for p in policies]
     labels = unique_labels(specs)
     specs = [dataclasses.replace(s, label=lab) for s, lab in zip(specs, labels, strict=True)]
-    seeds = _check_seeds(seeds)
+    seeds = [check_seed(s) for s in seeds]
     if not seeds:
         raise ValueError("seeds: at least one seed is needed")
-    _check_duration(duration)
+    check_duration(duration)
     if not (isinstance(warmup, int | float | np.number) and 0.0 <= warmup < duration):
         raise ValueError(f"warmup = {warmup!r} s; allowed: 0 <= warmup < duration "
                          f"({duration} s)")

@@ -13,16 +13,12 @@ from typing import Any
 
 import numpy as np
 
-from agents.policy_format import LEGACY_FILES, MANIFEST, build_sb3_policy, read_policy
+from agents.policy_format import MANIFEST, build_sb3_policy, is_policy_dir, read_policy
 
 __all__ = ["TrainedPolicy", "SHIPPED_DIR", "shipped_policies", "resolve_policy_path"]
 
 SHIPPED_DIR = Path(__file__).with_name("policies")
 """Folder of the shipped (committed) policies."""
-
-
-def _is_policy(p: Path) -> bool:
-    return (p / MANIFEST).is_file() or any((p / f).is_file() for f in LEGACY_FILES)
 
 
 def shipped_policies() -> list[str]:
@@ -43,10 +39,10 @@ def resolve_policy_path(name: str | Path) -> Path:
     p = Path(name)
     if p.is_file():
         p = p.parent
-    if _is_policy(p):
+    if is_policy_dir(p):
         return p
     q = SHIPPED_DIR / str(name)
-    if _is_policy(q):
+    if is_policy_dir(q):
         return q
     raise FileNotFoundError(f"policy {str(name)!r}: no policy folder there (manifest.json) and "
                             f"no shipped policy of that name; shipped: "

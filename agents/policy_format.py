@@ -30,6 +30,7 @@ import numpy as np
 import yaml
 
 from physics.atomic import atomic_path, atomic_write_bytes, atomic_write_text, sha256_file
+from physics.config.loader import read_yaml
 
 __all__ = ["FORMAT", "FORMAT_VERSION", "MANIFEST", "META_FILE", "WEIGHTS_FILE", "NORM_FILE",
            "LEGACY_FILES", "PolicyFormatError", "Normalization", "SavedPolicy", "read_policy",
@@ -48,8 +49,6 @@ LEGACY_FILES = ("model.zip", "vecnormalize.pkl")
 
 _ACTIVATIONS = ("Tanh", "ReLU", "ELU", "LeakyReLU", "GELU", "SiLU")
 """torch.nn activation classes a network may name in ``policy.yaml``."""
-_MAX_YAML = 1_000_000
-"""Largest ``policy.yaml`` read [bytes]."""
 
 
 class PolicyFormatError(ValueError):
@@ -222,9 +221,7 @@ def read_policy(folder: str | Path) -> SavedPolicy:
     folder = Path(folder)
     verify(folder)
     meta_path = folder / META_FILE
-    if meta_path.stat().st_size > _MAX_YAML:
-        raise PolicyFormatError(f"{meta_path}: larger than {_MAX_YAML} bytes")
-    meta = yaml.safe_load(meta_path.read_text())
+    meta = read_yaml(meta_path)     # the configs' loader: bounded size and alias expansion
     if not isinstance(meta, dict):
         raise PolicyFormatError(f"{meta_path}: expected a mapping")
     try:
@@ -360,7 +357,7 @@ def convert_legacy(folder: str | Path, out: str | Path | None = None) -> Path:
     missing = [str(folder / f) for f in (*LEGACY_FILES, META_FILE) if not (folder / f).is_file()]
     if missing:
         raise PolicyFormatError("not an old-format policy folder: missing " + ", ".join(missing))
-    meta = yaml.safe_load(meta_path.read_text())
+    meta = read_yaml(meta_path)
     algo = {"ppo": PPO, "sac": SAC}.get(meta.get("algorithm"))
     if algo is None:
         raise PolicyFormatError(f"{meta_path}: algorithm = {meta.get('algorithm')!r}")

@@ -199,11 +199,7 @@ def _init_from_policy(cfg: TrainConfig, venv, tb: Path | None):
     if list(arch or []) != list(h.net_arch):
         raise ValueError(f"init_policy = {cfg.init_policy!r} has net_arch {arch}; this run's "
                          f"is {list(h.net_arch)}: they must be the same")
-    venv = _normalized(cfg, venv)
-    saved.normalization.apply_to(venv)
-    model = _new_model(cfg, venv, tb)
-    _load_weights(model, saved)
-    return venv, model
+    return _model_from(saved, cfg, venv, tb)
 
 
 def _normalized(cfg: TrainConfig, venv):
@@ -213,6 +209,15 @@ def _normalized(cfg: TrainConfig, venv):
     return VecNormalize(venv, norm_obs=cfg.normalize_observations,
                         norm_reward=cfg.normalize_reward, clip_obs=cfg.clip_observations,
                         gamma=cfg.gamma)
+
+
+def _model_from(saved, cfg: TrainConfig, venv, tb: Path | None):
+    """(VecNormalize, model) of ``cfg`` on ``venv``, from a read policy folder's statistics."""
+    venv = _normalized(cfg, venv)
+    saved.normalization.apply_to(venv)
+    model = _new_model(cfg, venv, tb)
+    _load_weights(model, saved)
+    return venv, model
 
 
 def _load_weights(model, saved) -> None:
@@ -354,10 +359,7 @@ def _resume(cfg: TrainConfig, venv, ckpt: Path, tb: Path | None):
     for name in ("optimizer.pt", "state.json"):
         if not (ckpt / name).is_file():
             raise FileNotFoundError(f"resume: {ckpt / name} is missing (not a checkpoint)")
-    venv = _normalized(cfg, venv)
-    saved.normalization.apply_to(venv)
-    model = _new_model(cfg, venv, tb)
-    _load_weights(model, saved)
+    venv, model = _model_from(saved, cfg, venv, tb)
     opt = torch.load(ckpt / "optimizer.pt", map_location="cpu", weights_only=True)
     for name, o in _optimizers(model).items():
         o.load_state_dict(opt[name])

@@ -94,23 +94,33 @@ def resolve_config(scenario: str | Path | ScenarioConfig | None = None,
     if cfg.hs_range is not None and not sc.sea_state.hs > 0:
         raise ValueError(f"hs_range = {cfg.hs_range} m needs a scenario sea with Hs > 0; "
                          f"'{sc.name}' has Hs = {sc.sea_state.hs} m")
-    if cfg.hs_range is not None:
-        from physics.config.sea import check_steepness
+    _check_drawn_seas(cfg, sc)
+    return cfg, sc
 
-        check_steepness(cfg.hs_range[1] * sc.wave_scale, sc.sea_state.peak_period,
-                        f"hs_range = {list(cfg.hs_range)} m (with the scenario's wave_scale)")
-    dom = cfg.domain
-    if dom is not None and (dom.hs is not None or dom.tz is not None):
-        from physics.config.sea import check_steepness
+
+def _check_drawn_seas(cfg: EnvConfig, sc: ScenarioConfig) -> None:
+    """Refuse an Hs or Tz range (``hs_range``, ``domain``) whose steepest draw would break.
+
+    The steepest draw is the highest Hs (times the scenario's ``wave_scale``) at the shortest
+    period; :func:`physics.config.sea.check_steepness` names it.
+    """
+    from physics.config.sea import check_steepness
+
+    sea, dom = sc.sea_state, cfg.domain
+    hs, tp = sea.hs, sea.peak_period
+    what = None
+    if cfg.hs_range is not None:
+        hs, what = cfg.hs_range[1], f"hs_range = {list(cfg.hs_range)} m"
+    if dom is not None and dom.hs is not None:
+        hs = dom.hs[1]
+    if dom is not None and dom.tz is not None:
         from physics.waves.spectrum import period_ratios
 
-        sea = sc.sea_state
-        hs = sea.hs if dom.hs is None else dom.hs[1]
-        tp = sea.peak_period if dom.tz is None else dom.tz[0] * period_ratios(
-            sea.gamma, sea.sigma_a, sea.sigma_b)["tp_over_tz"]
-        check_steepness(hs * sc.wave_scale, tp, "domain: the steepest draw (highest hs, "
-                        "shortest tz)")
-    return cfg, sc
+        tp = dom.tz[0] * period_ratios(sea.gamma, sea.sigma_a, sea.sigma_b)["tp_over_tz"]
+    if dom is not None and (dom.hs is not None or dom.tz is not None):
+        what = "domain: the steepest draw (highest hs, shortest tz)"
+    if what is not None:
+        check_steepness(hs * sc.wave_scale, tp, f"{what} (with the scenario's wave_scale)")
 
 
 class ShipBatch:

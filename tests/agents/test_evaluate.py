@@ -265,7 +265,7 @@ def test_charge_flags_on_synthetic_histories():
                     [0.649, 0.651, 0.60, 0.62]])
     h = {"soc": soc, "alive": np.ones((n_steps, 4), bool), "soc_start": np.full(4, 0.60),
          "soc_limits": np.array([0.2, 0.9]), "terminated": np.array([False, False, False, True])}
-    m = _charge(h, np.full(4, n_steps))
+    m = _charge(h, h["alive"], np.full(4, n_steps))
     np.testing.assert_allclose(m["soc_change"], [0.049, 0.051, 0.0, 0.02])
     assert m["soc_limit_touched"].tolist() == [0.0, 0.0, 1.0, 0.0]
     assert m["charge_sustained"].tolist() == [1.0, 0.0, 0.0, 0.0]
