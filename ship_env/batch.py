@@ -29,6 +29,7 @@ from physics.hybrid.fuel_equivalent import FuelEquivalent, fuel_equivalent_facto
 from physics.hybrid.hybrid_kernels import command_range
 from physics.plant import layout as L
 from physics.plant.signals import column
+from physics.plant.stack import row, stack, store
 from ship_env import kernels as K
 from ship_env.config import TRAINING_FIDELITY, EnvConfig
 from ship_env.infos import INFOS, REWARD_PARTS
@@ -226,19 +227,18 @@ class ShipBatch:
         self.spec = K.ObservationSpec(self.src, self.ref, self.mref, self.scale,
                                       float(cfg.obs_clip), self.preview)
         self.scratch = K.observation_scratch(n, b.n_components, m)
-        self.ships = typed.List()
         self.sea_seed = np.zeros(n, np.int64)
         self.hs = np.zeros(n)
         self.clipped = np.zeros(n, bool)
-        calm = b.ship_arrays(b.sea(0).scaled(0.0))
-        for _ in range(n):
-            self.ships.append(calm)
+        self.ships = stack(b.ship_arrays(b.sea(0).scaled(0.0)), n)
         self._all = np.ones(n, bool)
         self._models = None
         if self.parallel:
             self._models = typed.List()
             for _ in range(n):
                 self._models.append(self.model)
+            self._ships_list = typed.List()
+            self._ships_list.append(self.ships)
 
         b = self.plant.builder
         self.facts = PlantFacts(
@@ -256,6 +256,10 @@ class ShipBatch:
         self._infos = self._info_table()     # the arrays are kept (written in place)
 
     # ------------------------------------------------------------------------------------------
+    def ship(self, i: int) -> tuple:
+        """Ship ``i``'s (SeaArrays, Scratch, PlantWork): views into the batch's stacked arrays."""
+        return row(self.ships, i)
+
     @property
     def dt(self) -> float:
         """Plant step [s]."""
@@ -298,7 +302,7 @@ class ShipBatch:
             hs_draw = float(rng.uniform(lo, hi))
             comps = comps.scaled(hs_draw / self.scenario.sea_state.hs)
             hs = 4.0 * math.sqrt(comps.variance)
-        self.ships[i] = b.ship_arrays(comps)
+        store(self.ships, b.ship_arrays(comps), i)
         self.sea_seed[i] = seed
         self.hs[i] = hs
         self.states[i] = self.plant.state
@@ -387,8 +391,8 @@ class ShipBatch:
     def step(self, mask: np.ndarray) -> None:
         """Advance the ships of ``mask`` by one control interval."""
         if self.parallel:
-            K.batch_interval_parallel(self._models, self.ships, self.arrays, mask, self.n_sub,
-                                      self.rp, self.spec, self.scratch)
+            K.batch_interval_parallel(self._models, self._ships_list, self.arrays, mask,
+                                      self.n_sub, self.rp, self.spec, self.scratch)
             return
         K.batch_interval(self.model, self.ships, self.arrays, mask, self.n_sub, self.rp,
                          self.spec, self.scratch)

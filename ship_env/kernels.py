@@ -13,9 +13,10 @@ Layouts (per ship):
   part) of each engine's brake power [W], engine speed [rad/s] and propeller torque [N m];
 - ``acc`` (N_ACC,) interval results ``A_*``: the reward parts, the reward, fuel, means, flags.
 
-The ships are held in a :class:`numba.typed.List` of ``(SeaArrays, Scratch, PlantWork)``
-tuples: one compiled kernel serves any batch size (a tuple of N namedtuples would be compiled
-anew for every N, at a cost growing with N). The other arguments come in three bundles:
+The ships' sea, seakeeping scratch and plant work come as one triple ``ships`` of stacked
+namedtuples (:mod:`physics.plant.stack`: the per-ship types with a leading ship axis), from
+which :func:`physics.plant.stack.ship_view` takes each ship's own: one compiled kernel serves
+any batch size. The other arguments come in three bundles:
 :class:`BatchArrays` (the per-ship arrays, a leading ship axis), :class:`ObservationSpec` (what
 is observed and how it is scaled, shared) and :class:`ObservationScratch` (work arrays only).
 """
@@ -33,6 +34,7 @@ from physics.hybrid.fuel_equivalent import battery_fuel
 from physics.plant import layout as L
 from physics.plant.kernels import plant_step
 from physics.plant.signals import side_column
+from physics.plant.stack import ship_view
 from physics.seakeeping import layout as SL
 from physics.waves.grid_kernels import component_phasors, grid_elevation
 
@@ -297,7 +299,7 @@ def observe(model, sea, state, out, aux, spec, scratch, i, obs):
 @njit
 def _interval_and_observe(model, ships, a, i, n_sub, rp, spec, scratch):
     """:func:`ship_interval` then :func:`observe` for ship ``i`` of ``ships`` / ``a``."""
-    sea, scr, pw = ships[i]
+    sea, scr, pw = ship_view(ships[0], ships[1], ships[2], i)
     ship_interval(model, sea, scr, pw, a.states[i], a.memories[i], a.controls[i], n_sub, rp,
                   a.aux[i], a.outs[i], a.accs[i])
     observe(model, sea, a.states[i], a.outs[i], a.aux[i], spec, scratch, i, a.obs[i])
@@ -307,7 +309,8 @@ def _interval_and_observe(model, ships, a, i, n_sub, rp, spec, scratch):
 def batch_interval(model, ships, arrays, active, n_sub, rp, spec, scratch):
     """:func:`ship_interval` then :func:`observe` for every ship ``i`` with ``active[i]``.
 
-    ``ships`` is a typed list of (SeaArrays, Scratch, PlantWork); ``arrays`` the
+    ``ships`` is the stacked (SeaArrays, Scratch, PlantWork) triple of
+    :func:`physics.plant.stack.stack`; ``arrays`` the
     :class:`BatchArrays`, ``spec`` the :class:`ObservationSpec`, ``scratch`` the
     :class:`ObservationScratch`.
     """
@@ -321,7 +324,8 @@ def batch_observe(model, ships, arrays, active, spec, scratch):
     """:func:`observe` for every ship ``i`` with ``active[i]`` (used at reset)."""
     for i in range(arrays.states.shape[0]):
         if active[i]:
-            observe(model, ships[i][0], arrays.states[i], arrays.outs[i], arrays.aux[i], spec,
+            sea = ship_view(ships[0], ships[1], ships[2], i)[0]
+            observe(model, sea, arrays.states[i], arrays.outs[i], arrays.aux[i], spec,
                     scratch, i, arrays.obs[i])
 
 
@@ -329,14 +333,16 @@ def batch_observe(model, ships, arrays, active, spec, scratch):
 def batch_interval_parallel(models, ships, arrays, active, n_sub, rp, spec, scratch):
     """:func:`batch_interval` with the ships in numba's parallel threads (``prange``).
 
-    ``models`` is a typed list holding the (shared) PlantModel once per ship: numba's parfor
-    cannot capture a namedtuple of arrays from outside the loop, but it can read one out of a
-    typed list inside it. Each ship touches only its own rows, so the result equals the
-    serial kernel's bit for bit.
+    ``models`` is a typed list holding the (shared) PlantModel once per ship and ``ships`` a
+    typed list holding the stacked triple once: numba's parfor cannot capture a namedtuple
+    that holds namedtuples from outside the loop, but it can read one out of a typed list
+    inside it. Each ship touches only its own rows, so the result equals the serial kernel's
+    bit for bit. (The typed lists cost seconds of compilation in every process, which is why
+    only this opt-in kernel uses them.)
     """
     # the bundles are only handed on to a function inside the loop: numba 0.68's parfor
     # loses a store written through a captured namedtuple's member in the loop body itself
     for i in prange(arrays.states.shape[0]):
         if active[i]:
             j = numba.int64(i)      # prange's index is uint64; typed lists take int64
-            _interval_and_observe(models[j], ships, arrays, j, n_sub, rp, spec, scratch)
+            _interval_and_observe(models[j], ships[0], arrays, j, n_sub, rp, spec, scratch)

@@ -69,7 +69,7 @@ def test_interval_against_reference(action):
                                      domain={"soc": [0.5, 0.7]}, **FAST)
     env.reset(seed=2)
     b = env.unwrapped._batch
-    sea, _, _ = b.ships[0]
+    sea, _, _ = b.ship(0)
     # an independent copy of the ship's state and fresh work arrays for the reference
     _, scr, pw = b.plant.builder.ship_arrays(b.plant.builder.sea(0))
     ref_sea = sea
@@ -112,7 +112,7 @@ def test_observe_against_table_and_direct_wave_sum():
     # the bow preview: eta = sum_j a_j cos(k_j (x cos mu + y sin mu) - omega_j t + phi_j)
     from physics.seakeeping import layout as SL
 
-    sea = b.ships[0][0]
+    sea = b.ship(0)[0]
     s0 = b.plant.builder.idx[L.I_SK]
     st = b.states[0]
     t = st[b.plant.builder.idx[L.I_TIME]]

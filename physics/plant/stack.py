@@ -1,0 +1,145 @@
+"""The work arrays of N ships in stacked arrays, and the jitted view of one ship among them.
+
+A batch of ships (the environments' :class:`ship_env.batch.ShipBatch`) holds each ship's sea,
+seakeeping scratch and plant work (:class:`~physics.seakeeping.model.SeaArrays`,
+:class:`~physics.seakeeping.model.Scratch` with its
+:class:`~physics.seakeeping.froude_krylov_kernels.FKWork`, :class:`~physics.plant.model.PlantWork`)
+as the *same* namedtuple types whose fields carry a leading ship axis: an array (n, ...) for an
+array field, an array (n,) for a scalar field. :func:`ship_view` builds ship ``i``'s own
+namedtuples from them inside a kernel (views, no copies), so one compiled kernel serves every
+batch size, and no :class:`numba.typed.List` is needed (whose methods numba compiles again in
+every process, seconds at start-up).
+
+:func:`stack` builds the stacked tuples from one ship's arrays (all ships of a batch share the
+hull mesh and the number of wave components, so the shapes agree); :func:`store` writes a
+ship's new arrays (a new sea at a reset) into its row. :func:`check_fields` is what the tests
+use to make sure :func:`ship_view` names every field of the three types.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from physics._jit import njit
+from physics.plant.model import PlantWork
+from physics.seakeeping.froude_krylov_kernels import FKWork
+from physics.seakeeping.model import Scratch, SeaArrays
+
+__all__ = ["stack", "store", "row", "ship_view", "check_fields"]
+
+_TYPES = (SeaArrays, Scratch, PlantWork)
+
+
+def _stack_one(item, n: int):
+    """The stacked form of one namedtuple (recursively), ``n`` rows, each a copy of ``item``."""
+    fields = []
+    for v in item:
+        if isinstance(v, tuple) and hasattr(v, "_fields"):
+            fields.append(_stack_one(v, n))
+        else:
+            a = np.asarray(v)
+            fields.append(np.array(np.broadcast_to(a, (n,) + a.shape), order="C"))
+    return type(item)(*fields)
+
+
+def stack(ship: tuple, n: int) -> tuple:
+    """(SeaArrays, Scratch, PlantWork) with a leading axis of ``n`` rows, each a copy of ``ship``.
+
+    ``ship`` is one ship's triple (:meth:`physics.plant.model.PlantBuilder.ship_arrays`).
+    """
+    if n < 1:
+        raise ValueError(f"n = {n}: a batch holds at least one ship")
+    if tuple(map(type, ship)) != _TYPES:
+        raise TypeError("ship must be a (SeaArrays, Scratch, PlantWork) triple")
+    return tuple(_stack_one(item, int(n)) for item in ship)
+
+
+def _store_one(stacked, item, i: int, where: str) -> None:
+    for name, dst, v in zip(item._fields, stacked, item, strict=True):
+        if isinstance(v, tuple) and hasattr(v, "_fields"):
+            _store_one(dst, v, i, f"{where}.{name}")
+            continue
+        a = np.asarray(v)
+        if a.shape != dst.shape[1:]:
+            raise ValueError(f"{where}.{name} has shape {a.shape}; the batch holds "
+                             f"{dst.shape[1:]} (every ship of a batch has the same mesh and "
+                             "number of wave components)")
+        dst[i] = a
+
+
+def store(stacked: tuple, ship: tuple, i: int) -> None:
+    """Write one ship's (SeaArrays, Scratch, PlantWork) into row ``i`` of ``stacked``."""
+    if tuple(map(type, ship)) != _TYPES:
+        raise TypeError("ship must be a (SeaArrays, Scratch, PlantWork) triple")
+    for name, dst, item in zip(("sea", "scratch", "work"), stacked, ship, strict=True):
+        _store_one(dst, item, int(i), name)
+
+
+_SEA_FIELDS = ("amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_cos", "dif_sin",
+               "kx", "ky")
+_FK_FIELDS = ("verts_e", "vert_f", "eta_v", "points", "weights", "eta_p", "p_dyn", "c_re",
+              "c_im", "work_v", "work_p", "edge_w", "edge_wet", "arg")
+_SCRATCH_FIELDS = ("fk", "f3", "m3", "rot", "pose", "tau", "tmp6", "nu", "dnu", "mu", "mu_hist",
+                   "mu_hist1", "mu_stage", "k1", "k2", "k3", "k4", "stage", "a_pose", "m_pose")
+_WORK_FIELDS = (
+    "hub", "px", "py", "eta", "c_re", "c_im", "work", "prop_out", "prop_out0", "thrust", "omega",
+    "sk_out", "gov_out", "eng_out", "q_engine", "q_prop", "q_prop2", "d_omega", "d_omega2",
+    "omega_pred", "machine_speed", "machine_cmd", "machine_q", "m_torque0", "hyb_out",
+    "hyb_out0", "d_batt", "d_batt2", "batt_pred", "shaft_state", "shaft_d", "shaft_out",
+    "pose0", "rate0", "rate1", "pose_sub", "fuel_acc", "energy_acc", "rot")
+
+
+def check_fields() -> None:
+    """Raise AssertionError if :func:`ship_view`'s field lists differ from the types' fields."""
+    for cls, names in ((SeaArrays, _SEA_FIELDS), (FKWork, _FK_FIELDS),
+                       (Scratch, _SCRATCH_FIELDS), (PlantWork, _WORK_FIELDS)):
+        assert tuple(cls._fields) == names, f"{cls.__name__}: {cls._fields} != {names}"
+
+
+@njit
+def _sea_view(s, i):
+    return SeaArrays(s.amp[i], s.omega[i], s.k[i], s.phase[i], s.j0[i], s.dk[i], s.cmu[i],
+                     s.smu[i], s.dif_cos[i], s.dif_sin[i], s.kx[i], s.ky[i])
+
+
+@njit
+def _fk_view(w, i):
+    return FKWork(w.verts_e[i], w.vert_f[i], w.eta_v[i], w.points[i], w.weights[i], w.eta_p[i],
+                  w.p_dyn[i], w.c_re[i], w.c_im[i], w.work_v[i], w.work_p[i], w.edge_w[i],
+                  w.edge_wet[i], w.arg[i])
+
+
+@njit
+def _scratch_view(c, i):
+    return Scratch(_fk_view(c.fk, i), c.f3[i], c.m3[i], c.rot[i], c.pose[i], c.tau[i],
+                   c.tmp6[i], c.nu[i], c.dnu[i], c.mu[i], c.mu_hist[i], c.mu_hist1[i],
+                   c.mu_stage[i], c.k1[i], c.k2[i], c.k3[i], c.k4[i], c.stage[i], c.a_pose[i],
+                   c.m_pose[i])
+
+
+@njit
+def _work_view(w, i):
+    return PlantWork(
+        w.hub[i], w.px[i], w.py[i], w.eta[i], w.c_re[i], w.c_im[i], w.work[i], w.prop_out[i],
+        w.prop_out0[i], w.thrust[i], w.omega[i], w.sk_out[i], w.gov_out[i], w.eng_out[i],
+        w.q_engine[i], w.q_prop[i], w.q_prop2[i], w.d_omega[i], w.d_omega2[i], w.omega_pred[i],
+        w.machine_speed[i], w.machine_cmd[i], w.machine_q[i], w.m_torque0[i], w.hyb_out[i],
+        w.hyb_out0[i], w.d_batt[i], w.d_batt2[i], w.batt_pred[i], w.shaft_state[i],
+        w.shaft_d[i], w.shaft_out[i], w.pose0[i], w.rate0[i], w.rate1[i], w.pose_sub[i],
+        w.fuel_acc[i], w.energy_acc[i], w.rot[i])
+
+
+@njit
+def ship_view(seas, scratches, works, i):
+    """Ship ``i``'s (SeaArrays, Scratch, PlantWork): views into the stacked arrays, no copies."""
+    return _sea_view(seas, i), _scratch_view(scratches, i), _work_view(works, i)
+
+
+def row(stacked, i: int):
+    """Ship ``i``'s namedtuples (NumPy views into the stacked arrays), for use outside kernels.
+
+    Scalar fields come back as NumPy scalars.
+    """
+    if isinstance(stacked, tuple) and not hasattr(stacked, "_fields"):
+        return tuple(row(s, i) for s in stacked)
+    return type(stacked)(*(row(v, i) if isinstance(v, tuple) else v[i] for v in stacked))
