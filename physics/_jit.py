@@ -82,3 +82,42 @@ def njit(func=None, **overrides):
 def njit_parallel(func=None, **overrides):
     """Compile a batch kernel whose outer loop is a ``prange`` over ships."""
     return njit(func, parallel=True, **overrides)
+
+
+def is_cached(kernel) -> bool:
+    """Whether ``kernel`` (a numba dispatcher) has a usable compiled entry in its disk cache.
+
+    True also when it is already compiled in this process or when the JIT is disabled; False
+    when its cache index is missing or belongs to an older source of the kernel (numba then
+    compiles it at its first call).
+    """
+    if _DISABLED or not hasattr(kernel, "_cache"):
+        return True
+    if kernel.signatures:
+        return True
+    try:
+        return bool(kernel._cache._cache_file._load_index())
+    except (OSError, AttributeError):
+        return False
+
+
+_ANNOUNCED: set[str] = set()
+
+
+def announce_compile(kernels, what: str, seconds: float) -> bool:
+    """Tell the user on stderr, once per process, that ``what`` is about to be compiled.
+
+    ``kernels`` are the dispatchers whose first call compiles the rest; if any lacks a cache
+    entry (:func:`is_cached`), one line says what is compiled, roughly how long it takes
+    (``seconds``, measured on the project's 2-core machine) and that it happens once per
+    machine and source version. Returns whether it printed.
+    """
+    import sys
+
+    if what in _ANNOUNCED or all(is_cached(k) for k in kernels):
+        return False
+    _ANNOUNCED.add(what)
+    print(f"shipsim: compiling the {what} once for this machine (about {seconds:.0f} s on 2 "
+          "cores; later processes load them from numba's cache in __pycache__) ...",
+          file=sys.stderr, flush=True)
+    return True

@@ -38,6 +38,12 @@ from ship_env.spaces import WAVE_SCALE, action_names, action_scale, observation_
 
 __all__ = ["ShipBatch", "PlantFacts", "resolve_config", "REWARD_PARTS"]
 
+COMPILE_SECONDS = 60.0
+"""About how long the first process on a machine compiles the env's kernels [s] (2 cores, the
+other idle: ``docs/performance.md``); said on stderr before it starts."""
+COMPILE_SECONDS_PARALLEL = 300.0
+"""The same with the parallel (``prange``) kernel [s]."""
+
 
 @dataclass(frozen=True)
 class PlantFacts:
@@ -146,6 +152,12 @@ class ShipBatch:
         self.parallel = bool(parallel)
         self.scenario = scenario
         self.n = n
+        from physics._jit import announce_compile
+        from physics.plant.kernels import run_plant
+
+        announce_compile((run_plant, K.batch_interval_parallel if parallel
+                          else K.batch_interval), "environment kernels",
+                         COMPILE_SECONDS_PARALLEL if parallel else COMPILE_SECONDS)
         self.plant = plant = settled_plant(scenario, cfg.settle)
         b = plant.builder
         dt = plant.dt
@@ -329,7 +341,7 @@ class ShipBatch:
         self._observe(mask)
 
     def _observe(self, mask: np.ndarray) -> None:
-        K.batch_observe(self.model, self.ships, self.arrays, mask, self.spec, self.scratch)
+        self._interval(mask, 0)
 
     def set_actions(self, actions: Any, mask: np.ndarray, *, single: bool = False) -> None:
         """Validate ``actions`` (n, n_act) in [-1, 1] and write the controls of ``mask``.
@@ -390,12 +402,16 @@ class ShipBatch:
 
     def step(self, mask: np.ndarray) -> None:
         """Advance the ships of ``mask`` by one control interval."""
+        self._interval(mask, self.n_sub)
+
+    def _interval(self, mask: np.ndarray, n_sub: int) -> None:
+        """``n_sub`` plant steps of the ships of ``mask``, then their observations."""
         if self.parallel:
             K.batch_interval_parallel(self._models, self._ships_list, self.arrays, mask,
-                                      self.n_sub, self.rp, self.spec, self.scratch)
+                                      n_sub, self.rp, self.spec, self.scratch)
             return
-        K.batch_interval(self.model, self.ships, self.arrays, mask, self.n_sub, self.rp,
-                         self.spec, self.scratch)
+        K.batch_interval(self.model, self.ships, self.arrays, mask, n_sub, self.rp, self.spec,
+                         self.scratch)
 
     def reward(self, i: int) -> float:
         """Reward of ship ``i``'s last interval."""

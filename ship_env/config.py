@@ -12,27 +12,37 @@ from dataclasses import dataclass
 import numpy as np
 
 from physics.config.base import param
+from physics.config.hull import MeshResolutionConfig
 from physics.config.scenario import FidelityConfig
 
-__all__ = ["ACTION_MODES", "TRAINING_FIDELITY", "FULL_FIDELITY", "RewardConfig", "DomainConfig",
-           "EnvConfig", "as_tuple"]
+__all__ = ["ACTION_MODES", "TRAINING_MESH", "TRAINING_FIDELITY", "FULL_FIDELITY", "RewardConfig",
+           "DomainConfig", "EnvConfig", "as_tuple"]
 
 ACTION_MODES = ("pto_pti", "setpoint", "both")
 """``pto_pti``: torque of each shaft machine; ``setpoint``: governor setpoint offsets; both."""
 
-TRAINING_FIDELITY = FidelityConfig(mesh_scale=0.5, n_components=40, engine_model="mean_value",
-                                   motion_dt=0.5, propulsion_substeps=5)
-"""Default fidelity of the environments: half-resolution hull mesh (pressure integration of
-the Froude-Krylov and hydrostatic loads), 40 wave components on the wavenumber grid, the
-mean-value engine, and the multi-rate step: the ship's motions in RK4 steps of 0.5 s, the
-propulsion chain in 5 sub-steps of 0.1 s within each (:mod:`physics.plant.kernels`). The
-multi-rate step makes an env step several times cheaper than everything at 0.1 s
-(``benchmarks/env.py``; ``--fidelity 0.5,40,mean_value,0.1,1`` for the comparison; the last
-figures and their agreement with the single-rate step are in ``docs/performance.md``)."""
+TRAINING_MESH = MeshResolutionConfig(n_stations=18, n_below=6, n_above=3, n_deck=1)
+"""Panel counts of the training fidelity's hull mesh: half the reference mesh's stations and
+girth panels below the waterline, all three of its rows between the waterline and the deck
+(where the waterplane changes as the waves pass: parametric roll is lost with two), and one
+panel across the half deck (never wet in the shipped sea states). The measurements behind the
+choice are in ``docs/fidelity.md``."""
+
+TRAINING_FIDELITY = FidelityConfig(mesh=TRAINING_MESH, mesh_scale=1.0, n_components=100,
+                                   engine_model="mean_value", motion_dt=0.5,
+                                   propulsion_substeps=5)
+"""Default fidelity of the environments: the hull mesh :data:`TRAINING_MESH` for the pressure
+integration of the Froude-Krylov and hydrostatic loads, the full model's 100 wave components on
+the wavenumber grid (fewer components move the grid's lines away from twice the roll
+frequency, and parametric roll disappears: ``docs/fidelity.md``), the mean-value engine, and
+the multi-rate step: the ship's motions in RK4 steps of 0.5 s, the propulsion chain in 5
+sub-steps of 0.1 s within each (:mod:`physics.plant.kernels`). The fidelity table of
+``docs/fidelity.md`` (``benchmarks/fidelity.py``) compares it with :data:`FULL_FIDELITY` and
+the single-rate step: speed, parametric roll, power fluctuation and speed loss."""
 
 
-FULL_FIDELITY = FidelityConfig(mesh_scale=1.0, n_components=100, engine_model="mean_value",
-                               motion_dt=0.5, propulsion_substeps=5)
+FULL_FIDELITY = FidelityConfig(mesh=None, mesh_scale=1.0, n_components=100,
+                               engine_model="mean_value", motion_dt=0.5, propulsion_substeps=5)
 """The full-fidelity plant a policy trained at :data:`TRAINING_FIDELITY` is proven on: the
 default hull mesh and 100 wave components, the same multi-rate step and engine variant."""
 

@@ -38,7 +38,7 @@ from physics.plant.stack import ship_view
 from physics.seakeeping import layout as SL
 from physics.waves.grid_kernels import component_phasors, grid_elevation
 
-__all__ = ["batch_interval", "batch_interval_parallel", "batch_observe", "ship_interval",
+__all__ = ["batch_interval", "batch_interval_parallel", "ship_interval",
            "observe", "apply_actions", "BatchArrays", "ObservationSpec", "ObservationScratch",
            "observation_scratch"]
 
@@ -161,7 +161,7 @@ def apply_actions(a, mask, cols, scale, controls, clipped):
     return -1
 
 
-@njit
+@njit(inline="always")
 def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, out, acc):
     """Advance one ship by ``n_sub`` plant steps with constant ``control`` (N_CONTROLS,).
 
@@ -250,7 +250,7 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
     acc[A_REWARD] = ((acc[A_LOAD] + acc[A_FUEL]) + acc[A_SOC]) + acc[A_LIMITS]
 
 
-@njit
+@njit(inline="always")
 def observe(model, sea, state, out, aux, spec, scratch, i, obs):
     """Scaled, clipped observations of one ship into ``obs`` (n_obs + n_preview,).
 
@@ -296,12 +296,16 @@ def observe(model, sea, state, out, aux, spec, scratch, i, obs):
             obs[j] = -clip
 
 
-@njit
+@njit(inline="always")
 def _interval_and_observe(model, ships, a, i, n_sub, rp, spec, scratch):
-    """:func:`ship_interval` then :func:`observe` for ship ``i`` of ``ships`` / ``a``."""
+    """:func:`ship_interval` then :func:`observe` for ship ``i`` of ``ships`` / ``a``.
+
+    With ``n_sub`` 0 only :func:`observe` (the observation at a reset).
+    """
     sea, scr, pw = ship_view(ships[0], ships[1], ships[2], i)
-    ship_interval(model, sea, scr, pw, a.states[i], a.memories[i], a.controls[i], n_sub, rp,
-                  a.aux[i], a.outs[i], a.accs[i])
+    if n_sub > 0:
+        ship_interval(model, sea, scr, pw, a.states[i], a.memories[i], a.controls[i], n_sub,
+                      rp, a.aux[i], a.outs[i], a.accs[i])
     observe(model, sea, a.states[i], a.outs[i], a.aux[i], spec, scratch, i, a.obs[i])
 
 
@@ -309,7 +313,8 @@ def _interval_and_observe(model, ships, a, i, n_sub, rp, spec, scratch):
 def batch_interval(model, ships, arrays, active, n_sub, rp, spec, scratch):
     """:func:`ship_interval` then :func:`observe` for every ship ``i`` with ``active[i]``.
 
-    ``ships`` is the stacked (SeaArrays, Scratch, PlantWork) triple of
+    With ``n_sub`` 0 the ships are only observed (at a reset: one kernel for both, compiled
+    once). ``ships`` is the stacked (SeaArrays, Scratch, PlantWork) triple of
     :func:`physics.plant.stack.stack`; ``arrays`` the
     :class:`BatchArrays`, ``spec`` the :class:`ObservationSpec`, ``scratch`` the
     :class:`ObservationScratch`.
@@ -317,16 +322,6 @@ def batch_interval(model, ships, arrays, active, n_sub, rp, spec, scratch):
     for i in range(arrays.states.shape[0]):
         if active[i]:
             _interval_and_observe(model, ships, arrays, i, n_sub, rp, spec, scratch)
-
-
-@njit
-def batch_observe(model, ships, arrays, active, spec, scratch):
-    """:func:`observe` for every ship ``i`` with ``active[i]`` (used at reset)."""
-    for i in range(arrays.states.shape[0]):
-        if active[i]:
-            sea = ship_view(ships[0], ships[1], ships[2], i)[0]
-            observe(model, sea, arrays.states[i], arrays.outs[i], arrays.aux[i], spec,
-                    scratch, i, arrays.obs[i])
 
 
 @njit_parallel

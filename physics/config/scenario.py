@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 from physics.config.base import ConfigError, param
 from physics.config.engine import EngineConfig
-from physics.config.hull import ShipConfig
+from physics.config.hull import MeshResolutionConfig, ShipConfig
 from physics.config.propulsion import PropulsionConfig
 from physics.config.sea import SeaStateConfig, check_steepness
 from physics.config.seakeeping import SeakeepingConfig
@@ -60,7 +60,11 @@ class FidelityConfig:
     """
 
     mesh_scale: float = param(1.0, unit="-", gt=0.1, le=4.0,
-                              doc="hull panel resolution relative to the ship config's mesh")
+                              doc="hull panel resolution relative to the ship config's mesh "
+                                  "(or to ``mesh`` where given)")
+    mesh: MeshResolutionConfig | None = param(
+        None, doc="panel counts of the hull mesh the pressure is integrated on (null: the ship "
+                  "config's ``mesh``)")
     n_components: int | None = param(None, unit="-", ge=1, le=2000,
                                      doc="wave components (null: the sea state's own number)")
     engine_model: str | None = param(None, choices=("cycle", "mean_value"),

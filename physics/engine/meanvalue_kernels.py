@@ -135,7 +135,7 @@ def mv_maps_at(params, n_rel, f_rel, p_im, ratio):
     return ev, im, te
 
 
-@njit
+@njit(inline="always")
 def _mv_substep(params, state, h, omega, fuel):
     afr = params[P_AFR_ST]
     p_im, t_im, x_im, r_im = receiver_state(state[S_IM_M], state[S_IM_U], state[S_IM_F],

@@ -29,6 +29,13 @@ step than the shaft and engine dynamics (time constants of a fraction of a secon
 
 Port and starboard chains are independent (their own hub positions, waves, shafts, engines and
 governors); they share the ship and the battery.
+
+The incident-wave phasors c_j(t) = a_j exp(i (phi_j - omega_j t)) of steps 1 and 4 are
+evaluated with the library's cos and sin once per motion step, at its start t; at the midpoint
+and at the sub-step starts they follow by rotation, c_j(t + h) = c_j(t) exp(-i omega_j h), with
+the rotation factors computed once per sea and step size (:func:`_phasor_rotations`): a
+complex product per component instead of a cos and a sin, with a relative round-off of a few
+1e-16 per product.
 """
 
 from __future__ import annotations
@@ -58,8 +65,41 @@ FUEL_STBD = column("fuel_used", 1)
 
 
 @njit
-def _wave_points(model, sea, pw, pose, t):
-    """Earth x, y of the hubs, the bow and the CG, and the incident-wave elevation there."""
+def _phasor_rotations(sea, pw, h, half):
+    """exp(-i omega_j h) into ``pw.ph`` rows 2, 3 and exp(-i omega_j half) into rows 4, 5.
+
+    Computed only when (h, half) [s] differ from ``pw.ph_key`` (NaN in fresh work arrays, so
+    a new sea always gets its own).
+    """
+    if pw.ph_key[0] == h and pw.ph_key[1] == half:
+        return
+    ph = pw.ph
+    for j in range(sea.omega.shape[0]):
+        ph[2, j] = math.cos(sea.omega[j] * h)
+        ph[3, j] = -math.sin(sea.omega[j] * h)
+        ph[4, j] = math.cos(sea.omega[j] * half)
+        ph[5, j] = -math.sin(sea.omega[j] * half)
+    pw.ph_key[0] = h
+    pw.ph_key[1] = half
+
+
+@njit
+def _rotate_phasors(pw, src_re, src_im, row):
+    """``pw.c_re``, ``pw.c_im`` = (src_re + i src_im) x (ph[row] + i ph[row + 1])."""
+    ph = pw.ph
+    for j in range(src_re.shape[0]):
+        a = src_re[j]
+        b = src_im[j]
+        pw.c_re[j] = a * ph[row, j] - b * ph[row + 1, j]
+        pw.c_im[j] = a * ph[row + 1, j] + b * ph[row, j]
+
+
+@njit
+def _wave_points(model, sea, pw, pose):
+    """Earth x, y of the hubs, the bow and the CG, and the incident-wave elevation there.
+
+    The phasors of the time are those in ``pw.c_re``, ``pw.c_im``.
+    """
     prop = model.prop
     hub = pw.hub
     for side in range(2):
@@ -72,7 +112,6 @@ def _wave_points(model, sea, pw, pose, t):
     pw.py[2] = pose[1] + s * model.bow_x
     pw.px[3] = pose[0]
     pw.py[3] = pose[1]
-    component_phasors(sea.amp, sea.omega, sea.k, sea.phase, sea.cmu, t, 0.0, pw.c_re, pw.c_im)
     grid_elevation(pw.px, pw.py, sea.j0, sea.dk, sea.cmu, sea.smu, pw.c_re, pw.c_im, pw.eta,
                    pw.work)
 
@@ -120,7 +159,7 @@ def _propeller_loads(model, pw, u):
             pw.prop_out0[side, k] = pw.prop_out[side, k]
 
 
-@njit
+@njit(inline="always")
 def _propulsion_substep(model, pw, state, control, t, h, u):
     """Governors, engines, shafts and battery over one sub-step ``h`` [s] from time ``t``.
 
@@ -222,7 +261,12 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
     # the thrust's mean over the step) and the shaft speeds and surge speed of the start
     for k in range(6):
         pw.pose_sub[k] = pose[k] + 0.5 * dt * pw.rate0[k]
-    _wave_points(model, sea, pw, pw.pose_sub, t + 0.5 * dt)
+    # the phasors at t (rows 0, 1 of pw.ph), and by rotation at the midpoint
+    ph = pw.ph
+    component_phasors(sea.amp, sea.omega, sea.k, sea.phase, sea.cmu, t, 0.0, ph[0], ph[1])
+    _phasor_rotations(sea, pw, h, 0.5 * dt)
+    _rotate_phasors(pw, ph[0], ph[1], 4)
+    _wave_points(model, sea, pw, pw.pose_sub)
     _propeller_loads(model, pw, u0)
     seakeeping_step(model.sk, sea, scr, memory, t, sk, pw.thrust, pw.sk_out)
     u1 = sk[SL.S_U]
@@ -238,7 +282,10 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
         tj = t + j * h
         uj = u0
         if j == 0:
-            _wave_points(model, sea, pw, pw.pose0, t)
+            for k in range(pw.c_re.shape[0]):
+                pw.c_re[k] = ph[0, k]
+                pw.c_im[k] = ph[1, k]
+            _wave_points(model, sea, pw, pw.pose0)
             _propeller_loads(model, pw, u0)
         else:
             s = j / m
@@ -250,7 +297,8 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
                 pw.pose_sub[k] = (h00 * pw.pose0[k] + h10 * pw.rate0[k] + h01 * pose[k]
                                   + h11 * pw.rate1[k])
             uj = u0 + s * (u1 - u0)
-            _wave_points(model, sea, pw, pw.pose_sub, tj)
+            _rotate_phasors(pw, pw.c_re, pw.c_im, 2)     # from t + (j - 1) h to t + j h
+            _wave_points(model, sea, pw, pw.pose_sub)
             for side in range(2):
                 pw.omega[side] = state[idx[L.I_SHAFT + side]]
             _propeller_loads(model, pw, uj)

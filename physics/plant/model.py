@@ -45,7 +45,7 @@ PlantWork = namedtuple("PlantWork", [
     "sk_out", "gov_out", "eng_out", "q_engine", "q_prop", "q_prop2", "d_omega", "d_omega2",
     "omega_pred", "machine_speed", "machine_cmd", "machine_q", "m_torque0", "hyb_out",
     "hyb_out0", "d_batt", "d_batt2", "batt_pred", "shaft_state", "shaft_d", "shaft_out",
-    "pose0", "rate0", "rate1", "pose_sub", "fuel_acc", "energy_acc", "rot"])
+    "pose0", "rate0", "rate1", "pose_sub", "fuel_acc", "energy_acc", "rot", "ph", "ph_key"])
 
 
 def build_work(n_components: int) -> PlantWork:
@@ -61,7 +61,7 @@ def build_work(n_components: int) -> PlantWork:
         d_batt=z(N_BATTERY_STATES), d_batt2=z(N_BATTERY_STATES), batt_pred=z(N_BATTERY_STATES),
         shaft_state=z(SK.N_STATES), shaft_d=z(SK.N_STATES), shaft_out=z((2, SK.N_OUTPUTS)),
         pose0=z(6), rate0=z(6), rate1=z(6), pose_sub=z(6), fuel_acc=z(2),
-        energy_acc=z(3), rot=z((3, 3)))
+        energy_acc=z(3), rot=z((3, 3)), ph=z((6, n_components)), ph_key=np.full(2, np.nan))
 
 
 @dataclass(frozen=True)
@@ -99,10 +99,12 @@ class PlantBuilder:
         fid = scenario.fidelity
         ship = scenario.ship
         mesh = None
-        if fid.mesh_scale != 1.0:
+        if fid.mesh_scale != 1.0 or fid.mesh is not None:
             from physics.hull.ropax import ropax_hull
 
-            mesh = ropax_hull(ship.hull, ship.mesh.scaled(fid.mesh_scale))
+            res = ship.mesh if fid.mesh is None else fid.mesh
+            mesh = ropax_hull(ship.hull, res if fid.mesh_scale == 1.0
+                              else res.scaled(fid.mesh_scale))
         prop_cfg = scenario.propulsion
         sk_cfg = scenario.seakeeping
         if fid.motion_dt is not None:

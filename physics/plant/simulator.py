@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from physics._jit import announce_compile
 from physics.config.base import to_mapping
 from physics.config.loader import load
 from physics.config.scenario import ScenarioConfig
@@ -35,6 +36,10 @@ from physics.plant.model import PlantBuilder
 from physics.plant.signals import SIDES, convert, dataset_variables
 
 __all__ = ["Simulator"]
+
+COMPILE_SECONDS = 50.0
+"""About how long the first process on a machine compiles the plant kernels [s] (2 cores, the
+other idle); said on stderr before it starts."""
 
 
 class Simulator:
@@ -88,6 +93,7 @@ class Simulator:
                                  "(PTO/PTI machine commands port, starboard, see "
                                  "physics.plant.layout; governor "
                                  "setpoint offsets port, starboard [rad/s])")
+        announce_compile((run_plant,), "plant kernels", COMPILE_SECONDS)
         state, memory, out = settling.settle(b, settle, control=ctrl)
         dt = self.dt
         sea, scr, pw = b.ship_arrays(comps)

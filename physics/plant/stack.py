@@ -6,7 +6,8 @@ seakeeping scratch and plant work (:class:`~physics.seakeeping.model.SeaArrays`,
 :class:`~physics.seakeeping.froude_krylov_kernels.FKWork`, :class:`~physics.plant.model.PlantWork`)
 as the *same* namedtuple types whose fields carry a leading ship axis: an array (n, ...) for an
 array field, an array (n,) for a scalar field. :func:`ship_view` builds ship ``i``'s own
-namedtuples from them inside a kernel (views, no copies), so one compiled kernel serves every
+namedtuples from them inside a kernel (views, no copies; inlined into the caller at numba's IR
+level, which spares a separately optimised module), so one compiled kernel serves every
 batch size, and no :class:`numba.typed.List` is needed (whose methods numba compiles again in
 every process, seconds at start-up).
 
@@ -86,7 +87,7 @@ _WORK_FIELDS = (
     "sk_out", "gov_out", "eng_out", "q_engine", "q_prop", "q_prop2", "d_omega", "d_omega2",
     "omega_pred", "machine_speed", "machine_cmd", "machine_q", "m_torque0", "hyb_out",
     "hyb_out0", "d_batt", "d_batt2", "batt_pred", "shaft_state", "shaft_d", "shaft_out",
-    "pose0", "rate0", "rate1", "pose_sub", "fuel_acc", "energy_acc", "rot")
+    "pose0", "rate0", "rate1", "pose_sub", "fuel_acc", "energy_acc", "rot", "ph", "ph_key")
 
 
 def check_fields() -> None:
@@ -96,20 +97,20 @@ def check_fields() -> None:
         assert tuple(cls._fields) == names, f"{cls.__name__}: {cls._fields} != {names}"
 
 
-@njit
+@njit(inline="always")
 def _sea_view(s, i):
     return SeaArrays(s.amp[i], s.omega[i], s.k[i], s.phase[i], s.j0[i], s.dk[i], s.cmu[i],
                      s.smu[i], s.dif_cos[i], s.dif_sin[i], s.kx[i], s.ky[i])
 
 
-@njit
+@njit(inline="always")
 def _fk_view(w, i):
     return FKWork(w.verts_e[i], w.vert_f[i], w.eta_v[i], w.points[i], w.weights[i], w.eta_p[i],
                   w.p_dyn[i], w.c_re[i], w.c_im[i], w.work_v[i], w.work_p[i], w.edge_w[i],
                   w.edge_wet[i], w.arg[i])
 
 
-@njit
+@njit(inline="always")
 def _scratch_view(c, i):
     return Scratch(_fk_view(c.fk, i), c.f3[i], c.m3[i], c.rot[i], c.pose[i], c.tau[i],
                    c.tmp6[i], c.nu[i], c.dnu[i], c.mu[i], c.mu_hist[i], c.mu_hist1[i],
@@ -117,7 +118,7 @@ def _scratch_view(c, i):
                    c.m_pose[i])
 
 
-@njit
+@njit(inline="always")
 def _work_view(w, i):
     return PlantWork(
         w.hub[i], w.px[i], w.py[i], w.eta[i], w.c_re[i], w.c_im[i], w.work[i], w.prop_out[i],
@@ -126,10 +127,10 @@ def _work_view(w, i):
         w.machine_speed[i], w.machine_cmd[i], w.machine_q[i], w.m_torque0[i], w.hyb_out[i],
         w.hyb_out0[i], w.d_batt[i], w.d_batt2[i], w.batt_pred[i], w.shaft_state[i],
         w.shaft_d[i], w.shaft_out[i], w.pose0[i], w.rate0[i], w.rate1[i], w.pose_sub[i],
-        w.fuel_acc[i], w.energy_acc[i], w.rot[i])
+        w.fuel_acc[i], w.energy_acc[i], w.rot[i], w.ph[i], w.ph_key[i])
 
 
-@njit
+@njit(inline="always")
 def ship_view(seas, scratches, works, i):
     """Ship ``i``'s (SeaArrays, Scratch, PlantWork): views into the stacked arrays, no copies."""
     return _sea_view(seas, i), _scratch_view(scratches, i), _work_view(works, i)

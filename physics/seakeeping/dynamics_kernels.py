@@ -102,7 +102,7 @@ def diffraction_force(dif_cos, dif_sin, omega, kx, ky, t, x, y, out):
             out[i] += dif_cos[j, i] * c - dif_sin[j, i] * sn
 
 
-@njit
+@njit(inline="always")
 def _hull_pressure_forces(model, sea, scr, t, s, tau, forces):
     """Froude-Krylov, hydrostatic and gravity force into ``tau`` (body axes); wet point count."""
     p = model.params
@@ -332,7 +332,7 @@ def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds):
     return n_wet
 
 
-@njit
+@njit(inline="always")
 def step(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one numba kernel)
     """Advance the seakeeping state ``s`` in place over one step dt from time t.
 

@@ -98,7 +98,7 @@ def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int,
                   arg=e((5, max(n_pts, n_vertices))))
 
 
-@njit
+@njit(inline="always")
 def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omega, k, phase, j0,
                         dk, cmu, smu, rho, g, w, force_out, moment_out):
     """Froude-Krylov + hydrostatic force [N] and moment about the CG [N m], earth axes.

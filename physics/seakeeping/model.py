@@ -280,9 +280,11 @@ def build_sea(components: WaveComponents, hydro: HydroCoefficients) -> SeaArrays
                              mu, clamp=True)
     # phased amplitudes a_j X_j exp(-i phi_j), as real and imaginary parts (N, 6)
     ax = components.amplitude[:, None] * x * np.exp(-1j * components.phase[:, None])
+    # writable copies: the components' arrays are read-only, and numba compiles a kernel
+    # apart for read-only arrays (the batches' stacked arrays are writable)
     return SeaArrays(
-        amp=components.amplitude, omega=components.omega, k=components.wavenumber,
-        phase=components.phase, j0=int(j0), dk=float(dk), cmu=float(np.cos(mu[0])),
+        amp=components.amplitude.copy(), omega=components.omega.copy(),
+        k=components.wavenumber.copy(), phase=components.phase.copy(), j0=int(j0), dk=float(dk), cmu=float(np.cos(mu[0])),
         smu=float(np.sin(mu[0])), dif_cos=np.ascontiguousarray(ax.real),
         dif_sin=np.ascontiguousarray(ax.imag),
         kx=np.ascontiguousarray(components.wavenumber * np.cos(mu)),

@@ -136,8 +136,8 @@ def test_observation_clip_and_nonfinite():
     b = env.unwrapped._batch
     b.outs[0, b.src[0]] = 1e9
     b.outs[0, b.src[1]] = np.nan
-    K.batch_observe(b.plant.builder.model, b.ships, b.arrays, np.ones(1, bool),
-                    b.spec._replace(clip=2.0), b.scratch)
+    K.batch_interval(b.plant.builder.model, b.ships, b.arrays, np.ones(1, bool), 0, b.rp,
+                     b.spec._replace(clip=2.0), b.scratch)
     assert b.obs[0, 0] == 2.0 and b.obs[0, 1] == 0.0
 
 
