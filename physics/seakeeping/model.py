@@ -284,8 +284,9 @@ def build_sea(components: WaveComponents, hydro: HydroCoefficients) -> SeaArrays
     # apart for read-only arrays (the batches' stacked arrays are writable)
     return SeaArrays(
         amp=components.amplitude.copy(), omega=components.omega.copy(),
-        k=components.wavenumber.copy(), phase=components.phase.copy(), j0=int(j0), dk=float(dk), cmu=float(np.cos(mu[0])),
-        smu=float(np.sin(mu[0])), dif_cos=np.ascontiguousarray(ax.real),
+        k=components.wavenumber.copy(), phase=components.phase.copy(), j0=int(j0),
+        dk=float(dk), cmu=float(np.cos(mu[0])), smu=float(np.sin(mu[0])),
+        dif_cos=np.ascontiguousarray(ax.real),
         dif_sin=np.ascontiguousarray(ax.imag),
         kx=np.ascontiguousarray(components.wavenumber * np.cos(mu)),
         ky=np.ascontiguousarray(components.wavenumber * np.sin(mu)))
