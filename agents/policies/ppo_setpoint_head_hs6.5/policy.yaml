@@ -8,6 +8,7 @@ env:
   episode_length: null
   fidelity:
     mesh_scale: 0.5
+    mesh: null      # the ship config's mesh (x mesh_scale): the record before FidelityConfig.mesh
     n_components: 40
     engine_model: mean_value
     motion_dt: 0.5
