@@ -121,3 +121,57 @@ def announce_compile(kernels, what: str, seconds: float) -> bool:
           "cores; later processes load them from numba's cache in __pycache__) ...",
           file=sys.stderr, flush=True)
     return True
+
+
+_KERNEL_ROOTS = tuple(os.path.dirname(os.path.abspath(p)) for p in (
+    __file__, os.path.join(os.path.dirname(__file__), os.pardir, "ship_env", "__init__.py")))
+"""The packages whose kernels share one cache stamp (``physics``, ``ship_env``)."""
+
+_TREE_STAMP: list[str] = []
+
+
+def kernel_tree_stamp() -> str:
+    """SHA-256 of every kernel module of the project (the ``.py`` files that call ``njit``).
+
+    numba stamps a cached kernel with its own source file only, so a kernel whose callee in
+    another file changed (or was inlined from it) would load stale machine code. Every
+    project kernel is stamped with this digest instead (:func:`_install_tree_stamp`): a change
+    to any kernel module recompiles them all, once.
+    """
+    if not _TREE_STAMP:
+        import hashlib
+
+        h = hashlib.sha256()
+        for root in _KERNEL_ROOTS:
+            for dirpath, dirnames, filenames in sorted(os.walk(root)):
+                dirnames[:] = sorted(d for d in dirnames if d != "__pycache__")
+                for name in sorted(filenames):
+                    if not name.endswith(".py"):
+                        continue
+                    path = os.path.join(dirpath, name)
+                    with open(path, "rb") as f:
+                        text = f.read()
+                    if b"njit" in text:
+                        h.update(os.path.relpath(path, root).encode() + b"\0" + text + b"\0")
+        _TREE_STAMP.append(h.hexdigest())
+    return _TREE_STAMP[0]
+
+
+def _install_tree_stamp() -> None:
+    """Stamp the project's cached kernels with :func:`kernel_tree_stamp` (others unchanged)."""
+    cls = caching._SourceFileBackedLocatorMixin
+    if getattr(cls, "_shipsim_tree_stamp", False):
+        return
+    original = cls.get_source_stamp
+    roots = tuple(os.path.realpath(r) + os.sep for r in _KERNEL_ROOTS)
+
+    def get_source_stamp(self):
+        if os.path.realpath(self._py_file).startswith(roots):
+            return ("shipsim kernel tree", kernel_tree_stamp())
+        return original(self)
+
+    cls.get_source_stamp = get_source_stamp
+    cls._shipsim_tree_stamp = True
+
+
+_install_tree_stamp()

@@ -13,15 +13,13 @@ ShipPropulsionParamRoll-v0  head seas Hs 4.5 m, Tz 9.0 s at the 18 kn       1,20
                         roll: ``configs/scenarios/parametric_roll.yaml``
 ======================  ===============================================  ===================
 
-At the environments' training fidelity (``TRAINING_FIDELITY``: half mesh, 40 wave
-components) the roll does not build up in the parametric-roll sea: measured at zero action
-over 1,200 s (seeds 0 and 1), the 0.5 deg initial roll decays (largest roll 0.6 / 0.5 deg);
-with the full mesh and 100 components (``fidelity={"mesh_scale": 1.0, "n_components": 100}``,
-the multi-rate step kept) it grows to 17.8 / 17.9 deg, and the simulator's default fidelity
-gives roll of the order of 20 deg (``tests/physics/test_plant_findings.py``). Either change
-alone is not enough (half mesh with 100 components: 1.3 / 1.5 deg; full mesh with 40: 0.6 /
-0.5 deg). At the training fidelity the env id is the second, lighter operating point (18 kn
-setting, Hs 4.5 m, Tz 9.0 s) for training and evaluation, not a parametric-roll case.
+At the environments' default fidelity (``TRAINING_FIDELITY``: a hull mesh of its own that
+keeps the reference mesh's rows between the waterline and the deck, the pressure at the
+vertices, the full model's 100 wave components) the roll builds up in the parametric-roll sea
+as in the full model: from the 0.5 deg initial heel to 16-18 deg within 1,200 s at zero action
+(``tests/ship_env/test_parametric_roll.py``), while the same sea with Tz 6.0 s leaves it
+decaying. ``docs/fidelity.md`` has the table of the fidelities (speed, parametric roll, power
+fluctuation, speed loss) and the measurements behind the choice.
 """
 
 from __future__ import annotations

@@ -30,9 +30,13 @@ choice are in ``docs/fidelity.md``."""
 
 TRAINING_FIDELITY = FidelityConfig(mesh=TRAINING_MESH, mesh_scale=1.0, n_components=100,
                                    engine_model="mean_value", motion_dt=0.5,
-                                   propulsion_substeps=5)
+                                   pressure_quadrature="vertex", propulsion_substeps=5)
 """Default fidelity of the environments: the hull mesh :data:`TRAINING_MESH` for the pressure
-integration of the Froude-Krylov and hydrostatic loads, the full model's 100 wave components on
+integration of the Froude-Krylov and hydrostatic loads, with the pressure evaluated at the
+vertices and taken linear over each panel (a third of the wave sums of the edge-midpoint rule;
+the hydrostatics are exact either way:
+:func:`physics.seakeeping.froude_krylov_kernels.froude_krylov_force_vertex`), the full model's
+100 wave components on
 the wavenumber grid (fewer components move the grid's lines away from twice the roll
 frequency, and parametric roll disappears: ``docs/fidelity.md``), the mean-value engine, and
 the multi-rate step: the ship's motions in RK4 steps of 0.5 s, the propulsion chain in 5
@@ -42,9 +46,11 @@ the single-rate step: speed, parametric roll, power fluctuation and speed loss."
 
 
 FULL_FIDELITY = FidelityConfig(mesh=None, mesh_scale=1.0, n_components=100,
-                               engine_model="mean_value", motion_dt=0.5, propulsion_substeps=5)
+                               engine_model="mean_value", motion_dt=0.5,
+                               pressure_quadrature="edge_midpoint", propulsion_substeps=5)
 """The full-fidelity plant a policy trained at :data:`TRAINING_FIDELITY` is proven on: the
-default hull mesh and 100 wave components, the same multi-rate step and engine variant."""
+default hull mesh with the edge-midpoint pressure rule (the one validated against the BEM) and
+100 wave components, the same multi-rate step and engine variant."""
 
 
 @dataclass(frozen=True)

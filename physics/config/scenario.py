@@ -72,6 +72,10 @@ class FidelityConfig:
     motion_dt: float | None = param(None, unit="s", ge=0.01, le=0.5,
                                     doc="time step of the 6-DoF motions, the coupled plant's "
                                         "outer step (null: the seakeeping config's dt)")
+    pressure_quadrature: str | None = param(
+        None, choices=("edge_midpoint", "vertex"),
+        doc="pressure integration on the hull panels (null: the seakeeping config's "
+            "``pressure_quadrature``)")
     propulsion_substeps: int = param(1, unit="-", ge=1, le=50,
                                      doc="sub-steps of the propulsion chain (propellers, "
                                          "governors, engines, shafts, battery) per motion step")

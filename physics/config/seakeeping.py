@@ -179,6 +179,12 @@ class SeakeepingConfig:
     autopilot: AutopilotConfig = param(AutopilotConfig())
     capsize_roll_deg: float = param(45.0, unit="deg", gt=5.0, le=89.0,
                                     doc="a roll beyond this ends the run as a capsize")
+    pressure_quadrature: str = param(
+        "edge_midpoint", choices=("edge_midpoint", "vertex"),
+        doc="Froude-Krylov and hydrostatic pressure integration on the wetted panels: at the "
+            "edge midpoints (exact for quadratic pressure), or at the vertices with the "
+            "pressure linear over each panel (a third of the wave sums; "
+            "physics.seakeeping.froude_krylov_kernels)")
 
     @property
     def capsize_roll(self) -> float:

@@ -112,6 +112,10 @@ class PlantBuilder:
 
             sk_cfg = dataclasses.replace(sk_cfg, integrator=dataclasses.replace(
                 sk_cfg.integrator, dt=fid.motion_dt))
+        if fid.pressure_quadrature is not None:
+            import dataclasses
+
+            sk_cfg = dataclasses.replace(sk_cfg, pressure_quadrature=fid.pressure_quadrature)
         self.motions, self.particulars = build_ship_motions(
             ship, sk_cfg, speed=scenario.speed, mesh=mesh,
             prop_position=prop_cfg.propeller.position)

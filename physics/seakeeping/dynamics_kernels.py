@@ -61,7 +61,7 @@ import numpy as np
 from physics._jit import njit
 from physics.hull.panel_kernels import rotation_matrix
 from physics.seakeeping import layout as L
-from physics.seakeeping.froude_krylov_kernels import froude_krylov_force
+from physics.seakeeping.froude_krylov_kernels import froude_krylov_force, froude_krylov_force_vertex
 from physics.seakeeping.radiation_kernels import (
     add_current_sample,
     convolution_history,
@@ -113,10 +113,16 @@ def _hull_pressure_forces(model, sea, scr, t, s, tau, forces):
         pose[i] = s[i]
     f3 = scr.f3
     m3 = scr.m3
-    n_wet = froude_krylov_force(
-        model.verts, model.faces, model.edges, model.face_edges, pose, t, sea.amp, sea.omega,
-        sea.k, sea.phase, sea.j0, sea.dk, sea.cmu, sea.smu, p[L.P_RHO], p[L.P_G], scr.fk, f3,
-        m3)
+    if p[L.P_QUADRATURE] == L.VERTEX:
+        n_wet = froude_krylov_force_vertex(
+            model.verts, model.faces, model.edges, model.face_edges, pose, t, sea.amp,
+            sea.omega, sea.k, sea.phase, sea.j0, sea.dk, sea.cmu, sea.smu, p[L.P_RHO],
+            p[L.P_G], scr.fk, f3, m3)
+    else:
+        n_wet = froude_krylov_force(
+            model.verts, model.faces, model.edges, model.face_edges, pose, t, sea.amp,
+            sea.omega, sea.k, sea.phase, sea.j0, sea.dk, sea.cmu, sea.smu, p[L.P_RHO],
+            p[L.P_G], scr.fk, f3, m3)
     f3[2] -= p[L.P_MASS] * p[L.P_G]  # gravity, earth frame
     for i in range(3):
         tau[i] = rot[0, i] * f3[0] + rot[1, i] * f3[1] + rot[2, i] * f3[2]

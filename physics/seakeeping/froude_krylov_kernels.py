@@ -68,7 +68,7 @@ from physics.hull.panel_kernels import clip_panels_shared, integrate_pressure, t
 from physics.series_kernels import cis_array, exp_array
 from physics.waves.grid_kernels import component_phasors_about, factor_power, grid_sum_factors
 
-__all__ = ["FKWork", "fk_work", "froude_krylov_force"]
+__all__ = ["FKWork", "fk_work", "froude_krylov_force", "froude_krylov_force_vertex"]
 
 FKWork = namedtuple("FKWork", [
     "verts_e", "vert_f", "eta_v", "points", "weights", "eta_p", "p_dyn", "c_re", "c_im",
@@ -191,4 +191,164 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
     for i in range(n):
         p_dyn[i] = rho_g * (p_dyn[i] - points[i, 2])
     integrate_pressure(points, weights, p_dyn, n, pose[:3], force_out, moment_out)
+    return n
+
+
+@njit
+def _add_linear_triangle(ax, ay, az, bx, by, bz, cx, cy, cz, pa, pb, pc, ref, fm):
+    """Add the force and moment of a pressure linear over triangle (a, b, c) into ``fm`` (6,).
+
+    p takes the values ``pa``, ``pb``, ``pc`` [Pa] at the vertices (counter-clockwise seen from
+    outside). With n A = (b - a) x (c - a) / 2 the outward area vector, both integrals are exact
+    for a linear p on the flat triangle: F = -(pa + pb + pc) / 3 n A, and the moment about
+    ``ref`` M = -(int p r' dA) x n, int p r' dA = A / 12 (sum p_i r'_i + sum p_i sum r'_i).
+    """
+    ux, uy, uz = bx - ax, by - ay, bz - az
+    vx, vy, vz = cx - ax, cy - ay, cz - az
+    nx = 0.5 * (uy * vz - uz * vy)
+    ny = 0.5 * (uz * vx - ux * vz)
+    nz = 0.5 * (ux * vy - uy * vx)
+    psum = pa + pb + pc
+    fm[0] -= psum * nx / 3.0
+    fm[1] -= psum * ny / 3.0
+    fm[2] -= psum * nz / 3.0
+    rax, ray, raz = ax - ref[0], ay - ref[1], az - ref[2]
+    rbx, rby, rbz = bx - ref[0], by - ref[1], bz - ref[2]
+    rcx, rcy, rcz = cx - ref[0], cy - ref[1], cz - ref[2]
+    # (int p r' dA) / A
+    qx = (pa * rax + pb * rbx + pc * rcx + psum * (rax + rbx + rcx)) / 12.0
+    qy = (pa * ray + pb * rby + pc * rcy + psum * (ray + rby + rcy)) / 12.0
+    qz = (pa * raz + pb * rbz + pc * rcz + psum * (raz + rbz + rcz)) / 12.0
+    fm[3] -= qy * nz - qz * ny
+    fm[4] -= qz * nx - qx * nz
+    fm[5] -= qx * ny - qy * nx
+
+
+@njit
+def _add_cut_face(verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, p_dyn, wet, ref, fx):
+    """Add the wet part of a triangle cut by the surface (1 or 2 wet vertices) into ``fx``.
+
+    The pressure is ``p_dyn[wet[i]]`` at a wet vertex i and zero at the cut points.
+    """
+    # rotate the cyclic order so that vertex a is the odd one out (as in the clipping)
+    if n_wet == 1:
+        odd0, odd1 = w0, w1
+    else:
+        odd0, odd1 = not w0, not w1
+    if odd0:
+        ia, ib, ic, da, db, dc = i0, i1, i2, d0, d1, d2
+    elif odd1:
+        ia, ib, ic, da, db, dc = i1, i2, i0, d1, d2, d0
+    else:
+        ia, ib, ic, da, db, dc = i2, i0, i1, d2, d0, d1
+    ax, ay, az = verts_e[ia, 0], verts_e[ia, 1], verts_e[ia, 2]
+    bx, by, bz = verts_e[ib, 0], verts_e[ib, 1], verts_e[ib, 2]
+    cx, cy, cz = verts_e[ic, 0], verts_e[ic, 1], verts_e[ic, 2]
+    sab = da / (da - db)
+    sac = da / (da - dc)
+    pbx, pby, pbz = ax + sab * (bx - ax), ay + sab * (by - ay), az + sab * (bz - az)
+    pcx, pcy, pcz = ax + sac * (cx - ax), ay + sac * (cy - ay), az + sac * (cz - az)
+    if n_wet == 1:
+        _add_linear_triangle(ax, ay, az, pbx, pby, pbz, pcx, pcy, pcz,
+                             p_dyn[int(wet[ia])], 0.0, 0.0, ref, fx)
+    else:
+        pb_ = p_dyn[int(wet[ib])]
+        pc_ = p_dyn[int(wet[ic])]
+        _add_linear_triangle(bx, by, bz, cx, cy, cz, pcx, pcy, pcz, pb_, pc_, 0.0, ref, fx)
+        _add_linear_triangle(bx, by, bz, pcx, pcy, pcz, pbx, pby, pbz, pb_, 0.0, 0.0, ref, fx)
+
+
+@njit
+def froude_krylov_force_vertex(verts_body, faces, edges, face_edges, pose, t, amp, omega, k,
+                               phase, j0, dk, cmu, smu, rho, g, w, force_out, moment_out):
+    """:func:`froude_krylov_force` with the pressure evaluated at the mesh vertices only.
+
+    The same loads (undisturbed incident-wave pressure, hydrostatic plus Wheeler-stretched
+    dynamic part, on the wetted surface under the incident wave at the instantaneous pose) with
+    another quadrature: the pressure is evaluated at the wet vertices and taken linear over
+    each wet triangle and over the wet part of each cut triangle, where it is zero at the cut
+    points (they lie on the surface, linear along the edges as in the clipping, so hydrostatic
+    and dynamic pressure cancel there). Force and moment of a linear pressure on a flat triangle
+    are integrated exactly (:func:`_add_linear_triangle`), so the hydrostatic part (linear in
+    z) is exact, as in the edge-midpoint rule, and the two rules give the same calm-water loads
+    to round-off; the dynamic part, exp(k (z - eta)) cos(k x'), is interpolated linearly
+    between vertices, an error of order (k h)^2 / 8 for panels of size h, against (k h)^3 for
+    the midpoint rule. It needs the wave sums at the vertices only (the elevation at every
+    vertex, the pressure at the wet ones) instead of at every wet edge midpoint and every
+    point of the cut triangles: about a third of the sums on the training mesh.
+    ``edges``, ``face_edges`` are not used (the same signature as the midpoint kernel).
+
+    Returns
+    -------
+    int
+        Number of wet vertices (where the pressure was evaluated).
+    """
+    verts_e, vf, eta_v = w.verts_e, w.vert_f, w.eta_v
+    wv = w.work_v
+    transform_vertices(verts_body, pose, verts_e)
+    x_o = pose[0] * cmu + pose[1] * smu
+    component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
+    n_v = verts_e.shape[0]
+    arg = w.arg
+    # the elevation above every vertex: factors exp(i dk x')
+    for i in range(n_v):
+        arg[0, i] = dk * (verts_e[i, 0] * cmu + verts_e[i, 1] * smu - x_o)
+    cis_array(arg[0], n_v, vf[0], vf[1])
+    for i in range(n_v):
+        wv[4, i] = vf[0, i]
+        wv[5, i] = vf[1, i]
+    factor_power(n_v, j0, wv)
+    grid_sum_factors(n_v, w.c_re, w.c_im, eta_v, wv)
+    # the pressure at the wet vertices (compacted into the point arrays): stretched factors
+    # exp(dk (z - eta)) exp(i dk x')
+    wet = w.edge_wet            # scratch: index of each wet vertex in the compact arrays, or -1
+    wp, p_dyn = w.work_p, w.p_dyn
+    n = 0
+    for i in range(n_v):
+        if verts_e[i, 2] - eta_v[i] < 0.0:
+            wet[i] = n
+            arg[1, n] = dk * (verts_e[i, 2] - eta_v[i])
+            arg[2, n] = vf[0, i]
+            arg[3, n] = vf[1, i]
+            w.points[n, 2] = verts_e[i, 2]
+            n += 1
+        else:
+            wet[i] = -1.0
+    exp_array(arg[1], n, arg[4])
+    for q in range(n):
+        wp[4, q] = arg[4, q] * arg[2, q]
+        wp[5, q] = arg[4, q] * arg[3, q]
+    factor_power(n, j0, wp)
+    grid_sum_factors(n, w.c_re, w.c_im, p_dyn, wp)
+    rho_g = rho * g
+    for q in range(n):
+        p_dyn[q] = rho_g * (p_dyn[q] - w.points[q, 2])
+    fx = arg[0, :6]             # force and moment accumulators (arg row 0 is free now)
+    for m in range(6):
+        fx[m] = 0.0
+    ref = pose
+    for f in range(faces.shape[0]):
+        i0 = faces[f, 0]
+        i1 = faces[f, 1]
+        i2 = faces[f, 2]
+        d0 = verts_e[i0, 2] - eta_v[i0]
+        d1 = verts_e[i1, 2] - eta_v[i1]
+        d2 = verts_e[i2, 2] - eta_v[i2]
+        w0 = d0 < 0.0
+        w1 = d1 < 0.0
+        w2 = d2 < 0.0
+        n_wet = int(w0) + int(w1) + int(w2)
+        if n_wet == 0:
+            continue
+        if n_wet == 3:
+            _add_linear_triangle(
+                verts_e[i0, 0], verts_e[i0, 1], verts_e[i0, 2],
+                verts_e[i1, 0], verts_e[i1, 1], verts_e[i1, 2],
+                verts_e[i2, 0], verts_e[i2, 1], verts_e[i2, 2],
+                p_dyn[int(wet[i0])], p_dyn[int(wet[i1])], p_dyn[int(wet[i2])], ref, fx)
+            continue
+        _add_cut_face(verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, p_dyn, wet, ref, fx)
+    for m in range(3):
+        force_out[m] = fx[m]
+        moment_out[m] = fx[3 + m]
     return n

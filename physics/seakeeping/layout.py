@@ -62,7 +62,11 @@ P_RADIATION = 19    # 0 = convolution, 1 = state space
 P_PROP_X = 20       # propeller x, y, z relative to the CG (port: y > 0; starboard y = -y) [m]
 P_PROP_Y = 21
 P_PROP_Z = 22
-N_PARAMS = 23
+P_QUADRATURE = 23   # pressure quadrature: 0 = edge midpoints, 1 = vertices
+N_PARAMS = 24
+
+EDGE_MIDPOINT = 0
+VERTEX = 1
 
 RK4 = 0
 HEUN = 1

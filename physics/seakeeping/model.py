@@ -210,6 +210,8 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
     p[L.P_RUD_RATE] = ap.max_rate
     p[L.P_RUD_T] = ap.time_constant
     p[L.P_CAPSIZE] = cfg.capsize_roll
+    p[L.P_QUADRATURE] = (L.VERTEX if cfg.pressure_quadrature == "vertex"
+                         else L.EDGE_MIDPOINT)
     p[L.P_DT] = dt
     p[L.P_METHOD] = L.RK4 if cfg.integrator.method == "rk4" else L.HEUN
     p[L.P_RADIATION] = (L.CONVOLUTION if cfg.integrator.radiation == "convolution"

@@ -95,7 +95,7 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
     (real, imaginary parts) of each point; rows 8, 9 are overwritten (the partial sums).
 
     The polynomial s = sum_j c_j E^j is evaluated by Horner's rule from the highest component,
-    s <- s E + c_j, four components per pass over the points (a quarter of the loads and stores
+    s <- s E + c_j, eight components per pass over the points (an eighth of the loads and stores
     of the partial sums), and acc = Re(W s) at the end. The loop over points has no dependency
     between iterations and no library call, so the compiler vectorises it; it is compiled with
     floating-point contraction (``fastmath={"contract"}``: each multiply-add is one fused
@@ -112,8 +112,8 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
         s_re[p] = 0.0
         s_im[p] = 0.0
     j = n_c - 1
-    r = n_c % 4
-    while r > 0:                      # the top n_c mod 4 components, one per pass
+    r = n_c % 8
+    while r > 0:                      # the top n_c mod 8 components, one per pass
         cr = c_re[j]
         ci = c_im[j]
         for p in range(n_pts):
@@ -125,20 +125,36 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
             s_im[p] = sr * ei + si * er + ci
         j -= 1
         r -= 1
-    while j >= 3:                     # then four per pass: j, j - 1, j - 2, j - 3
-        a3r = c_re[j]
-        a3i = c_im[j]
-        a2r = c_re[j - 1]
-        a2i = c_im[j - 1]
-        a1r = c_re[j - 2]
-        a1i = c_im[j - 2]
-        a0r = c_re[j - 3]
-        a0i = c_im[j - 3]
+    while j >= 7:                     # then eight per pass: j, j - 1, ..., j - 7
+        a7r = c_re[j]
+        a7i = c_im[j]
+        a6r = c_re[j - 1]
+        a6i = c_im[j - 1]
+        a5r = c_re[j - 2]
+        a5i = c_im[j - 2]
+        a4r = c_re[j - 3]
+        a4i = c_im[j - 3]
+        a3r = c_re[j - 4]
+        a3i = c_im[j - 4]
+        a2r = c_re[j - 5]
+        a2i = c_im[j - 5]
+        a1r = c_re[j - 6]
+        a1i = c_im[j - 6]
+        a0r = c_re[j - 7]
+        a0i = c_im[j - 7]
         for p in range(n_pts):
             sr = s_re[p]
             si = s_im[p]
             er = e_re[p]
             ei = e_im[p]
+            tr = sr * er - si * ei + a7r
+            ti = sr * ei + si * er + a7i
+            sr = tr * er - ti * ei + a6r
+            si = tr * ei + ti * er + a6i
+            tr = sr * er - si * ei + a5r
+            ti = sr * ei + si * er + a5i
+            sr = tr * er - ti * ei + a4r
+            si = tr * ei + ti * er + a4i
             tr = sr * er - si * ei + a3r
             ti = sr * ei + si * er + a3i
             sr = tr * er - ti * ei + a2r
@@ -147,7 +163,7 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
             ti = sr * ei + si * er + a1i
             s_re[p] = tr * er - ti * ei + a0r
             s_im[p] = tr * ei + ti * er + a0i
-        j -= 4
+        j -= 8
     for p in range(n_pts):
         acc[p] = w_re[p] * s_re[p] - w_im[p] * s_im[p]
 

@@ -9,7 +9,11 @@ from physics.config import SeaStateConfig, from_mapping
 from physics.constants import RHO_SEAWATER, G
 from physics.hull.panel_kernels import mesh_edges
 from physics.hull.shapes import box_barge
-from physics.seakeeping.froude_krylov_kernels import fk_work, froude_krylov_force
+from physics.seakeeping.froude_krylov_kernels import (
+    fk_work,
+    froude_krylov_force,
+    froude_krylov_force_vertex,
+)
 from physics.waves import realise
 
 RHO = RHO_SEAWATER
@@ -196,3 +200,108 @@ def test_single_precision_wave_sums(t):
 def test_wave_sum_precision_is_checked():
     with pytest.raises(ValueError, match="sum_dtype"):
         fk_work(10, 10, 20, 5, np.float16)
+
+
+# --- the vertex rule (froude_krylov_force_vertex) ------------------------------------------------
+
+
+def call_vertex(mesh, cg, pose, comps, t, sum_dtype=np.float64):
+    vb = mesh.body_vertices(cg)
+    j0, dk = comps.wavenumber_grid()
+    mu = comps.direction[0]
+    f, m = np.zeros(3), np.zeros(3)
+    edges, face_edges = mesh_edges(mesh.faces)
+    n = froude_krylov_force_vertex(
+        vb, mesh.faces, edges, face_edges, np.asarray(pose, float), t, comps.amplitude,
+        comps.omega, comps.wavenumber, comps.phase, j0, dk, math.cos(mu), math.sin(mu), RHO, G,
+        fk_work(len(vb), mesh.n_faces, len(edges), comps.n, sum_dtype), f, m)
+    return f, m, n
+
+
+@pytest.mark.parametrize("pose_angles", [(0.0, 0.0), (0.12, 0.0), (0.2, -0.03)])
+def test_vertex_rule_equals_midpoint_rule_in_calm_water(pose_angles):
+    """Both rules integrate a pressure linear in z exactly on the clipped panels: the same
+    calm-water (hydrostatic) force and moment to round-off, heeled and trimmed too."""
+    pose = [1.0, -0.5, CG[2] - 6.1, pose_angles[0], pose_angles[1], 0.02]
+    calm = grid_sea(0.0)
+    f1, m1, _ = call_kernel(BOX, CG, pose, calm, 0.0)
+    f2, m2, n = call_vertex(BOX, CG, pose, calm, 0.0)
+    scale = RHO * G * 100 * 20 * 6.0
+    np.testing.assert_allclose(f2, f1, atol=1e-11 * scale)
+    np.testing.assert_allclose(m2, m1, atol=1e-11 * scale * 20.0)
+    assert n > 0
+
+
+def vertex_reference(mesh, cg, pose, comps, t):
+    """NumPy vertex rule: the pressure at every vertex from the component sums (exp and cos per
+    component), the wet part of every triangle with p = 0 at the cut points, and each
+    (sub-)triangle's linear pressure integrated by its 7-point degree-5 rule (exact)."""
+    r = rot(*pose[3:])
+    ve = mesh.body_vertices(cg) @ r.T + np.asarray(pose[:3])
+    a, w, k, ph, mu = (comps.amplitude, comps.omega, comps.wavenumber, comps.phase,
+                       comps.direction)
+    th = k * (ve[:, 0:1] * np.cos(mu) + ve[:, 1:2] * np.sin(mu)) - w * t + ph
+    eta = np.sum(a * np.cos(th), axis=1)
+    p = RHO * G * (np.sum(a * np.exp(k * (ve[:, 2:3] - eta[:, None])) * np.cos(th), axis=1)
+                   - ve[:, 2])
+    d = ve[:, 2] - eta
+    # Dunavant degree-5 rule: barycentric points and weights
+    s1, s2 = (6 - math.sqrt(15)) / 21, (6 + math.sqrt(15)) / 21
+    bary = np.array([[1 / 3, 1 / 3, 1 / 3], [s1, s1, 1 - 2 * s1], [s1, 1 - 2 * s1, s1],
+                     [1 - 2 * s1, s1, s1], [s2, s2, 1 - 2 * s2], [s2, 1 - 2 * s2, s2],
+                     [1 - 2 * s2, s2, s2]])
+    wq = np.array([9 / 40] + [(155 - math.sqrt(15)) / 1200] * 3
+                  + [(155 + math.sqrt(15)) / 1200] * 3)
+    F, M = np.zeros(3), np.zeros(3)
+
+    def add(x, px):
+        nA = 0.5 * np.cross(x[1] - x[0], x[2] - x[0])
+        for b, wt in zip(bary, wq, strict=True):
+            q = b @ x
+            dF = -(b @ px) * wt * nA
+            F[:] += dF
+            M[:] += np.cross(q - pose[:3], dF)
+
+    for tri in mesh.faces:
+        wet = d[tri] < 0
+        if wet.all():
+            add(ve[tri], p[tri])
+        elif wet.any():
+            # rotate so that vertex 0 is the odd one out
+            odd = np.flatnonzero(wet if wet.sum() == 1 else ~wet)[0]
+            i = np.roll(tri, -odd)
+            da, db, dc = d[i]
+            pb = ve[i[0]] + da / (da - db) * (ve[i[1]] - ve[i[0]])
+            pc = ve[i[0]] + da / (da - dc) * (ve[i[2]] - ve[i[0]])
+            if wet.sum() == 1:
+                add(np.array([ve[i[0]], pb, pc]), np.array([p[i[0]], 0.0, 0.0]))
+            else:
+                add(np.array([ve[i[1]], ve[i[2]], pc]), np.array([p[i[1]], p[i[2]], 0.0]))
+                add(np.array([ve[i[1]], pc, pb]), np.array([p[i[1]], 0.0, 0.0]))
+    return F, M
+
+
+@pytest.mark.parametrize("t", [0.0, 7.3])
+def test_vertex_rule_matches_its_numpy_reference(t):
+    comps = grid_sea(4.5)
+    pose = [3.0, 0.5, CG[2] - 6.2, 0.1, -0.02, 0.01]
+    f, m, _ = call_vertex(BOX, CG, pose, comps, t)
+    fr, mr = vertex_reference(BOX, CG, pose, comps, t)
+    scale = RHO * G * 100 * 20 * 6.0
+    # the grid recurrence and the series are exact to ~1e-13 of the sums
+    np.testing.assert_allclose(f, fr, atol=1e-10 * scale)
+    np.testing.assert_allclose(m, mr, atol=1e-10 * scale * 20.0)
+
+
+def test_vertex_rule_converges_to_the_midpoint_rule():
+    """In waves the rules differ by the vertex rule's linear interpolation of the dynamic
+    pressure, O(h^2): the difference shrinks by about 4 when the panels halve."""
+    comps = grid_sea(4.5, tz=7.0)
+    pose = [3.0, 0.5, CG[2] - 6.2, 0.1, -0.02, 0.01]
+    diffs = []
+    for n in (1, 2):
+        box = box_barge(100.0, 20.0, 12.0, nx=10 * n, ny=3 * n, nz=3 * n)
+        f1, _, _ = call_kernel(box, CG, pose, comps, 5.0)
+        f2, _, _ = call_vertex(box, CG, pose, comps, 5.0)
+        diffs.append(np.abs(f2 - f1).max())
+    assert diffs[1] < 0.4 * diffs[0]
