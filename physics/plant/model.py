@@ -174,8 +174,12 @@ class PlantBuilder:
                             * scenario.engine.turbocharger.compressor.design_speed_rpm)
         ctl[L.K_DT] = float(sk.params[SL.P_DT])
         ctl[L.K_SUBSTEPS] = float(fid.propulsion_substeps)
+        engine = self.engine.params
+        if fid.engine_substep is not None:
+            engine = engine.copy()
+            engine[EL.P_MV_SUBSTEP] = fid.engine_substep
         self.model = PlantModel(sk=sk, prop=prop, shaft=shaft, hybrid=hybrid,
-                                engine=self.engine.params, governor=gov, idx=idx, ctl=ctl,
+                                engine=engine, governor=gov, idx=idx, ctl=ctl,
                                 bow_x=float(0.5 * ship.hull.lpp - ship.mass.lcg))
         self.n_components = n_components or fid.n_components
 
