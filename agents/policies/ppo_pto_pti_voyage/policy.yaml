@@ -8,10 +8,12 @@ env:
   episode_length: null
   fidelity:
     mesh_scale: 0.5
-    mesh: null      # the ship config's mesh (x mesh_scale): the record before FidelityConfig.mesh
+    mesh: null                  # the ship config's mesh (x mesh_scale)
     n_components: 40
     engine_model: mean_value
     motion_dt: 0.5
+    pressure_quadrature: null   # the seakeeping config's (edge midpoints)
+    engine_substep: null        # the engine model's (0.004 s)
     propulsion_substeps: 5
   reward:
     load: 1.0
