@@ -37,7 +37,7 @@ from physics.plant.signals import SIDES, convert, dataset_variables
 
 __all__ = ["Simulator"]
 
-COMPILE_SECONDS = 50.0
+COMPILE_SECONDS = 60.0
 """About how long the first process on a machine compiles the plant kernels [s] (2 cores, the
 other idle); said on stderr before it starts."""
 
