@@ -25,7 +25,8 @@ import warnings
 import numba
 from numba.core import caching
 
-__all__ = ["njit", "njit_parallel", "JIT_OPTIONS", "prange"]
+__all__ = ["njit", "njit_parallel", "JIT_OPTIONS", "prange", "is_cached", "announce_compile",
+           "kernel_tree_stamp", "tree_digest"]
 
 JIT_OPTIONS = {"cache": True, "fastmath": False, "nogil": True, "error_model": "numpy"}
 """Options passed to :func:`numba.njit` for serial kernels."""
@@ -139,22 +140,31 @@ def kernel_tree_stamp() -> str:
     to any kernel module recompiles them all, once.
     """
     if not _TREE_STAMP:
-        import hashlib
-
-        h = hashlib.sha256()
-        for root in _KERNEL_ROOTS:
-            for dirpath, dirnames, filenames in sorted(os.walk(root)):
-                dirnames[:] = sorted(d for d in dirnames if d != "__pycache__")
-                for name in sorted(filenames):
-                    if not name.endswith(".py"):
-                        continue
-                    path = os.path.join(dirpath, name)
-                    with open(path, "rb") as f:
-                        text = f.read()
-                    if b"njit" in text:
-                        h.update(os.path.relpath(path, root).encode() + b"\0" + text + b"\0")
-        _TREE_STAMP.append(h.hexdigest())
+        _TREE_STAMP.append(tree_digest(_KERNEL_ROOTS))
     return _TREE_STAMP[0]
+
+
+def tree_digest(roots) -> str:
+    """SHA-256 of the kernel modules under ``roots``, in a fixed order.
+
+    The kernel modules are the ``.py`` files that contain ``njit``; each adds its path relative
+    to its root and its contents.
+    """
+    import hashlib
+
+    h = hashlib.sha256()
+    for root in roots:
+        for dirpath, dirnames, filenames in sorted(os.walk(root)):
+            dirnames[:] = sorted(d for d in dirnames if d != "__pycache__")
+            for name in sorted(filenames):
+                if not name.endswith(".py"):
+                    continue
+                path = os.path.join(dirpath, name)
+                with open(path, "rb") as f:
+                    text = f.read()
+                if b"njit" in text:
+                    h.update(os.path.relpath(path, root).encode() + b"\0" + text + b"\0")
+    return h.hexdigest()
 
 
 def _install_tree_stamp() -> None:
