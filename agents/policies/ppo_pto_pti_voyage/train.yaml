@@ -7,10 +7,17 @@ env:
   control_interval: 0.5
   episode_length: null
   fidelity:
-    mesh_scale: 0.5
-    n_components: 40
+    mesh_scale: 1.0
+    mesh:
+      n_stations: 18
+      n_below: 6
+      n_above: 3
+      n_deck: 1
+    n_components: 100
     engine_model: mean_value
     motion_dt: 0.5
+    pressure_quadrature: vertex
+    engine_substep: 0.01
     propulsion_substeps: 5
   reward:
     load: 1.0
