@@ -14,9 +14,11 @@
    evaluation of the README uses 20 seeds of 600 s): ``<out>/evaluation/`` (table as CSV and
    Markdown, figures). Needs the ``rl`` extra; ``--no-agents`` skips it.
 
-Fidelity and durations. The default (``--fidelity demo``) runs every scenario with the hull
-mesh at half resolution (``mesh_scale: 0.5``), the sea states' own 100 wave components and the
-mean-value engine (many times faster than the cycle engine with the full mesh), for 1200 s in
+Fidelity and durations. The default (``--fidelity demo``) runs every scenario with the
+environments' hull mesh and vertex pressure rule (:func:`demo_fidelity`; the parametric roll
+develops there as with the full mesh, ``docs/fidelity.md``), the sea states' own 100 wave
+components and the mean-value engine (many times faster than the cycle engine with the full
+mesh), for 1200 s in
 still water and in each head sea, 1800 s in the parametric-roll sea (the roll needs time to
 build up) and 400 s for the governor ramp (the ramp takes about 140 s); each run first settles
 120 s in calm water (not recorded; none for the ramp, whose first 60 s are calm). The policy
@@ -38,9 +40,17 @@ SEA_STATES = (
     "seastates/head_hs6.5_tz12.5.yaml",
     "seastates/head_hs4.5_tz9.0.yaml",
 )
-DEMO_FIDELITY = {"mesh_scale": 0.5, "engine_model": "mean_value"}
-"""Fidelity of ``--fidelity demo``: half mesh resolution, mean-value engine (the sea states'
-own 100 wave components)."""
+def demo_fidelity() -> dict:
+    """Fidelity of ``--fidelity demo``: the environments' hull mesh and pressure rule.
+
+    ``ship_env.TRAINING_FIDELITY``'s mesh (``TRAINING_MESH``, which keeps the rows above the
+    waterline that parametric roll needs: ``docs/fidelity.md``) and vertex rule, the mean-value
+    engine, the sea states' own 100 wave components and the scenarios' 0.1 s step.
+    """
+    from ship_env.config import TRAINING_FIDELITY as F
+
+    return {"mesh": F.mesh, "pressure_quadrature": F.pressure_quadrature,
+            "engine_model": "mean_value"}
 RUNS = (
     ("scenarios/still_water_24kn.yaml", 1200.0),
     ("scenarios/head_hs3.25.yaml", 1200.0),
@@ -86,7 +96,7 @@ def run(args: argparse.Namespace) -> int:
     files = {}
     for path, demo_duration in RUNS:
         t0 = time.perf_counter()
-        fid = DEMO_FIDELITY if args.fidelity == "demo" else {}
+        fid = demo_fidelity() if args.fidelity == "demo" else {}
         duration = args.duration
         if duration is None and args.fidelity == "demo":
             duration = demo_duration

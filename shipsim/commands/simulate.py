@@ -38,7 +38,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def derive_scenario(scenario, *, duration=None, seed=None, mesh_scale=None, n_components=None,
-                    engine_model=None):
+                    engine_model=None, mesh=None, pressure_quadrature=None):
     """The scenario config (loaded if a path) with the given values replaced.
 
     Parameters
@@ -55,6 +55,10 @@ def derive_scenario(scenario, *, duration=None, seed=None, mesh_scale=None, n_co
         Wave components [-].
     engine_model : {"cycle", "mean_value"}, optional
         Engine variant.
+    mesh : MeshResolutionConfig, optional
+        Panel counts of the pressure-integration mesh (``fidelity.mesh``).
+    pressure_quadrature : {"edge_midpoint", "vertex"}, optional
+        Pressure rule on the hull panels (``fidelity.pressure_quadrature``).
     """
     from physics.config.base import from_mapping, to_mapping
     from physics.config.loader import load
@@ -67,7 +71,8 @@ def derive_scenario(scenario, *, duration=None, seed=None, mesh_scale=None, n_co
     if seed is not None:
         changes["seed"] = int(seed)
     fid = {k: v for k, v in (("mesh_scale", mesh_scale), ("n_components", n_components),
-                             ("engine_model", engine_model)) if v is not None}
+                             ("engine_model", engine_model), ("mesh", mesh),
+                             ("pressure_quadrature", pressure_quadrature)) if v is not None}
     if fid:
         changes["fidelity"] = dataclasses.replace(sc.fidelity, **fid)
     if not changes:

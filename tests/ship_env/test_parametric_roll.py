@@ -61,3 +61,17 @@ def test_detuned_sea_has_none(scenario):
                                                                           tz=6.0))
     for seed in (0, 1):
         assert _max_roll(detuned, seed)[1] < 3.0
+
+
+def test_the_demo_runs_its_parametric_roll_case_where_it_develops():
+    """``shipsim demo``'s default fidelity for the parametric-roll scenario: the roll grows
+    (it decayed at the half mesh the demo used before, 0.5 deg)."""
+    from physics.plant.simulator import Simulator
+    from shipsim.commands.demo import RUNS, demo_fidelity
+    from shipsim.commands.simulate import derive_scenario
+
+    duration = dict(RUNS)["scenarios/parametric_roll.yaml"]
+    sc = derive_scenario("scenarios/parametric_roll.yaml", duration=duration, seed=1,
+                         **demo_fidelity())
+    ds = Simulator(sc).run()
+    assert float(np.abs(ds["roll"].values).max()) >= 15.0
