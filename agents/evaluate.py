@@ -177,7 +177,10 @@ def policy_spec(token: str) -> PolicySpec:
                           {"action_mode": "pto_pti"})
     from agents.policy import TrainedPolicy
 
-    pol = TrainedPolicy(token)
+    try:
+        pol = TrainedPolicy(token)
+    except FileNotFoundError as exc:
+        raise FileNotFoundError(f"{exc}; baselines: pi, peak_shaving") from None
     e = pol.env_config
     env = {f.name: getattr(e, f.name) for f in dataclasses.fields(e)
            if f.name not in EVALUATION_ENV_FIELDS}
@@ -187,6 +190,31 @@ def policy_spec(token: str) -> PolicySpec:
         return PolicySpec(pol.name, lambda v: ResidualPolicy(pol, v), env,
                           source=Path(pol.path).resolve())
     return PolicySpec(pol.name, lambda v: pol, env, source=Path(pol.path).resolve())
+
+
+def check_scenarios(scenarios: Sequence[str]) -> list[str]:
+    """The scenario YAML paths of ``scenarios``, each checked to load.
+
+    ``scenarios`` are short names of :data:`EVAL_SCENARIOS` or paths; an unknown name is a
+    ValueError listing the short names.
+    """
+    from physics.config.base import ConfigError
+    from physics.config.loader import load
+    from physics.config.scenario import ScenarioConfig
+
+    paths = []
+    for sc in scenarios:
+        path = EVAL_SCENARIOS.get(sc, sc)
+        try:
+            load(ScenarioConfig, path)
+        except ConfigError as exc:
+            if sc in EVAL_SCENARIOS or str(sc).endswith((".yaml", ".yml")):
+                raise
+            raise ValueError(f"scenario {sc!r}: not a scenario name or YAML file; names: "
+                             f"{', '.join(EVAL_SCENARIOS)} (or a path such as "
+                             "scenarios/head_hs6.5_20kn.yaml)") from exc
+        paths.append(path)
+    return paths
 
 
 def unique_labels(specs: Sequence[PolicySpec]) -> list[str]:
@@ -442,6 +470,7 @@ def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: 
     specs = [policy_spec(p) for p in policies]
     labels = unique_labels(specs)
     specs = [dataclasses.replace(s, label=lab) for s, lab in zip(specs, labels, strict=True)]
+    check_scenarios(scenarios)
     seeds = [check_seed(s) for s in seeds]
     if not seeds:
         raise ValueError("seeds: at least one seed is needed")

@@ -58,6 +58,12 @@ def run(args: argparse.Namespace) -> int:
     if args.matrix is not None:
         return _matrix(args)
     args.out = args.out or "results/evaluation"
+    # the names first: a misspelt policy or scenario is the likelier mistake
+    from agents.evaluate import check_scenarios, policy_spec
+
+    for p in args.policies or ():
+        policy_spec(p)
+    check_scenarios(args.scenarios)
     if args.seeds < 1:
         raise ValueError(f"--seeds {args.seeds}: allowed: >= 1")
     if not 0 <= args.first_seed <= 2**32 - args.seeds:

@@ -94,6 +94,18 @@ def test_cli_evaluate_rejects_bad_input(capsys):
     assert "no_such_policy" in capsys.readouterr().err
 
 
+def test_cli_names_are_checked_before_the_durations(capsys):
+    """A misspelt policy or scenario is reported as such, with the valid names, even when the
+    duration would also be refused (the warm-up check used to come first)."""
+    assert main(["evaluate", "--policies", "PI", "--seeds", "1", "--duration", "10"]) == 2
+    err = capsys.readouterr().err
+    assert "policy 'PI'" in err and "baselines: pi, peak_shaving" in err
+    assert main(["evaluate", "--policies", "pi", "--scenarios", "head_hs65", "--seeds", "1",
+                 "--duration", "10"]) == 2
+    err = capsys.readouterr().err
+    assert "scenario 'head_hs65'" in err and "head_hs6.5, head_hs3.25, parametric_roll" in err
+
+
 def test_trained_policy_keeps_its_env_settings(tmp_path):
     """A trained policy is evaluated with every setting of its training env (what its actions
     mean, what it sees, its reward) except the ones the evaluation sets alike for every policy;
