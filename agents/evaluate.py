@@ -521,6 +521,25 @@ def _fmt(x: float) -> str:
     return f"{x:.3f}" if a < 10 else (f"{x:.1f}" if a < 1000 else f"{x:.0f}")
 
 
+SIGNED_METRICS = frozenset({"power_std_change", "fuel_equivalent_change", "soc_change"})
+"""The metrics that may be negative; every other metric is a quantity >= 0."""
+
+
+def _interval_text(name: str, row: dict[str, Any]) -> str:
+    """A table cell: ``mean [low, high]``, or the mean with a note on the seeds.
+
+    For a quantity >= 0 whose t interval reaches below zero the seeds are too few for an
+    interval (the t interval assumes a normal spread, which a non-negative quantity that close
+    to zero does not have); one seed has none.
+    """
+    mean, lo, hi = row["mean"], row["ci_low"], row["ci_high"]
+    if name not in SIGNED_METRICS and math.isfinite(lo) and lo < 0.0 <= mean:
+        return f"{_fmt(mean)} (n = {row['n_seeds']}: too few seeds for a 95 % interval)"
+    if not math.isfinite(lo) and row["n_seeds"] < 2:
+        return f"{_fmt(mean)} (n = {row['n_seeds']}: no interval)"
+    return f"{_fmt(mean)} [{_fmt(lo)}, {_fmt(hi)}]"
+
+
 def charge_sustained(result: dict[str, Any], scenario: str, label: str) -> bool:
     """True if ``label`` sustained the charge on every seed of ``scenario``."""
     return bool(np.all(result["per_seed"][(scenario, label)]["charge_sustained"] == 1.0))
@@ -540,7 +559,7 @@ def markdown_table(result: dict[str, Any], scenario: str) -> str:
         cells = []
         for lab in labels:
             r = next(r for r in rows if r["policy"] == lab and r["metric"] == name)
-            cells.append(f"{_fmt(r['mean'])} [{_fmt(r['ci_low'])}, {_fmt(r['ci_high'])}]")
+            cells.append(_interval_text(name, r))
         lines.append(f"| {name} | {unit} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

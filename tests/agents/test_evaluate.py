@@ -326,3 +326,17 @@ def test_a_domain_randomised_policy_is_evaluated_in_the_evaluation_sea():
                           keep_histories=False)
     for lab in r["labels"]:
         np.testing.assert_array_equal(r["per_seed"][("head_hs6.5", lab)]["soc_start"], 0.6)
+
+
+def test_interval_text_says_when_the_seeds_are_too_few():
+    from agents.evaluate import _interval_text, summarise
+
+    mean, lo, hi = summarise(np.array([0.0, 3.0]))           # t interval of 2 seeds
+    row = {"mean": mean, "ci_low": lo, "ci_high": hi, "n_seeds": 2}
+    assert lo < 0.0
+    text = _interval_text("violations", row)
+    assert text == "1.500 (n = 2: too few seeds for a 95 % interval)"
+    # a change may be negative: its interval is shown as it is
+    assert _interval_text("power_std_change", row).startswith("1.500 [")
+    one = dict(zip(("mean", "ci_low", "ci_high"), summarise(np.array([2.0])), strict=True))
+    assert _interval_text("fuel", {**one, "n_seeds": 1}) == "2.000 (n = 1: no interval)"
