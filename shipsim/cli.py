@@ -9,6 +9,7 @@ imports happen inside the sub-commands' functions, so ``shipsim --help`` stays f
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 
 from shipsim import __version__
@@ -27,7 +28,7 @@ from shipsim.commands import (
     waves,
 )
 
-__all__ = ["main", "build_parser", "COMMANDS"]
+__all__ = ["main", "build_parser", "plain_text", "COMMANDS"]
 
 COMMANDS = (demo, simulate, compare, waves, hydro, seakeeping, engine, propeller, train,
             evaluate, tune, policy)
@@ -44,7 +45,50 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for module in COMMANDS:
         module.register(sub)
+    _plain_help(parser)
     return parser
+
+
+_ROLE = re.compile(r":(?:func|mod|class|meth|data|attr|obj|exc|ref):`~?([^`<]*?)(?:\s*<[^>]*>)?`")
+
+
+def plain_text(text: str | None) -> str | None:
+    """``text`` (a docstring) with its reST markup made plain for the terminal.
+
+    ``code`` becomes code, :func:`a.b` becomes a.b (and :func:`~a.b` b); everything else is
+    kept.
+    """
+    if text is None:
+        return None
+
+    def role(m: re.Match) -> str:
+        whole = m.group(0)
+        name = m.group(1).strip()
+        return name.rsplit(".", 1)[-1] if ":`~" in whole else name
+
+    text = _ROLE.sub(role, text)
+    return text.replace("``", "")
+
+
+def _plain_help(parser: argparse.ArgumentParser) -> None:
+    """Make every description and option help of ``parser`` and its sub-parsers plain text.
+
+    A sub-command registered without a description gets its one-line help as one.
+    """
+    parser.description = plain_text(parser.description)
+    parser.epilog = plain_text(parser.epilog)
+    for action in parser._actions:
+        if isinstance(action.help, str):
+            action.help = plain_text(action.help)
+        if isinstance(action, argparse._SubParsersAction):
+            helps = {}
+            for choice in action._choices_actions:
+                choice.help = plain_text(choice.help)
+                helps[choice.dest] = choice.help
+            for name, child in action.choices.items():
+                if not child.description and helps.get(name):
+                    child.description = helps[name][:1].upper() + helps[name][1:] + "."
+                _plain_help(child)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,33 @@
+"""``shipsim`` help texts: plain text for a terminal, every sub-command described."""
+
+from __future__ import annotations
+
+import argparse
+import re
+
+from shipsim.cli import build_parser, plain_text
+
+
+def _parsers(parser: argparse.ArgumentParser, name: str = "shipsim"):
+    yield name, parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub_name, child in action.choices.items():
+                yield from _parsers(child, f"{name} {sub_name}")
+
+
+def test_no_rest_markup_in_any_help():
+    markup = re.compile(r"``|:(func|mod|class|meth|data|attr|obj|exc):`")
+    for name, parser in _parsers(build_parser()):
+        text = parser.format_help()
+        assert not markup.search(text), f"{name} --help shows reST markup"
+
+
+def test_every_sub_command_has_a_description():
+    for name, parser in _parsers(build_parser()):
+        if name != "shipsim":
+            assert parser.description, f"{name} has no description"
+
+
+def test_plain_text_roles():
+    assert plain_text(":func:`a.b.c`, :class:`~a.B` and ``x = 1``") == "a.b.c, B and x = 1"
