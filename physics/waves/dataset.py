@@ -31,6 +31,10 @@ def wave_dataset(sea: SeaStateConfig, components: WaveComponents, t: np.ndarray,
             "eta": ("time", eta, {"units": "m", "long_name": "surface elevation",
                                   "point_x_m": point[0], "point_y_m": point[1]}),
             "amplitude": ("component", components.amplitude, {"units": "m"}),
+            "d_omega": ("component", np.full(components.n, np.nan) if components.d_omega is None
+                        else components.d_omega, {
+                "units": "rad/s",
+                "long_name": "frequency width the component represents (a^2/2 = S d_omega)"}),
             "omega": ("component", components.omega, {"units": "rad/s",
                                                       "long_name": "angular frequency"}),
             "wavenumber": ("component", components.wavenumber, {"units": "rad/m"}),

@@ -24,9 +24,11 @@ def plot_waves(ds: xr.Dataset, path: str | Path, *, trace_seconds: float = 600.0
     eta = ds["eta"].values
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 7), constrained_layout=True)
     ax1.plot(ds["omega_grid"], ds["spectrum"], "k-", lw=2, label="target JONSWAP")
-    dw = np.diff(np.sort(ds["omega"].values)).mean() if ds.sizes["component"] > 1 else 1.0
+    # each component's own width (log-spaced bins or the wavenumber grid are not uniform in
+    # omega: a mean spacing would put the points off the spectrum)
+    dw = ds["d_omega"].values
     ax1.plot(ds["omega"], ds["amplitude"] ** 2 / (2 * dw), ".", ms=4,
-             label="components $a^2/(2\\Delta\\omega)$")
+             label="components $a_j^2/(2\\Delta\\omega_j)$")
     if len(t) > 256:
         dt = t[1] - t[0]
         nper = min(len(t), int(round(256.0 / dt)))

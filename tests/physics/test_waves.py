@@ -295,3 +295,24 @@ def test_bad_frame_speed_and_stretching():
         elevation(comps, np.zeros((1, 2)), 0.0, frame_speed=100.0)
     with pytest.raises(ValueError, match="stretching"):
         dynamic_pressure(comps, np.zeros((1, 3)), 0.0, stretching="delta")
+
+
+def test_wave_dataset_components_lie_on_the_spectrum():
+    """a_j^2 / (2 d_omega_j) is the target spectral density at each component (the wavenumber
+    grid's amplitudes are sqrt(2 S(omega_j) d_omega_j)); a mean spacing, which the spectrum
+    figure used to divide by, puts them tens of percent off on that non-uniform grid."""
+    from physics.waves.dataset import wave_dataset
+    from physics.waves.spectrum import jonswap
+
+    cfg = from_mapping(SeaStateConfig, {
+        "hs": 6.5, "tz": 12.5, "heading_deg": 180.0,
+        "discretisation": {"n_components": 100, "method": "wavenumber_grid"}})
+    comps = realise(cfg, np.random.default_rng(0))
+    ds = wave_dataset(cfg, comps, np.arange(0.0, 10.0, 0.5))
+    s_pts = ds["amplitude"].values ** 2 / (2 * ds["d_omega"].values)
+    s_target = jonswap(ds["omega"].values, cfg.hs, tp=cfg.tp, tz=cfg.tz, gamma=cfg.gamma,
+                       sigma_a=cfg.sigma_a, sigma_b=cfg.sigma_b)
+    np.testing.assert_allclose(s_pts, s_target, rtol=1e-10)
+    mean_dw = np.diff(np.sort(ds["omega"].values)).mean()
+    off = ds["amplitude"].values ** 2 / (2 * mean_dw) / s_target - 1
+    assert np.abs(off).max() > 0.2
