@@ -53,6 +53,7 @@ def steady_figure(points, path: str | Path, mv_points=None) -> Path:
         a.fill_between([k * 100 for k in r], [v[0] for v in r.values()],
                        [v[1] for v in r.values()], alpha=0.15, color="C0",
                        label="class range (project guides)")
+        a.axvline(100.0, color="k", lw=0.8, ls=":", label="MCR")
         a.set_ylabel(label)
         a.grid(True, alpha=0.3)
         a.legend(fontsize=7)

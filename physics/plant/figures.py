@@ -91,8 +91,12 @@ def _save(fig, path) -> Path:
     return path
 
 
-def _panels(runs, rows, path, title, side="port") -> Path:
-    """Stacked time histories: ``rows`` is a list of (variable, y label)."""
+def _panels(runs, rows, path, title, side="port", refs=None) -> Path:
+    """Stacked time histories: ``rows`` is a list of (variable, y label).
+
+    ``refs`` maps a variable to (dataset attribute, label): a horizontal line at that value of
+    the first run that has it (e.g. the engine's MCR on the brake power).
+    """
     plt = _plt()
     runs = _runs(runs)
     fig, ax = plt.subplots(len(rows), 1, figsize=(10, 2.1 * len(rows) + 0.6), sharex=True,
@@ -103,6 +107,12 @@ def _panels(runs, rows, path, title, side="port") -> Path:
         for ds, st in zip(runs, styles, strict=True):
             if var in ds:
                 a.plot(ds["time"].values, _side(ds, var, side), label=_name(ds), **st)
+        ref = (refs or {}).get(var)
+        if ref is not None:
+            value = next((float(ds.attrs[ref[0]]) for ds in runs if ref[0] in ds.attrs), None)
+            if value is not None:
+                a.axhline(value, color="k", lw=0.8, ls=":", label=ref[1])
+                a.legend(fontsize=7, loc="lower right")
         a.set_ylabel(ylabel)
         a.grid(True, alpha=0.3)
     ax[0].legend(fontsize=7, loc="upper right")
@@ -137,7 +147,8 @@ def engine_figure(runs, path, side: str = "port") -> Path:
     return _panels(runs, [("engine_power", f"brake power {side} [kW]"),
                           ("sfoc", "SFOC [g/kWh]"),
                           ("exhaust_temperature", "exhaust temp. cyl. out [deg C]")], path,
-                   "Diesel engine performance (cf. Acanfora et al. 2022, Fig. 4)", side)
+                   "Diesel engine performance (cf. Acanfora et al. 2022, Fig. 4)", side,
+                   refs={"engine_power": ("engine_mcr_kw", "MCR")})
 
 
 def compressor_map_lines(ds: xr.Dataset):

@@ -119,3 +119,22 @@ def test_compressor_map_lines_scale_the_kernel_map(head):
                                rtol=1e-12)
     # the run's operating points are right of the surge line (positive surge margin)
     assert float(head["surge_margin"].min()) > 0.0
+
+
+def test_engine_figure_marks_the_mcr(head, tmp_path, monkeypatch):
+    """The brake-power panel carries a line at the engine's MCR (the run's attribute)."""
+    import matplotlib.axes
+
+    from physics.plant import figures as F
+
+    assert head.attrs["engine_mcr_kw"] == pytest.approx(12_000.0)
+    lines = []
+    original = matplotlib.axes.Axes.axhline
+
+    def spy(self, y=0, *args, **kwargs):
+        lines.append((y, kwargs.get("label")))
+        return original(self, y, *args, **kwargs)
+
+    monkeypatch.setattr(matplotlib.axes.Axes, "axhline", spy)
+    F.engine_figure(head, tmp_path / "engine.png")
+    assert (pytest.approx(12_000.0), "MCR") in lines
