@@ -18,9 +18,12 @@ n_seeds: 3
 first_seed: 50000
 duration: 1800.0
 warmup: 60.0
-fidelity:
-  mesh_scale: 1.0
+fidelity:                       # ship_env.FULL_FIDELITY, every field named (a mapping
+  mesh_scale: 1.0               # changes only the fields it names on top of the default)
+  mesh: null                    # the ship config's mesh
   n_components: 100
   engine_model: mean_value
   motion_dt: 0.5
+  pressure_quadrature: edge_midpoint
+  engine_substep: null          # the engine model's 0.004 s
   propulsion_substeps: 5

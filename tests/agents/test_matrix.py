@@ -85,3 +85,12 @@ def test_matrix_runs_writes_and_resumes_without_redoing_cells(tmp_path):
     # a cell file of another matrix is refused, not mixed in
     with pytest.raises(ValueError, match="belongs to another matrix"):
         run_matrix(_cfg(duration=25.0), out, workers=1, progress=False)
+
+
+def test_full_fidelity_subset_is_the_full_fidelity():
+    """The shipped proof runs at ship_env.FULL_FIDELITY, not at the training default."""
+    from agents.matrix import load_matrix_config
+    from ship_env.config import FULL_FIDELITY
+
+    cfg = load_matrix_config("evaluation/full_fidelity_subset.yaml")
+    assert cfg.fidelity == FULL_FIDELITY
