@@ -244,6 +244,7 @@ class ShipBatch:
         self.clipped = np.zeros(n, bool)
         self.ships = stack(b.ship_arrays(b.sea(0).scaled(0.0)), n)
         self._all = np.ones(n, bool)
+        self._entry = None
         self._models = None
         if self.parallel:
             self._models = typed.List()
@@ -405,13 +406,36 @@ class ShipBatch:
         self._interval(mask, self.n_sub)
 
     def _interval(self, mask: np.ndarray, n_sub: int) -> None:
-        """``n_sub`` plant steps of the ships of ``mask``, then their observations."""
+        """``n_sub`` plant steps of the ships of ``mask``, then their observations.
+
+        The serial kernel is called through its compiled entry point for this batch's argument
+        types (:meth:`_kernel`), which spares numba's type dispatch over the ~130 arrays of
+        the bundles at every step (about 20 us of a 270 us env step).
+        """
+        mask = np.ascontiguousarray(mask, dtype=np.bool_)
+        n_sub = int(n_sub)
         if self.parallel:
             K.batch_interval_parallel(self._models, self._ships_list, self.arrays, mask,
                                       n_sub, self.rp, self.spec, self.scratch)
             return
-        K.batch_interval(self.model, self.ships, self.arrays, mask, n_sub, self.rp, self.spec,
-                         self.scratch)
+        args = (self.model, self.ships, self.arrays, mask, n_sub, self.rp, self.spec,
+                self.scratch)
+        self._kernel(args)(*args)
+
+    def _kernel(self, args: tuple):
+        """The compiled entry point of :func:`kernels.batch_interval` for ``args``' types.
+
+        Found once per batch through the dispatcher (which compiles or loads it); the batch's
+        own arrays keep their types for its lifetime, and the two per-call arguments are
+        normalised (a C-contiguous bool mask, an int), so the entry point always matches.
+        """
+        if self._entry is None:
+            d = K.batch_interval
+            d(*args)                    # compile or load; also runs the interval once
+            key = tuple(d.typeof_pyval(a) for a in args)
+            self._entry = d.overloads[key].entry_point
+            return lambda *a: None      # this call's interval is done
+        return self._entry
 
     def reward(self, i: int) -> float:
         """Reward of ship ``i``'s last interval."""
