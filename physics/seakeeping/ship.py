@@ -230,8 +230,6 @@ def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
 
     if mesh is None:
         mesh = ropax_hull(ship.hull, ship.mesh)
-    if db is None:
-        db = load_database(ship)
     rho, g = ship.water_density, G
     m = ship.mass
     mass = m.mass_t * 1e3
@@ -241,6 +239,19 @@ def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
     inertia = np.diag([mass * m.kxx**2, mass * m.kyy**2, mass * m.kzz**2])
     stiffness = hydrostatic_stiffness(mesh, cg, eq.pose, mass, rho=rho, g=g)
     c33, c44, c55 = stiffness[2, 2], stiffness[3, 3], stiffness[4, 4]
+    if not c44 > 0.0:
+        km = m.vcg + hs.gm_t
+        raise ValueError(
+            f"mass.vcg = {m.vcg} m gives a metacentric height GM = {hs.gm_t:.3f} m (roll "
+            f"stiffness C44 = {c44:.4g} N m/rad): the ship is unstable upright and would heel "
+            f"over in calm water; allowed: GM > 0, i.e. mass.vcg below KM = {km:.3f} m for "
+            "this hull and displacement")
+    if not (c33 > 0.0 and c55 > 0.0):
+        raise ValueError(f"hydrostatic stiffness of heave C33 = {c33:.4g} N/m and pitch C55 = "
+                         f"{c55:.4g} N m/rad must be positive (a hull floating upright at its "
+                         "equilibrium); check the mesh and mass.lcg")
+    if db is None:                  # after the stability check: an unstable ship has none
+        db = load_database(ship)
     m_rb = np.zeros((6, 6))
     m_rb[:3, :3] = mass * np.eye(3)
     m_rb[3:, 3:] = inertia

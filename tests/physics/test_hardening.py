@@ -239,3 +239,20 @@ def test_env_seeds_are_bounded_like_every_other_seed():
     venv = ShipPropulsionVectorEnv(2, settle=5.0, fidelity=fid)
     with pytest.raises(ValueError, match=r"seed of ship 1 = 4294967296"):
         venv.reset(seed=2**32 - 1)
+
+
+def test_negative_gm_is_refused_with_the_reason():
+    """A CG above the metacentre: a named error with GM and the KM to stay below, not a
+    math domain error from a square root deep in the model build."""
+    import dataclasses
+
+    from physics.config import load
+    from physics.config.scenario import ScenarioConfig
+    from physics.plant.model import PlantBuilder
+
+    sc = load(ScenarioConfig, "scenarios/head_hs6.5.yaml")
+    high = dataclasses.replace(sc.ship, mass=dataclasses.replace(sc.ship.mass, vcg=25.0))
+    with pytest.raises(ValueError, match=r"mass.vcg = 25.0 m gives a metacentric height GM = "
+                                         r"-[0-9.]+ m .* allowed: GM > 0, i.e. mass.vcg below "
+                                         r"KM = [0-9.]+ m"):
+        PlantBuilder(dataclasses.replace(sc, ship=high))
