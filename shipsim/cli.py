@@ -70,6 +70,18 @@ def plain_text(text: str | None) -> str | None:
     return text.replace("``", "")
 
 
+def _with_default(action: argparse.Action, text: str) -> str:
+    """``text`` with ``(default: X)`` appended where an option has a default it does not name."""
+    d = action.default
+    if (not action.option_strings or d is None or d is argparse.SUPPRESS
+            or isinstance(d, bool) or action.nargs == 0):
+        return text
+    shown = " ".join(map(str, d)) if isinstance(d, list | tuple) else str(d)
+    if "%(default)" in text or shown in text or (isinstance(d, float) and f"{d:g}" in text):
+        return text
+    return f"{text} (default: {shown})"
+
+
 def _plain_help(parser: argparse.ArgumentParser) -> None:
     """Make every description and option help of ``parser`` and its sub-parsers plain text.
 
@@ -79,7 +91,7 @@ def _plain_help(parser: argparse.ArgumentParser) -> None:
     parser.epilog = plain_text(parser.epilog)
     for action in parser._actions:
         if isinstance(action.help, str):
-            action.help = plain_text(action.help)
+            action.help = _with_default(action, plain_text(action.help))
         if isinstance(action, argparse._SubParsersAction):
             helps = {}
             for choice in action._choices_actions:

@@ -31,3 +31,16 @@ def test_every_sub_command_has_a_description():
 
 def test_plain_text_roles():
     assert plain_text(":func:`a.b.c`, :class:`~a.B` and ``x = 1``") == "a.b.c, B and x = 1"
+
+
+def test_every_option_with_a_default_shows_it():
+    for name, parser in _parsers(build_parser()):
+        for action in parser._actions:
+            d = action.default
+            if (not action.option_strings or d is None or d is argparse.SUPPRESS
+                    or isinstance(d, bool) or action.nargs == 0):
+                continue
+            shown = " ".join(map(str, d)) if isinstance(d, list | tuple) else str(d)
+            text = (action.help or "") % {"default": d} if action.help else ""
+            assert shown in text or (isinstance(d, float) and f"{d:g}" in text), \
+                f"{name} {action.option_strings[0]}: default {d!r} not in its help"

@@ -16,8 +16,10 @@ def register(subparsers) -> None:
 
     s = sub.add_parser("steady", help="steady states along the propeller law: table + figure")
     s.add_argument("--config", **common)
-    s.add_argument("--model", choices=("cycle", "mean_value"), default=None)
-    s.add_argument("--figure", default="figures/engine_steady.png")
+    s.add_argument("--model", choices=("cycle", "mean_value"), default=None,
+                   help="engine variant (default: the engine config's)")
+    s.add_argument("--figure", default="figures/engine_steady.png",
+                   help="figure file (PNG) (default: %(default)s)")
     s.set_defaults(func=_steady)
 
     m = sub.add_parser("maps", help="generate the mean-value maps from the cycle model")
@@ -28,20 +30,26 @@ def register(subparsers) -> None:
     t = sub.add_parser("tune", help="identify the engine from a rack step; print model and "
                                     "gains (python-control)")
     t.add_argument("--config", **common)
-    t.add_argument("--model", choices=("cycle", "mean_value"), default=None)
-    t.add_argument("--load", type=float, default=0.5, help="load share of MCR")
-    t.add_argument("--step", type=float, default=0.05, help="rack step [-]")
+    t.add_argument("--model", choices=("cycle", "mean_value"), default=None,
+                   help="engine variant (default: the engine config's)")
+    t.add_argument("--load", type=float, default=0.5,
+                   help="engine load, share of MCR [-] (default: %(default)s)")
+    t.add_argument("--step", type=float, default=0.05,
+                   help="fuel rack step [-] (default: %(default)s)")
     t.set_defaults(func=_tune)
 
     g = sub.add_parser("governor-test", help="the seed's ramp test (+1/3 rpm) and figure")
     g.add_argument("--config", **common)
-    g.add_argument("--model", choices=("cycle", "mean_value"), default=None)
-    g.add_argument("--figure", default="figures/engine_governor_ramp.png")
+    g.add_argument("--model", choices=("cycle", "mean_value"), default=None,
+                   help="engine variant (default: the engine config's)")
+    g.add_argument("--figure", default="figures/engine_governor_ramp.png",
+                   help="figure file (PNG) (default: %(default)s)")
     g.set_defaults(func=_governor_test)
 
     ls = sub.add_parser("load-step", help="20 %% MCR load step, cycle vs mean-value, figure")
     ls.add_argument("--config", **common)
-    ls.add_argument("--figure", default="figures/engine_load_step.png")
+    ls.add_argument("--figure", default="figures/engine_load_step.png",
+                    help="figure file (PNG) (default: %(default)s)")
     ls.set_defaults(func=_load_step)
 
     c = sub.add_parser("compare", help="mean-value against cycle model, steady states")
