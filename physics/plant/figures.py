@@ -112,10 +112,11 @@ def _panels(runs, rows, path, title, side="port", refs=None) -> Path:
             value = next((float(ds.attrs[ref[0]]) for ds in runs if ref[0] in ds.attrs), None)
             if value is not None:
                 a.axhline(value, color="k", lw=0.8, ls=":", label=ref[1])
-                a.legend(fontsize=7, loc="lower right")
         a.set_ylabel(ylabel)
         a.grid(True, alpha=0.3)
-    ax[0].legend(fontsize=7, loc="upper right")
+    # above the first panel, not over the data
+    ax[0].legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=4,
+                 frameon=False, borderaxespad=0.2)
     ax[-1].set_xlabel("time [s]")
     fig.suptitle(title)
     return _save(fig, path)
