@@ -86,12 +86,14 @@ def env_kwargs(env_cfg) -> dict[str, Any]:
     return kw
 
 
-def make_training_env(cfg: TrainConfig, n_envs: int, *, fixed_seed: int | None = None):
+def make_training_env(cfg: TrainConfig, n_envs: int, *, fixed_seed: int | None = None,
+                      info_keys: tuple[str, ...] | None = ()):
     """The SB3 ``VecEnv`` over native vector envs of ``n_envs`` ships of ``cfg`` in all.
 
     One native vector env of ``env.scenario``, or, with ``extra_scenarios``, one per scenario
     with ``n_envs`` split evenly, joined by :class:`ship_env.sb3.ConcatVecEnv` (the ships of
-    group g reset with seed + their index in the whole batch).
+    group g reset with seed + their index in the whole batch). ``info_keys``: the env info
+    entries in the per-env info dicts (default none: training reads none; None: all).
     """
     from gymnasium.vector import AutoresetMode
 
@@ -110,7 +112,8 @@ def make_training_env(cfg: TrainConfig, n_envs: int, *, fixed_seed: int | None =
         venv = ShipPropulsionVectorEnv(
             per, max_episode_steps=cfg.episode_steps,
             autoreset_mode=AutoresetMode.SAME_STEP, parallel=cfg.parallel, **kw)
-        env = SB3VecEnv(venv, fixed_seed=None if fixed_seed is None else fixed_seed + g * per)
+        env = SB3VecEnv(venv, fixed_seed=None if fixed_seed is None else fixed_seed + g * per,
+                        info_keys=info_keys)
         if cfg.residual is not None:
             from agents.residual import ResidualVecEnv
 

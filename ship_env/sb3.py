@@ -38,9 +38,15 @@ class SB3VecEnv(_vec_env_base()):
         Reset seed used at every :meth:`reset` (ship i: ``fixed_seed + i``), so that each
         evaluation of a training run sees the same seas; None (default): only a seed set by
         :meth:`seed` is used, once.
+    info_keys : tuple of str, optional
+        The env's info entries copied into each env's info dict (None, the default: all of
+        them). Training reads none (``()``): SB3 needs only ``terminal_observation`` and
+        ``TimeLimit.truncated`` of an ended episode, which are always there, and copying some
+        40 entries per env and step is a measurable part of a training step.
     """
 
-    def __init__(self, venv, fixed_seed: int | None = None):
+    def __init__(self, venv, fixed_seed: int | None = None,
+                 info_keys: tuple[str, ...] | None = None):
         from gymnasium.vector import AutoresetMode
 
         if venv.metadata.get("autoreset_mode") != AutoresetMode.SAME_STEP:
@@ -51,6 +57,7 @@ class SB3VecEnv(_vec_env_base()):
         self._actions = None
         self._seed = None
         self.fixed_seed = fixed_seed
+        self.info_keys = None if info_keys is None else tuple(info_keys)
 
     def reset(self):
         """Reset all envs; returns the observations (n_envs, n_obs)."""
@@ -68,15 +75,19 @@ class SB3VecEnv(_vec_env_base()):
         obs, rew, term, trunc, info = self.venv.step(self._actions)
         dones = term | trunc
         infos: list[dict[str, Any]] = []
+        keys = self.info_keys
+        wanted = (lambda k: True) if keys is None else (lambda k: k in keys)
         for i in range(self.num_envs):
-            d = {k: v[i] for k, v in info.items()
-                 if not k.startswith("_") and k not in ("final_obs", "final_info")
-                 and info.get(f"_{k}", np.ones(self.num_envs, bool))[i]}
+            d = {} if keys == () else {
+                k: v[i] for k, v in info.items()
+                if not k.startswith("_") and k not in ("final_obs", "final_info") and wanted(k)
+                and info.get(f"_{k}", np.ones(self.num_envs, bool))[i]}
             if dones[i]:
                 # the ended episode's last info (reward parts, status), not the new one's
                 fin = info["final_info"]
-                d.update({k: v[i] for k, v in fin.items()
-                          if not k.startswith("_") and fin[f"_{k}"][i]})
+                if keys != ():
+                    d.update({k: v[i] for k, v in fin.items()
+                              if not k.startswith("_") and wanted(k) and fin[f"_{k}"][i]})
                 d["terminal_observation"] = info["final_obs"][i]
                 d["TimeLimit.truncated"] = bool(trunc[i] and not term[i])
             infos.append(d)

@@ -181,7 +181,7 @@ def test_training_over_two_scenarios(tiny_config, tmp_path):
     cfg = load_train_config(tiny_config(
         n_envs=4, extra_scenarios=["scenarios/parametric_roll.yaml"],
         eval={"freq": 128, "n_episodes": 2}))
-    venv = make_training_env(cfg, 4)
+    venv = make_training_env(cfg, 4, info_keys=("ship_speed",))
     assert venv.num_envs == 4
     assert venv.seed(7) == [7, 8, 9, 10]
     obs = venv.reset()
@@ -192,6 +192,12 @@ def test_training_over_two_scenarios(tiny_config, tmp_path):
     # head seas at the 24 kn setting in ships 0-1, the 18 kn parametric-roll case in 2-3
     speed = [info["ship_speed"] for info in infos]
     assert min(speed[:2]) > max(speed[2:]) + 2.0
+    assert all(set(info) == {"ship_speed"} for info in infos)   # only the entries asked for
+    venv.close()
+    venv = make_training_env(cfg, 4)                 # training's default: no entries copied
+    venv.reset()
+    venv.step_async(np.zeros((4, 2)))
+    assert venv.step_wait()[3] == [{}, {}, {}, {}]
     venv.close()
     run = train(cfg, tmp_path, progress=False, tensorboard=False)
     assert (run / "final" / "manifest.json").exists()
