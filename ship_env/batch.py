@@ -482,13 +482,14 @@ class ShipBatch:
         return {k: kind(a[i] if c is None else a[i, c]) for k, a, c, kind in self._infos
                 if not (reset and k.startswith("reward_"))}
 
-    def infos(self, reset: np.ndarray, present: np.ndarray | None = None) -> dict[str, Any]:
+    def infos(self, reset: np.ndarray, present: np.ndarray | None = None,
+              keys: tuple[str, ...] | None = None) -> dict[str, Any]:
         """Gymnasium's vector info of all ships: an array (N,) per entry and a ``_key`` mask.
 
         ``reset`` (N,) bool marks the ships whose info is a reset info (no reward parts: 0 and
         mask False there); ``present`` (N,) bool, default all, the ships that have an info at
         all (0 / False and mask False for the others). An entry no ship has is left out. The
-        values equal :meth:`info`'s.
+        values equal :meth:`info`'s. ``keys``: only these entries (None: all).
         """
         n = self.outs.shape[0]
         have = np.ones(n, bool) if present is None else np.asarray(present, bool)
@@ -496,6 +497,8 @@ class ShipBatch:
         out: dict[str, Any] = {}
         dtypes = {float: np.float64, int: np.int64}
         for k, a, c, kind in self._infos:
+            if keys is not None and k not in keys:
+                continue
             mask = stepped if k.startswith("reward_") else have
             if not mask.any():
                 continue        # as Gymnasium's vector infos: no entry that no ship has

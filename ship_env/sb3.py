@@ -58,6 +58,7 @@ class SB3VecEnv(_vec_env_base()):
         self._seed = None
         self.fixed_seed = fixed_seed
         self.info_keys = None if info_keys is None else tuple(info_keys)
+        venv.info_keys = self.info_keys     # the vector env builds only those entries
 
     def reset(self):
         """Reset all envs; returns the observations (n_envs, n_obs)."""

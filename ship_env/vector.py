@@ -105,6 +105,9 @@ class ShipPropulsionVectorEnv(VectorEnv):
         self._steps = np.zeros(self.num_envs, np.int64)
         self._autoreset = np.zeros(self.num_envs, bool)
         self._started = False
+        self.info_keys: tuple[str, ...] | None = None
+        """The info entries :meth:`step` returns (None: all; ``final_obs`` and ``final_info``
+        of ended episodes always); :class:`ship_env.sb3.SB3VecEnv` sets what it copies."""
 
     @property
     def observation_names(self) -> tuple[str, ...]:
@@ -173,20 +176,22 @@ class ShipPropulsionVectorEnv(VectorEnv):
         done = terminated | truncated
         if next_step:
             self._autoreset = done
-            return b.obs.copy(), rewards, terminated, truncated, b.infos(reset=to_reset)
+            return b.obs.copy(), rewards, terminated, truncated, b.infos(reset=to_reset,
+                                                                         keys=self.info_keys)
         obs = b.obs.copy()
         if not done.any():
-            return obs, rewards, terminated, truncated, b.infos(reset=to_reset)
+            return obs, rewards, terminated, truncated, b.infos(reset=to_reset,
+                                                                keys=self.info_keys)
         # as Gymnasium's SyncVectorEnv: final_obs an object array, final_info a dict of arrays
         # with ``_key`` masks (the ended ships' last infos); the ended ships start anew at once
-        final_info = b.infos(reset=to_reset, present=done)
+        final_info = b.infos(reset=to_reset, present=done, keys=self.info_keys)
         fo = np.empty(n, dtype=object)
         for i in np.flatnonzero(done):
             fo[i] = obs[i].copy()
             b.reset_ship(i, self._rngs[i])
             self._steps[i] = 0
             obs[i] = b.obs[i]
-        infos = b.infos(reset=to_reset | done)
+        infos = b.infos(reset=to_reset | done, keys=self.info_keys)
         infos.update(final_obs=fo, _final_obs=done.copy(), final_info=final_info,
                      _final_info=done.copy())
         return obs, rewards, terminated, truncated, infos
