@@ -101,7 +101,11 @@ def main() -> None:
           f"cores this process may use: {len(os.sched_getaffinity(0))}")
     refs = {}
     for name in ("HalfCheetah-v5", "Pendulum-v1"):
-        env = gym.make(name)
+        try:
+            env = gym.make(name)
+        except (ImportError, gym.error.DependencyNotInstalled) as exc:
+            print(f"{name}: not available ({exc}); pip install -e '.[bench]' for MuJoCo")
+            continue
         env.reset(seed=0)
         refs[name] = _rate(env, _actions(env.action_space, args.steps), 1, args.repeats)[0]
         env.close()
