@@ -44,3 +44,11 @@ def test_every_option_with_a_default_shows_it():
             text = (action.help or "") % {"default": d} if action.help else ""
             assert shown in text or (isinstance(d, float) and f"{d:g}" in text), \
                 f"{name} {action.option_strings[0]}: default {d!r} not in its help"
+
+
+def test_every_real_valued_option_names_its_unit():
+    """Options taking a physical quantity (type float) say its unit in brackets, e.g. [s]."""
+    for name, parser in _parsers(build_parser()):
+        for action in parser._actions:
+            if action.option_strings and action.type is float:
+                assert "[" in (action.help or ""), f"{name} {action.option_strings[0]}: no unit"
