@@ -409,8 +409,11 @@ class ShipBatch:
         """``n_sub`` plant steps of the ships of ``mask``, then their observations.
 
         The serial kernel is called through its compiled entry point for this batch's argument
-        types (:meth:`_kernel`), which spares numba's type dispatch over the ~130 arrays of
-        the bundles at every step (about 20 us of a 270 us env step).
+        types, which spares numba's type dispatch over the bundles' arrays at every step (the
+        measured saving is in ``docs/performance.md``). The entry point is found once, through
+        the dispatcher (which compiles or loads the kernel); the batch's own arrays keep their
+        types for its lifetime, and the two per-call arguments are normalised (a C-contiguous
+        bool mask, an int), so it always matches.
         """
         mask = np.ascontiguousarray(mask, dtype=np.bool_)
         n_sub = int(n_sub)
@@ -420,22 +423,12 @@ class ShipBatch:
             return
         args = (self.model, self.ships, self.arrays, mask, n_sub, self.rp, self.spec,
                 self.scratch)
-        self._kernel(args)(*args)
-
-    def _kernel(self, args: tuple):
-        """The compiled entry point of :func:`kernels.batch_interval` for ``args``' types.
-
-        Found once per batch through the dispatcher (which compiles or loads it); the batch's
-        own arrays keep their types for its lifetime, and the two per-call arguments are
-        normalised (a C-contiguous bool mask, an int), so the entry point always matches.
-        """
-        if self._entry is None:
-            d = K.batch_interval
-            d(*args)                    # compile or load; also runs the interval once
-            key = tuple(d.typeof_pyval(a) for a in args)
-            self._entry = d.overloads[key].entry_point
-            return lambda *a: None      # this call's interval is done
-        return self._entry
+        if self._entry is not None:
+            self._entry(*args)
+            return
+        d = K.batch_interval
+        d(*args)
+        self._entry = d.overloads[tuple(d.typeof_pyval(a) for a in args)].entry_point
 
     def reward(self, i: int) -> float:
         """Reward of ship ``i``'s last interval."""

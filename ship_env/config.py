@@ -39,8 +39,8 @@ the hydrostatics are exact either way:
 :func:`physics.seakeeping.froude_krylov_kernels.froude_krylov_force_vertex`), the full model's
 100 wave components on the wavenumber grid (fewer components move the grid's lines away from
 twice the roll frequency, and parametric roll disappears: ``docs/fidelity.md``), the
-mean-value engine with explicit sub-steps of 0.01 s instead of 0.004 s (brake-power
-fluctuation in head seas 0.3 % below the 0.004 s one: ``docs/fidelity.md``), and the
+mean-value engine with explicit sub-steps of 0.01 s instead of 0.004 s (checked against the
+0.004 s step: ``tests/physics/test_engine_substep.py``), and the
 multi-rate step: the ship's motions in RK4 steps of 0.5 s, the propulsion chain in 5
 sub-steps of 0.1 s within each (:mod:`physics.plant.kernels`). The fidelity table of
 ``docs/fidelity.md`` (``benchmarks/fidelity.py``) compares it with :data:`FULL_FIDELITY` and

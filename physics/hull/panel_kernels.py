@@ -34,6 +34,8 @@ __all__ = [
     "transform_vertices",
     "clip_panels",
     "clip_panels_shared",
+    "classify_face",
+    "cut_face",
     "mesh_edges",
     "integrate_pressure",
     "hydrostatic_pressure",
@@ -143,7 +145,7 @@ def _emit_triangle(ax, ay, az, bx, by, bz, cx, cy, cz, points, weights, k, ea, e
 
 
 @njit
-def _classify_face(vertices_earth, faces, eta_vertices, f):
+def classify_face(vertices_earth, faces, eta_vertices, f):
     """(i0, i1, i2, d0, d1, d2, w0, w1, n_wet) of face f.
 
     Its vertices, their signed distances d = z - eta to the surface, whether the first two are
@@ -162,11 +164,15 @@ def _classify_face(vertices_earth, faces, eta_vertices, f):
 
 
 @njit
-def _emit_cut_face(vertices_earth, eta_vertices, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, points,
-                   weights, k, eta_points):
-    """Emit the wet part of a triangle cut by the surface (1 or 2 wet vertices); new count."""
-    # rotate the cyclic order (keeps the orientation) so that vertex a is the odd one out:
-    # the only wet vertex (n_wet = 1) or the only dry vertex (n_wet = 2)
+def cut_face(vertices_earth, i0, i1, i2, d0, d1, d2, w0, w1, n_wet):
+    """The geometry of a triangle cut by the surface (1 or 2 wet vertices).
+
+    Returns ``(ia, ib, ic, sab, sac, pbx, pby, pbz, pcx, pcy, pcz)``: the vertices in a cyclic
+    order (the orientation kept) that puts the odd one out first (the only wet vertex for
+    n_wet = 1, the only dry one for n_wet = 2), the fractions along edges a-b and a-c where the
+    signed distance d crosses zero (linear interpolation), and the two cut points. The wet
+    part is the triangle a, p_ab, p_ac (n_wet = 1) or the quadrilateral b, c, p_ac, p_ab.
+    """
     if n_wet == 1:
         odd0, odd1 = w0, w1
     else:
@@ -178,13 +184,26 @@ def _emit_cut_face(vertices_earth, eta_vertices, i0, i1, i2, d0, d1, d2, w0, w1,
     else:
         ia, ib, ic, da, db, dc = i2, i0, i1, d2, d0, d1
     ax, ay, az = vertices_earth[ia, 0], vertices_earth[ia, 1], vertices_earth[ia, 2]
-    bx, by, bz = vertices_earth[ib, 0], vertices_earth[ib, 1], vertices_earth[ib, 2]
-    cx, cy, cz = vertices_earth[ic, 0], vertices_earth[ic, 1], vertices_earth[ic, 2]
-    # cut points on edges a-b and a-c (linear interpolation of d)
     sab = da / (da - db)
     sac = da / (da - dc)
-    pbx, pby, pbz = ax + sab * (bx - ax), ay + sab * (by - ay), az + sab * (bz - az)
-    pcx, pcy, pcz = ax + sac * (cx - ax), ay + sac * (cy - ay), az + sac * (cz - az)
+    pbx = ax + sab * (vertices_earth[ib, 0] - ax)
+    pby = ay + sab * (vertices_earth[ib, 1] - ay)
+    pbz = az + sab * (vertices_earth[ib, 2] - az)
+    pcx = ax + sac * (vertices_earth[ic, 0] - ax)
+    pcy = ay + sac * (vertices_earth[ic, 1] - ay)
+    pcz = az + sac * (vertices_earth[ic, 2] - az)
+    return ia, ib, ic, sab, sac, pbx, pby, pbz, pcx, pcy, pcz
+
+
+@njit
+def _emit_cut_face(vertices_earth, eta_vertices, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, points,
+                   weights, k, eta_points):
+    """Emit the wet part of a triangle cut by the surface (1 or 2 wet vertices); new count."""
+    ia, ib, ic, sab, sac, pbx, pby, pbz, pcx, pcy, pcz = cut_face(
+        vertices_earth, i0, i1, i2, d0, d1, d2, w0, w1, n_wet)
+    ax, ay, az = vertices_earth[ia, 0], vertices_earth[ia, 1], vertices_earth[ia, 2]
+    bx, by, bz = vertices_earth[ib, 0], vertices_earth[ib, 1], vertices_earth[ib, 2]
+    cx, cy, cz = vertices_earth[ic, 0], vertices_earth[ic, 1], vertices_earth[ic, 2]
     ea, eb, ec = eta_vertices[ia], eta_vertices[ib], eta_vertices[ic]
     epb = ea + sab * (eb - ea)
     epc = ea + sac * (ec - ea)
@@ -228,7 +247,7 @@ def clip_panels(vertices_earth, faces, eta_vertices, points, weights, eta_points
     """
     k = 0
     for f in range(faces.shape[0]):
-        i0, i1, i2, d0, d1, d2, w0, w1, n_wet = _classify_face(vertices_earth, faces,
+        i0, i1, i2, d0, d1, d2, w0, w1, n_wet = classify_face(vertices_earth, faces,
                                                                eta_vertices, f)
         if n_wet == 0:
             continue
@@ -286,7 +305,7 @@ def clip_panels_shared(vertices_earth, faces, face_edges, eta_vertices, points, 
         edge_weights[e, 2] = 0.0
     k = 0
     for f in range(faces.shape[0]):
-        i0, i1, i2, d0, d1, d2, w0, w1, n_wet = _classify_face(vertices_earth, faces,
+        i0, i1, i2, d0, d1, d2, w0, w1, n_wet = classify_face(vertices_earth, faces,
                                                                eta_vertices, f)
         if n_wet == 0:
             continue

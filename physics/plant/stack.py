@@ -13,8 +13,8 @@ every process, seconds at start-up).
 
 :func:`stack` builds the stacked tuples from one ship's arrays (all ships of a batch share the
 hull mesh and the number of wave components, so the shapes agree); :func:`store` writes a
-ship's new arrays (a new sea at a reset) into its row. :func:`check_fields` is what the tests
-use to make sure :func:`ship_view` names every field of the three types.
+ship's new arrays (a new sea at a reset) into its row; :func:`row` gives the same views in
+Python (``tests/physics/test_plant_stack.py`` checks that the two agree field by field).
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ from physics.plant.model import PlantWork
 from physics.seakeeping.froude_krylov_kernels import FKWork
 from physics.seakeeping.model import Scratch, SeaArrays
 
-__all__ = ["stack", "store", "row", "ship_view", "check_fields"]
+__all__ = ["stack", "store", "row", "ship_view"]
 
 _TYPES = (SeaArrays, Scratch, PlantWork)
 
@@ -74,27 +74,6 @@ def store(stacked: tuple, ship: tuple, i: int) -> None:
         raise TypeError("ship must be a (SeaArrays, Scratch, PlantWork) triple")
     for name, dst, item in zip(("sea", "scratch", "work"), stacked, ship, strict=True):
         _store_one(dst, item, int(i), name)
-
-
-_SEA_FIELDS = ("amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_cos", "dif_sin",
-               "kx", "ky")
-_FK_FIELDS = ("verts_e", "vert_f", "eta_v", "points", "weights", "eta_p", "p_dyn", "c_re",
-              "c_im", "work_v", "work_p", "edge_w", "edge_wet", "arg")
-_SCRATCH_FIELDS = ("fk", "f3", "m3", "rot", "pose", "tau", "tmp6", "nu", "dnu", "mu", "mu_hist",
-                   "mu_hist1", "mu_stage", "k1", "k2", "k3", "k4", "stage", "a_pose", "m_pose")
-_WORK_FIELDS = (
-    "hub", "px", "py", "eta", "c_re", "c_im", "work", "prop_out", "prop_out0", "thrust", "omega",
-    "sk_out", "gov_out", "eng_out", "q_engine", "q_prop", "q_prop2", "d_omega", "d_omega2",
-    "omega_pred", "machine_speed", "machine_cmd", "machine_q", "m_torque0", "hyb_out",
-    "hyb_out0", "d_batt", "d_batt2", "batt_pred", "shaft_state", "shaft_d", "shaft_out",
-    "pose0", "rate0", "rate1", "pose_sub", "fuel_acc", "energy_acc", "rot", "ph", "ph_key")
-
-
-def check_fields() -> None:
-    """Raise AssertionError if :func:`ship_view`'s field lists differ from the types' fields."""
-    for cls, names in ((SeaArrays, _SEA_FIELDS), (FKWork, _FK_FIELDS),
-                       (Scratch, _SCRATCH_FIELDS), (PlantWork, _WORK_FIELDS)):
-        assert tuple(cls._fields) == names, f"{cls.__name__}: {cls._fields} != {names}"
 
 
 @njit(inline="always")

@@ -64,7 +64,13 @@ from collections import namedtuple
 import numpy as np
 
 from physics._jit import njit
-from physics.hull.panel_kernels import clip_panels_shared, integrate_pressure, transform_vertices
+from physics.hull.panel_kernels import (
+    classify_face,
+    clip_panels_shared,
+    cut_face,
+    integrate_pressure,
+    transform_vertices,
+)
 from physics.series_kernels import cis_array, exp_array
 from physics.waves.grid_kernels import component_phasors_about, factor_power, grid_sum_factors
 
@@ -230,24 +236,11 @@ def _add_cut_face(verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, p_dyn, wet, re
 
     The pressure is ``p_dyn[wet[i]]`` at a wet vertex i and zero at the cut points.
     """
-    # rotate the cyclic order so that vertex a is the odd one out (as in the clipping)
-    if n_wet == 1:
-        odd0, odd1 = w0, w1
-    else:
-        odd0, odd1 = not w0, not w1
-    if odd0:
-        ia, ib, ic, da, db, dc = i0, i1, i2, d0, d1, d2
-    elif odd1:
-        ia, ib, ic, da, db, dc = i1, i2, i0, d1, d2, d0
-    else:
-        ia, ib, ic, da, db, dc = i2, i0, i1, d2, d0, d1
+    ia, ib, ic, _, _, pbx, pby, pbz, pcx, pcy, pcz = cut_face(
+        verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet)
     ax, ay, az = verts_e[ia, 0], verts_e[ia, 1], verts_e[ia, 2]
     bx, by, bz = verts_e[ib, 0], verts_e[ib, 1], verts_e[ib, 2]
     cx, cy, cz = verts_e[ic, 0], verts_e[ic, 1], verts_e[ic, 2]
-    sab = da / (da - db)
-    sac = da / (da - dc)
-    pbx, pby, pbz = ax + sab * (bx - ax), ay + sab * (by - ay), az + sab * (bz - az)
-    pcx, pcy, pcz = ax + sac * (cx - ax), ay + sac * (cy - ay), az + sac * (cz - az)
     if n_wet == 1:
         _add_linear_triangle(ax, ay, az, pbx, pby, pbz, pcx, pcy, pcz,
                              p_dyn[int(wet[ia])], 0.0, 0.0, ref, fx)
@@ -328,16 +321,7 @@ def froude_krylov_force_vertex(verts_body, faces, edges, face_edges, pose, t, am
         fx[m] = 0.0
     ref = pose
     for f in range(faces.shape[0]):
-        i0 = faces[f, 0]
-        i1 = faces[f, 1]
-        i2 = faces[f, 2]
-        d0 = verts_e[i0, 2] - eta_v[i0]
-        d1 = verts_e[i1, 2] - eta_v[i1]
-        d2 = verts_e[i2, 2] - eta_v[i2]
-        w0 = d0 < 0.0
-        w1 = d1 < 0.0
-        w2 = d2 < 0.0
-        n_wet = int(w0) + int(w1) + int(w2)
+        i0, i1, i2, d0, d1, d2, w0, w1, n_wet = classify_face(verts_e, faces, eta_v, f)
         if n_wet == 0:
             continue
         if n_wet == 3:

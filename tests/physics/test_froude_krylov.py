@@ -28,14 +28,14 @@ def rot(roll, pitch, yaw):
     return rz @ ry @ rx
 
 
-def call_kernel(mesh, cg, pose, comps, t, sum_dtype=np.float64):
+def call_kernel(mesh, cg, pose, comps, t, sum_dtype=np.float64, kernel=froude_krylov_force):
     vb = mesh.body_vertices(cg)
     nv, nf, n = len(vb), mesh.n_faces, comps.n
     j0, dk = comps.wavenumber_grid()
     mu = comps.direction[0]
     f, m = np.zeros(3), np.zeros(3)
     edges, face_edges = mesh_edges(mesh.faces)
-    npts = froude_krylov_force(
+    npts = kernel(
         vb, mesh.faces, edges, face_edges, np.asarray(pose, float), t, comps.amplitude,
         comps.omega, comps.wavenumber, comps.phase, j0, dk, math.cos(mu), math.sin(mu), RHO, G,
         fk_work(nv, nf, len(edges), n, sum_dtype), f, m)
@@ -205,17 +205,8 @@ def test_wave_sum_precision_is_checked():
 # --- the vertex rule (froude_krylov_force_vertex) ------------------------------------------------
 
 
-def call_vertex(mesh, cg, pose, comps, t, sum_dtype=np.float64):
-    vb = mesh.body_vertices(cg)
-    j0, dk = comps.wavenumber_grid()
-    mu = comps.direction[0]
-    f, m = np.zeros(3), np.zeros(3)
-    edges, face_edges = mesh_edges(mesh.faces)
-    n = froude_krylov_force_vertex(
-        vb, mesh.faces, edges, face_edges, np.asarray(pose, float), t, comps.amplitude,
-        comps.omega, comps.wavenumber, comps.phase, j0, dk, math.cos(mu), math.sin(mu), RHO, G,
-        fk_work(len(vb), mesh.n_faces, len(edges), comps.n, sum_dtype), f, m)
-    return f, m, n
+def call_vertex(mesh, cg, pose, comps, t):
+    return call_kernel(mesh, cg, pose, comps, t, kernel=froude_krylov_force_vertex)
 
 
 @pytest.mark.parametrize("pose_angles", [(0.0, 0.0), (0.12, 0.0), (0.2, -0.03)])

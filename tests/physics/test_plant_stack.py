@@ -8,17 +8,36 @@ import pytest
 from physics.config import load
 from physics.config.scenario import ScenarioConfig
 from physics.plant.model import PlantBuilder
-from physics.plant.stack import check_fields, row, ship_view, stack, store
-
-
-def test_view_names_every_field():
-    check_fields()
+from physics.plant.stack import row, ship_view, stack, store
 
 
 @pytest.fixture(scope="module")
 def builder():
     sc = load(ScenarioConfig, "scenarios/head_hs6.5.yaml")
     return PlantBuilder(sc)
+
+
+def _leaves(item, prefix=""):
+    for name, v in zip(item._fields, item, strict=True):
+        if isinstance(v, tuple):
+            yield from _leaves(v, f"{prefix}{name}.")
+        else:
+            yield f"{prefix}{name}", v
+
+
+def test_view_names_every_field_in_order(builder):
+    """ship_view builds each namedtuple from the stacked fields in the types' own order: every
+    field (filled with values of its own) equals the Python view of the same row."""
+    ships = stack(builder.ship_arrays(builder.sea(0)), 3)
+    leaves = [a for t in ships for _, a in _leaves(t)]
+    for k, a in enumerate(leaves):              # distinct values in every field
+        a[...] = np.arange(a.size).reshape(a.shape) % 997 + 1000 * k
+    for i in range(3):
+        views, rows = ship_view(*ships, i), row(ships, i)
+        for v, r in zip(views, rows, strict=True):
+            assert type(v) is type(r)
+            for (name, x), (_, y) in zip(_leaves(v), _leaves(r), strict=True):
+                np.testing.assert_array_equal(np.asarray(x), np.asarray(y), err_msg=name)
 
 
 def test_store_and_view_round_trip(builder):
