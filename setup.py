@@ -24,5 +24,5 @@ setup(
     package_data={"physics": ["data/*/*.nc", "data/*/*.npz"],
                   "agents": ["policies/*/*.pt", "policies/*/*.npz", "policies/*/*.yaml",
                              "policies/*/*.json", "policies/*/*.md"],
-                  **{p: ["*.yaml", "*.md"] for p in config_packages}},
+                  **{p: ["*.yaml", "*.md", "*.stl"] for p in config_packages}},
 )

@@ -19,11 +19,24 @@ __all__ = ["HullFormConfig", "MeshResolutionConfig", "MassConfig", "HydroDatabas
 
 @dataclass(frozen=True)
 class HullFormConfig:
-    """Principal particulars and section-shape parameters of the parametric twin-screw ro-pax.
+    """The hull's form: principal particulars and how its surface is made (``form``).
 
-    The hull frame has x forward from midships (Lpp / 2 forward of the aft perpendicular,
-    which is the transom), y to port and z up from the baseline. See
-    :func:`physics.hull.ropax.ropax_hull` for how each parameter shapes the surface.
+    ``form`` selects the surface (:func:`physics.hull.forms.hull_mesh`):
+
+    - ``ropax`` (default): the parametric twin-screw ro-pax of the reference ship, shaped by
+      the section-shape parameters below (:func:`physics.hull.ropax.ropax_hull`);
+    - ``wigley``: the Wigley hull y = B/2 (1 - (2x/L)^2)(1 - (zeta/T)^2) below the waterline,
+      vertical sides above it up to a flat deck at ``depth``
+      (:func:`physics.hull.shapes.wigley_hull`); the section-shape parameters are not used;
+    - ``mesh_file``: a closed triangle mesh read from ``mesh_file`` (STL, OBJ, PLY ... through
+      trimesh, :func:`physics.hull.io.load_hull_mesh`), scaled by ``mesh_file_scale`` and
+      shifted by ``mesh_file_offset`` into the hull frame. Its panels are used as they are at
+      every resolution: the ship's ``mesh`` and ``hydro.bem_mesh`` resolutions and a fidelity's
+      mesh settings do not apply (a fidelity that asks for another resolution is refused).
+
+    ``lpp``, ``beam``, ``depth`` and ``draft`` are the particulars of every form (a mesh file's
+    are checked against its extents). The hull frame has x forward from midships (Lpp / 2
+    forward of the aft perpendicular), y to port and z up from the baseline.
     """
 
     lpp: float = param(unit="m", gt=10.0, le=500.0, doc="length between perpendiculars")
@@ -33,6 +46,20 @@ class HullFormConfig:
     draft: float = param(unit="m", gt=0.5, le=30.0, doc="design draft T at midships")
     trim_deg: float = param(0.0, unit="deg", ge=-5.0, le=5.0,
                             doc="design trim angle (positive: bow down)")
+    form: str = param("ropax", choices=("ropax", "wigley", "mesh_file"),
+                      doc="how the surface is made: the parametric ro-pax, the Wigley hull, or "
+                          "a mesh file")
+    mesh_file: str | None = param(
+        None, doc="hull mesh file of form 'mesh_file' (absolute, relative to the working "
+                  "directory, or to the configs folder)")
+    mesh_file_scale: float = param(1.0, unit="-", gt=0.0, le=1000.0,
+                                   doc="factor from the mesh file's unit to metres (0.001 for "
+                                       "millimetres)")
+    mesh_file_offset: tuple[float, ...] = param(
+        (0.0, 0.0, 0.0), unit="m", ge=-1000.0, le=1000.0,
+        doc="added to the scaled mesh-file coordinates to put the origin at midships on the "
+            "baseline")
+
     parallel_aft: float = param(0.2, unit="-", ge=0.0, lt=0.9,
                                 doc="aft end of the parallel midbody, fraction of Lpp/2 aft of "
                                     "midships")
@@ -69,7 +96,13 @@ class HullFormConfig:
     def _validate(self) -> None:
         if self.draft >= self.depth:
             raise ValueError(f"draft = {self.draft} m must be below depth = {self.depth} m")
-        if self.transom_immersion >= self.draft:
+        if (self.form == "mesh_file") != (self.mesh_file is not None):
+            raise ValueError(f"form = {self.form!r} with mesh_file = {self.mesh_file!r}: a "
+                             "mesh file is given with form 'mesh_file', and only then")
+        if len(self.mesh_file_offset) != 3:
+            raise ValueError(f"mesh_file_offset = {list(self.mesh_file_offset)} m: give three "
+                             "values (x, y, z)")
+        if self.form == "ropax" and self.transom_immersion >= self.draft:
             raise ValueError(f"transom_immersion = {self.transom_immersion} m must be below "
                              f"draft = {self.draft} m")
 

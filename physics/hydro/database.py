@@ -36,9 +36,9 @@ from physics.atomic import atomic_path, builder_lock
 from physics.config.base import to_mapping
 from physics.config.hull import ShipConfig
 from physics.constants import G
+from physics.hull.forms import hull_mesh
 from physics.hull.hydrostatics import pose_for_draft
 from physics.hull.mesh import HullMesh
-from physics.hull.ropax import ropax_hull
 
 __all__ = ["DOF_NAMES", "database_key", "cache_dir", "find_database", "load_database",
            "build_database", "bem_frequencies", "bem_mesh", "FORMAT_VERSION", "DatabaseError",
@@ -50,8 +50,11 @@ FORMAT_VERSION = 2
 
 
 def bem_mesh(cfg: ShipConfig) -> HullMesh:
-    """The hull mesh the BEM solver gets (resolution ``cfg.hydro.bem_mesh``)."""
-    return ropax_hull(cfg.hull, cfg.hydro.bem_mesh, name=f"{cfg.name}_bem")
+    """The hull mesh the BEM solver gets (resolution ``cfg.hydro.bem_mesh``).
+
+    A mesh-file hull gives its file's panels.
+    """
+    return hull_mesh(cfg.hull, cfg.hydro.bem_mesh, name=f"{cfg.name}_bem")
 
 
 def bem_frequencies(cfg: ShipConfig) -> np.ndarray:

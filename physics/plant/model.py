@@ -21,6 +21,7 @@ from physics.engine import layout as EL
 from physics.engine.model import Engine
 from physics.governor import kernels as GK
 from physics.governor.params import build_governor_params
+from physics.hull.forms import hull_mesh, resolution_applies
 from physics.hybrid import hybrid_kernels as HK
 from physics.hybrid.battery_kernels import N_STATES as N_BATTERY_STATES
 from physics.hybrid.params import build_hybrid_params, initial_battery_state
@@ -98,13 +99,7 @@ class PlantBuilder:
         self.scenario = scenario
         fid = scenario.fidelity
         ship = scenario.ship
-        mesh = None
-        if fid.mesh_scale != 1.0 or fid.mesh is not None:
-            from physics.hull.ropax import ropax_hull
-
-            res = ship.mesh if fid.mesh is None else fid.mesh
-            mesh = ropax_hull(ship.hull, res if fid.mesh_scale == 1.0
-                              else res.scaled(fid.mesh_scale))
+        mesh = fidelity_mesh(ship, fid)
         prop_cfg = scenario.propulsion
         sk_cfg = scenario.seakeeping
         if fid.motion_dt is not None:
@@ -267,3 +262,23 @@ class PlantBuilder:
         """(SeaArrays, Scratch, PlantWork) of one ship in the sea ``components``."""
         sea = build_sea(components, self.motions.hydro)
         return sea, build_scratch(self.model.sk, components.n), build_work(components.n)
+
+
+def fidelity_mesh(ship, fid):
+    """The hull mesh of ``fid`` (a :class:`~physics.config.scenario.FidelityConfig`) or None.
+
+    None: the ship's own mesh (its ``mesh`` resolution, or a mesh-file hull's panels). A
+    mesh-file hull has no other resolution: its ``fid.mesh`` is not used (the file's panels
+    are), and a ``fid.mesh_scale`` other than 1 is refused.
+    """
+    if not resolution_applies(ship.hull):
+        if fid.mesh_scale != 1.0:
+            raise ValueError(f"fidelity.mesh_scale = {fid.mesh_scale}: ship '{ship.name}' has a "
+                             "mesh-file hull (hull.form 'mesh_file'), whose panels are the "
+                             "file's; allowed: 1.0 (a coarser or finer mesh is a different file)")
+        return None
+    if fid.mesh_scale == 1.0 and fid.mesh is None:
+        return None
+    res = ship.mesh if fid.mesh is None else fid.mesh
+    return hull_mesh(ship.hull, res if fid.mesh_scale == 1.0 else res.scaled(fid.mesh_scale),
+                     name=ship.name)

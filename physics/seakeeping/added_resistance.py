@@ -36,19 +36,33 @@ import numpy as np
 from physics.constants import RHO_SEAWATER, G
 
 __all__ = ["motion_added_resistance", "reflection_added_resistance",
-           "irregular_added_resistance"]
+           "irregular_added_resistance", "outside_range"]
 
 _RANGES = {"L/B": (4.0, 9.0), "B/T": (2.2, 9.0), "Fr": (0.10, 0.30), "C_B": (0.50, 0.90),
            "k_yy/L": (0.22, 0.28)}
 
 
-def _check(lpp: float, beam: float, draft: float, cb: float, kyy: float, fr: float) -> None:
+def outside_range(lpp: float, beam: float, draft: float, cb: float, kyy: float,
+                  fr: float) -> list[str]:
+    """The ship's parameters outside the empirical method's range, as messages (empty: valid).
+
+    ``lpp``, ``beam``, ``draft`` [m], ``cb`` [-], ``kyy`` pitch radius of gyration over the
+    length [-], ``fr`` Froude number [-].
+    """
     values = {"L/B": lpp / beam, "B/T": beam / draft, "Fr": fr, "C_B": cb, "k_yy/L": kyy}
+    out = []
     for name, v in values.items():
         lo, hi = _RANGES[name]
         if not lo - 1e-9 <= v <= hi + 1e-9:
-            raise ValueError(f"{name} = {v:.3f} is outside the range of the empirical "
-                             f"added-resistance method, [{lo}, {hi}]")
+            out.append(f"{name} = {v:.3f} is outside the range of the empirical "
+                       f"added-resistance method, [{lo}, {hi}]")
+    return out
+
+
+def _check(lpp: float, beam: float, draft: float, cb: float, kyy: float, fr: float) -> None:
+    problems = outside_range(lpp, beam, draft, cb, kyy, fr)
+    if problems:
+        raise ValueError(problems[0])
 
 
 def motion_added_resistance(omega, speed: float, *, lpp: float, beam: float, draft: float,

@@ -20,8 +20,8 @@ from physics.constants import G
 from physics.seakeeping.model import HydroCoefficients, build_model
 from physics.seakeeping.simulation import ShipMotions
 
-__all__ = ["ShipParticulars", "build_ship_motions", "hydro_coefficients", "natural_frequencies",
-           "uncoupled_natural_frequency",
+__all__ = ["ShipParticulars", "build_ship_motions", "default_prop_position",
+           "hydro_coefficients", "natural_frequencies", "uncoupled_natural_frequency",
            "hydrostatic_stiffness", "state_space_matrices"]
 
 
@@ -199,8 +199,26 @@ def hydro_coefficients(db, *, dt: float, added_mass_roll: float, state_space: bo
         ss=state_space_matrices(rad.statespace) if state_space else None)
 
 
+def default_prop_position(ship: ShipConfig) -> tuple[float, float, float]:
+    """Port thrust line (x, y, z) relative to the CG [m] in the reference ship's proportions.
+
+    The hub of ``configs/propulsion/ropax_twin_screw.yaml`` scaled with the hull: x at
+    -83.8037 / 180 Lpp from midships (84.5 m aft of the reference ship's CG), y at 5.4 / 28 B,
+    its height above the keel 3.478 / 6.6 T (for the reference ro-pax exactly that hub,
+    (-84.5, 5.4, -9.6) from its CG). Used by the
+    seakeeping model alone (the thrust's moments); the coupled plant takes its propulsion
+    config's hub.
+    """
+    h = ship.hull
+    x = -83.8037 / 180.0 * h.lpp
+    y = 5.4 / 28.0 * h.beam
+    z = 3.478 / 6.6 * h.draft
+    cg = ship.mass.cg
+    return (x - cg[0], y - cg[1], z - cg[2])
+
+
 def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
-                       heading: float = 0.0, prop_position=(-84.5, 5.4, -9.6), mesh=None,
+                       heading: float = 0.0, prop_position=None, mesh=None,
                        db=None, free_dofs=(True,) * 6) -> tuple[ShipMotions, ShipParticulars]:
     """The ship's seakeeping model at reference speed ``speed`` [m/s] and its particulars.
 
@@ -214,9 +232,10 @@ def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
         Reference forward speed [m/s] (radiation perturbation, autopilot gains, Ikeda damping).
     heading : float
         Course the autopilot holds [rad].
-    prop_position : tuple
+    prop_position : tuple, optional
         Port propeller hub (x, y, z) relative to the CG [m], body axes (starboard mirrors y):
-        the thrust lines.
+        the thrust lines. Default :func:`default_prop_position` (the coupled plant passes its
+        propulsion config's hub).
     mesh : HullMesh, optional
         Hull mesh (default: the ship's parametric hull at its configured resolution).
     db : xarray.Dataset, optional
@@ -225,11 +244,13 @@ def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
         Degrees of freedom that move (see :func:`physics.seakeeping.model.build_model`).
     """
     from physics.hull.equilibrium import equilibrium
-    from physics.hull.ropax import ropax_hull
+    from physics.hull.forms import hull_mesh
     from physics.hydro.database import load_database
 
     if mesh is None:
-        mesh = ropax_hull(ship.hull, ship.mesh)
+        mesh = hull_mesh(ship.hull, ship.mesh, name=ship.name)
+    if prop_position is None:
+        prop_position = default_prop_position(ship)
     rho, g = ship.water_density, G
     m = ship.mass
     mass = m.mass_t * 1e3

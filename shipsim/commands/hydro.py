@@ -99,12 +99,12 @@ def _gz(args) -> int:
 
     from physics.atomic import save_figure
     from physics.hull.equilibrium import gz_curve
-    from physics.hull.ropax import ropax_hull
+    from physics.hull.forms import hull_mesh
 
     cfg = _load(args.ship)
     if not 0 < args.max_heel <= 90:
         raise ValueError(f"--max-heel = {args.max_heel} deg must be in 0 < heel <= 90 deg")
-    mesh = ropax_hull(cfg.hull, cfg.mesh.scaled(args.scale), name=cfg.name)
+    mesh = hull_mesh(cfg.hull, cfg.mesh.scaled(args.scale), name=cfg.name)
     heel = np.arange(0.0, args.max_heel + 1e-9, 1.0)
     c = gz_curve(mesh, cfg.mass.mass, cfg.mass.cg, heel, rho=cfg.water_density)
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -131,14 +131,14 @@ def _info(args) -> int:
     import math
 
     from physics.hull.equilibrium import equilibrium
-    from physics.hull.ropax import ropax_hull
+    from physics.hull.forms import hull_mesh
     from physics.hydro.database import database_key, find_database, load_database
     from physics.hydro.roll import natural_roll_period
     from physics.hydro.timedomain import radiation_model
 
     cfg = _load(args.ship)
     h = cfg.hull
-    mesh = ropax_hull(h, cfg.mesh, name=cfg.name)
+    mesh = hull_mesh(h, cfg.mesh, name=cfg.name)
     eq = equilibrium(mesh, cfg.mass.mass, cfg.mass.cg, rho=cfg.water_density)
     hs = eq.hydrostatics
     print(f"ship '{cfg.name}': Lpp {h.lpp} m, B {h.beam} m, D {h.depth} m, {mesh.n_faces} panels")
