@@ -27,6 +27,7 @@ from shipsim.commands import (
     tune,
     waves,
 )
+from shipsim.commands._args import resolve as resolve_config_arguments
 
 __all__ = ["main", "build_parser", "plain_text", "COMMANDS"]
 
@@ -111,7 +112,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     try:
-        return int(args.func(args) or 0)
+        return int(args.func(resolve_config_arguments(args)) or 0)
     except (ValueError, FileNotFoundError) as exc:
         # configuration and input errors: a clear message, no traceback
         print(f"shipsim {args.command}: error: {exc}", file=sys.stderr)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from shipsim.commands._args import config_argument
+
 __all__ = ["register"]
 
 _DEFAULT = "engines/medium_speed_12v51.yaml"
@@ -12,10 +14,13 @@ def register(subparsers) -> None:
     p = subparsers.add_parser("engine", help="diesel engine model: steady states, maps, "
                                              "governor tuning and tests")
     sub = p.add_subparsers(dest="engine_command", metavar="SUBCOMMAND")
-    common = {"default": _DEFAULT, "help": "engine config (default: %(default)s)"}
+
+    def config(parser):
+        config_argument(parser, "config", default=_DEFAULT, what="engine config",
+                        alias="--config")
 
     s = sub.add_parser("steady", help="steady states along the propeller law: table + figure")
-    s.add_argument("--config", **common)
+    config(s)
     s.add_argument("--model", choices=("cycle", "mean_value"), default=None,
                    help="engine variant (default: the engine config's)")
     s.add_argument("--figure", default="figures/engine_steady.png",
@@ -23,13 +28,13 @@ def register(subparsers) -> None:
     s.set_defaults(func=_steady)
 
     m = sub.add_parser("maps", help="generate the mean-value maps from the cycle model")
-    m.add_argument("--config", **common)
+    config(m)
     m.add_argument("--output", default=None, help="map file (default: the packaged one)")
     m.set_defaults(func=_maps)
 
     t = sub.add_parser("tune", help="identify the engine from a rack step; print model and "
                                     "gains (python-control)")
-    t.add_argument("--config", **common)
+    config(t)
     t.add_argument("--model", choices=("cycle", "mean_value"), default=None,
                    help="engine variant (default: the engine config's)")
     t.add_argument("--load", type=float, default=0.5,
@@ -39,7 +44,7 @@ def register(subparsers) -> None:
     t.set_defaults(func=_tune)
 
     g = sub.add_parser("governor-test", help="the seed's ramp test (+1/3 rpm) and figure")
-    g.add_argument("--config", **common)
+    config(g)
     g.add_argument("--model", choices=("cycle", "mean_value"), default=None,
                    help="engine variant (default: the engine config's)")
     g.add_argument("--figure", default="figures/engine_governor_ramp.png",
@@ -47,13 +52,13 @@ def register(subparsers) -> None:
     g.set_defaults(func=_governor_test)
 
     ls = sub.add_parser("load-step", help="20 %% MCR load step, cycle vs mean-value, figure")
-    ls.add_argument("--config", **common)
+    config(ls)
     ls.add_argument("--figure", default="figures/engine_load_step.png",
                     help="figure file (PNG) (default: %(default)s)")
     ls.set_defaults(func=_load_step)
 
     c = sub.add_parser("compare", help="mean-value against cycle model, steady states")
-    c.add_argument("--config", **common)
+    config(c)
     c.set_defaults(func=_compare)
     p.set_defaults(func=lambda args: p.print_help())
 

@@ -26,6 +26,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from shipsim.commands._args import config_argument
+
 __all__ = ["register"]
 
 
@@ -36,7 +38,7 @@ def register(subparsers) -> None:
                               formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="seakeeping_command", metavar="ACTION", required=True)
     v = sub.add_parser("validate", help="RAOs, added resistance and decays against references")
-    v.add_argument("--ship", default="ships/ropax.yaml", help="ship config")
+    config_argument(v, "ship", default="ships/ropax.yaml", what="ship config", alias="--ship")
     v.add_argument("--seakeeping", default="seakeeping/ropax.yaml", help="seakeeping config")
     v.add_argument("--out", default="seakeeping_validation", help="output folder")
     v.add_argument("--amplitude", type=float, default=0.25,
