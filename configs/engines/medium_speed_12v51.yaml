@@ -51,8 +51,8 @@ turbocharger:
 ambient: {pressure: 1.0e+5, temperature: 298.0, back_pressure: 3.0e+3}
 governor:
   # PI gains from `shipsim engine tune` (Ziegler-Nichols reaction curve, then refined)
-  kp: 5.946
-  ki: 3.783
+  kp: 10.127
+  ki: 4.548
   setpoint_rate_rpm_per_s: 0.75
   setpoint_min_rpm: 150.0
   setpoint_max_rpm: 540.0

@@ -86,9 +86,9 @@ N_CA = 720            # crank-angle tables, one entry per degree
 N_WIEBE = 201         # Wiebe cumulative burn tables over y = 0..1
 N_PSI = 801           # orifice flow function over pressure ratio 0..1
 N_CN = 12             # compressor map speed lines (normalised speed 0.2 .. 1.3, step 0.1)
-N_CH = 45             # compressor map heads per line (normalised head 0 .. 2.2)
+N_CH = 45             # compressor map head coefficients y = head_n / N_n^2 per line (0 .. 1.6)
 CN_0, CN_1 = 0.2, 1.3
-CH_0, CH_1 = 0.0, 2.2
+CH_0, CH_1 = 0.0, 1.6
 N_TN = 15             # turbine map corrected-speed lines (normalised 0.1 .. 1.5)
 N_TP = 51             # turbine map pressure ratios 1.0 .. 6.0
 TN_0, TN_1 = 0.1, 1.5

@@ -38,6 +38,11 @@ MAX_LOAD = 1.1
 """Largest test-bed load [-] (share of MCR): the 110 % overload rating."""
 
 
+TRIM_FUEL_LIMIT = 1.5
+"""Highest fuel of the dynamometer trim, a multiple of the full-rack fuel [-] (the rack stop of
+:class:`physics.config.governor.GovernorConfig` allows up to 1.5)."""
+
+
 def check_load(load: float, name: str = "load") -> float:
     """``load`` as a float after checking 0 < load <= :data:`MAX_LOAD` (a share, not a %)."""
     load = float(load)
@@ -142,6 +147,10 @@ def dynamometer_run(engine: Engine, omega: float, torque: float, *, t_end: float
                     average_cycles: int = 8):
     """Hold ``omega`` [rad/s], trim fuel until the brake torque is ``torque`` [N m].
 
+    The trim keeps the fuel within 0 to :data:`TRIM_FUEL_LIMIT` x the full-rack fuel, so a
+    start far below the point (an empty charge-air receiver, a slow turbocharger) waits at that
+    limit for the boost to build up instead of asking for more fuel than the engine takes.
+
     Returns ``(state, fuel, mean outputs over the last cycles, balance over those cycles)``.
     """
     p = engine.params
@@ -166,7 +175,8 @@ def dynamometer_run(engine: Engine, omega: float, torque: float, *, t_end: float
                 hist[(c - n_cycles + average_cycles) * STEPS_PER_CYCLE + k] = out
         tq /= STEPS_PER_CYCLE
         if c < n_cycles - average_cycles:
-            fuel = max(fuel + 0.5 * (torque - tq) / engine.rated_torque * mf_r, 0.0)
+            fuel = min(max(fuel + 0.5 * (torque - tq) / engine.rated_torque * mf_r, 0.0),
+                       TRIM_FUEL_LIMIT * p[L.P_MF_FULL])
         if out[L.O_STATUS] != 0.0:
             raise RuntimeError(f"engine run became non-physical (status {out[L.O_STATUS]})")
     mean = hist.mean(axis=0)

@@ -20,8 +20,15 @@ more flow at low speed), efficiency the classic parabola in blade speed ratio,
 optimum enters, so the config's ``design_blade_speed_ratio`` cancels and is not used.
 
 Both are tabulated on fixed uniform grids (:mod:`physics.engine.layout`) and read by bilinear
-interpolation in the kernels. A user compressor map (.npz, normalised) is resampled onto the
-same grid after checking that it covers the design point.
+interpolation in the kernels. The compressor table's second coordinate is the head coefficient
+``y = psi_n / N_n^2`` (head over the square of speed, the fan-law similarity variable), not the
+head itself: every speed line then has its shut-off at the same column (``y = H0``), and
+interpolating between two speed lines never mixes a point on one line with a point beyond the
+other's shut-off. (On a (speed, head) grid it did: between the lines 0.5 and 0.6 the
+interpolated flow and efficiency fell together into a false low-efficiency region where a
+second, stable turbocharger match existed, and the engine settled at 49 % load in one of two
+states depending on its start.) A user compressor map (.npz, normalised speed and head) is
+resampled onto the same grid after checking that it covers the design point.
 """
 
 from __future__ import annotations
@@ -37,7 +44,7 @@ from physics.engine import layout as L
 __all__ = [
     "K_COMP", "KG_TURB", "SURGE_EXP", "CP_TURB", "T_STD", "P_STD", "generic_compressor_map",
     "load_compressor_map", "check_compressor_map", "generic_turbine_map", "compressor_point",
-    "turbine_point", "compressor_grid", "turbine_grid", "surge_flows",
+    "turbine_point", "compressor_grid", "compressor_heads", "turbine_grid", "surge_flows",
 ]
 
 K_COMP = 0.4 / 1.4
@@ -57,8 +64,14 @@ SURGE_EXP = 1.2
 
 
 def compressor_grid():
-    """Normalised speeds [-] and heads [-] of the compressor table."""
+    """Normalised speeds N_n [-] and head coefficients y = psi_n / N_n^2 [-] of the table."""
     return np.linspace(L.CN_0, L.CN_1, L.N_CN), np.linspace(L.CH_0, L.CH_1, L.N_CH)
+
+
+def compressor_heads():
+    """Normalised head psi_n [-] of every table point, (N_CN, N_CH): y N_n^2 on each line."""
+    n, y = compressor_grid()
+    return y[None, :] * n[:, None] ** 2
 
 
 def turbine_grid():
@@ -82,9 +95,9 @@ def generic_compressor_map():
     surge_k : float
         Surge-line coefficient K of ``psi_n = K phi_n^SURGE_EXP`` [-].
     """
-    n, h = compressor_grid()
-    nn, hh = np.meshgrid(n, h, indexing="ij")
-    flow = _generic_speed_line(nn, hh)
+    n, _ = compressor_grid()
+    nn = np.broadcast_to(n[:, None], (L.N_CN, L.N_CH))
+    flow = _generic_speed_line(nn, compressor_heads())
     rho = flow / (0.95 * nn)
     eta = np.clip(1.0 - 0.6 * (rho - 1.0) ** 2 - 0.25 * (nn - 0.9) ** 2, 0.3, 1.0)
     phi_s = _SURGE_FLOW_AT_DESIGN_SPEED
@@ -126,9 +139,10 @@ def surge_flows(flow, surge_k):
     ``flow`` is the (N_CN, N_CH) normalised flow table; a line is scanned from low to high head
     and the surge point is the last head whose flow still lies right of the parabola.
     """
-    _, h = compressor_grid()
+    heads = compressor_heads()
     out = np.empty(flow.shape[0])
     for i in range(flow.shape[0]):
+        h = heads[i]
         phi_line = (h / surge_k) ** (1.0 / SURGE_EXP)  # flow of the surge parabola at each head
         right = flow[i] >= phi_line
         j = int(np.nonzero(right)[0].max()) if right.any() else 0
@@ -159,9 +173,10 @@ def load_compressor_map(path):
     check_compressor_map(speed, head, flow, name=f"compressor map {path}")
     from scipy.interpolate import RegularGridInterpolator
 
-    n, h = compressor_grid()
-    pts = np.stack(np.meshgrid(np.clip(n, speed.min(), speed.max()),
-                               np.clip(h, head.min(), head.max()), indexing="ij"), axis=-1)
+    n, _ = compressor_grid()
+    nn = np.broadcast_to(n[:, None], (L.N_CN, L.N_CH))
+    pts = np.stack([np.clip(nn, speed.min(), speed.max()),
+                    np.clip(compressor_heads(), head.min(), head.max())], axis=-1)
     fi = RegularGridInterpolator((speed, head), flow)(pts)
     ei = RegularGridInterpolator((speed, head), eff)(pts)
     return fi, ei, surge_k
@@ -238,10 +253,13 @@ def compressor_point(params, p_in, t_in, p_out, omega):
     head_n = (math.exp(K_COMP * math.log(pr)) - 1.0) / params[L.P_C_HEAD_D]
     theta = math.sqrt(t_in / T_STD)
     n_n = omega / theta / params[L.P_C_SPEED_D]
+    # head coefficient y = head_n / N_n^2 (below the table's lowest speed, that speed's)
+    n_y = n_n if n_n > L.CN_0 else L.CN_0
+    y = head_n / (n_y * n_y)
     phi = _bilinear(params, L.T_C_FLOW, L.N_CN, L.N_CH, L.CN_0, L.CN_1, L.CH_0, L.CH_1,
-                    n_n, head_n)
+                    n_n, y)
     eta_rel = _bilinear(params, L.T_C_ETA, L.N_CN, L.N_CH, L.CN_0, L.CN_1, L.CH_0, L.CH_1,
-                        n_n, head_n)
+                        n_n, y)
     eta = eta_rel * params[L.P_C_ETA_MAX]
     mcorr = phi * params[L.P_C_FLOW_D]
     mdot = mcorr * (p_in / P_STD) / theta

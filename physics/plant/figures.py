@@ -176,7 +176,8 @@ def compressor_map_lines(ds: xr.Dataset):
         flow, _, surge_k = turbomaps.load_compressor_map(comp["map_file"])
     else:
         flow, _, surge_k = turbomaps.generic_compressor_map()
-    n, h = turbomaps.compressor_grid()
+    n, _ = turbomaps.compressor_grid()
+    heads = turbomaps.compressor_heads()
     head_d = comp["design_pressure_ratio"] ** turbomaps.K_COMP - 1.0
     m_d = comp["design_corrected_flow"]
 
@@ -189,6 +190,7 @@ def compressor_map_lines(ds: xr.Dataset):
     for i in range(n.size):
         # table points right of the surge line (heads below the surge head), then the surge
         # point itself, so each line ends on the surge line
+        h = heads[i]
         keep = (h < psi_s[i]) & (flow[i] > 0.0)
         f = np.append(flow[i][keep], phi_s[i]) * m_d
         lines.append((f, pr(np.append(h[keep], psi_s[i]))))

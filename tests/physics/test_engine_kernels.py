@@ -122,7 +122,8 @@ def test_compressor_point_against_scipy_interpolation(engine):
                                                                   omega)
         head = pr ** turbomaps.K_COMP - 1.0
         nn = omega / math.sqrt(t_in / 288.15) / p[L.P_C_SPEED_D]
-        pt = [[nn, head / p[L.P_C_HEAD_D]]]
+        # the table's head coefficient, held at the table's edge beyond it (as the kernel)
+        pt = [[nn, min(head / p[L.P_C_HEAD_D] / nn**2, L.CH_1)]]
         assert mcorr == pytest.approx(float(fi(pt)[0]) * p[L.P_C_FLOW_D], rel=1e-9, abs=1e-9)
         e_ref = float(ei(pt)[0]) * p[L.P_C_ETA_MAX]
         assert e == pytest.approx(e_ref, rel=1e-9)
@@ -162,7 +163,8 @@ def _reference_turbocharger_step(p, omega, dt, p_im, t_im, p_em, t_em, x_em, fr_
         (n, h), p[L.T_C_ETA:L.T_C_ETA + L.N_CN * L.N_CH].reshape(L.N_CN, L.N_CH))
     theta = math.sqrt(t_amb / 288.15)
     head = (p_im / p_amb) ** (0.4 / 1.4) - 1.0
-    pt_c = [[omega / theta / p[L.P_C_SPEED_D], head / p[L.P_C_HEAD_D]]]
+    n_c = omega / theta / p[L.P_C_SPEED_D]
+    pt_c = [[n_c, min(head / p[L.P_C_HEAD_D] / max(n_c, L.CN_0) ** 2, L.CH_1)]]
     mc = float(cflow(pt_c)[0]) * p[L.P_C_FLOW_D] * (p_amb / 101325.0) / theta
     t2 = t_amb * (1.0 + head / (float(ceta(pt_c)[0]) * p[L.P_C_ETA_MAX]))
     t_ic = t2 - p[L.P_IC_EFF] * (t2 - p[L.P_T_COOL])

@@ -118,3 +118,25 @@ def test_packaged_maps_are_those_of_the_cycle_model():
     packaged, _ = load_mv_maps(default_map_path(cfg))
     for k in ("etav", "imep", "texh"):
         np.testing.assert_allclose(maps[k], packaged[k], rtol=1e-9, atol=1e-6)
+
+
+@pytest.mark.parametrize("model", ["cycle", "mean_value"])
+@pytest.mark.parametrize("load", [0.25, 0.49, 0.75])
+def test_steady_state_is_the_same_from_any_start(model, load, cycle, mean_value):
+    """One steady state at a speed and torque, whatever the start: receivers and turbocharger
+    from 10 % to 100 % load. Boost, SFOC, exhaust temperature and turbocharger speed agree
+    within 0.5 %. (With the compressor map tabulated over speed and head, interpolation
+    between speed lines across the shut-off head made a false low-efficiency region: at 49 %
+    load the cycle engine settled at 1.79 or 2.01 bar, SFOC 190.4 or 185.5 g/kWh, by its
+    start.)"""
+    from physics.engine.testbed import dynamometer_run, propeller_law
+
+    eng = cycle if model == "cycle" else mean_value
+    omega, torque = propeller_law(eng, load)
+    rows = []
+    for start in (0.1, 0.3, 0.6, 1.0):
+        _, _, out, _ = dynamometer_run(eng, omega, torque, state=eng.initial_state(start),
+                                       t_end=60.0)
+        rows.append([out["p_im"], out["sfoc"], out["t_exh"], out["tc_speed"]])
+    rows = np.array(rows)
+    np.testing.assert_allclose(rows, np.broadcast_to(rows.mean(axis=0), rows.shape), rtol=0.005)
