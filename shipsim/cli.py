@@ -25,14 +25,15 @@ from shipsim.commands import (
     simulate,
     train,
     tune,
+    validate,
     waves,
 )
 from shipsim.commands._args import resolve as resolve_config_arguments
 
 __all__ = ["main", "build_parser", "plain_text", "COMMANDS"]
 
-COMMANDS = (demo, simulate, compare, waves, hydro, seakeeping, engine, propeller, train,
-            evaluate, tune, policy)
+COMMANDS = (demo, simulate, compare, waves, hydro, seakeeping, engine, propeller, validate,
+            train, evaluate, tune, policy)
 """The sub-command modules, each with a ``register(subparsers)`` function."""
 
 

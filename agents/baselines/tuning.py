@@ -61,7 +61,7 @@ TUNING_POINTS = (
 """The training operating points: the seed's head seas (Hs 6.5 m, Tz 12.5 s, 24 kn) and a
 bow-quartering sea (Hs 4 m, Tz 10 s, 135 deg, 20 kn)."""
 
-CANDIDATES = {"tau": (2.0, 3.0, 5.0, 8.0, 12.0),
+CANDIDATES = {"tau": (2.0, 3.0, 5.0, 8.0, 12.0, 20.0, 30.0),
               "share": (0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0),
               "speed_gain": (0.0, 0.75, 1.5, 3.0, 5.0, 8.0),
               "soc_gain": (0.25, 0.5, 1.0, 2.0, 4.0)}

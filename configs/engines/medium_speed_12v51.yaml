@@ -42,7 +42,7 @@ turbocharger:
   mechanical_efficiency: 0.98
   # "design" values are the map scaling points (where the generic maps' normalised point 1
   # falls), not the engine's match point: at MCR the engine runs the compressor at pressure
-  # ratio 4.04 and the turbine at expansion ratio 3.53.
+  # ratio 4.05 and the turbine at expansion ratio 3.54.
   # design_blade_speed_ratio is not used by the current turbine efficiency model.
   compressor: {design_pressure_ratio: 4.6, design_corrected_flow: 23.0,
                design_speed_rpm: 15000.0, peak_efficiency: 0.82}

@@ -241,7 +241,7 @@ class CompressorConfig:
 
     The generic non-dimensional map is scaled so that its normalised point (speed 1, head 1,
     flow 1) falls on these values. It is *not* a consistent match point of the engine: the
-    default engine at MCR settles at pressure ratio 4.04, corrected flow 24.6 kg/s and 15,130
+    default engine at MCR settles at pressure ratio 4.05, corrected flow 24.6 kg/s and 15,090
     rpm, not at 4.6, 23 kg/s and 15,000 rpm. The values also give the implied flow coefficient
     ``m_corr / (rho_0 U_2 D_2^2)`` (tip speed ``U_2`` from the work ``cp T_0 (PR^k - 1) / eta``
     at a work coefficient 0.7, tip diameter ``D_2 = 2 U_2 / omega``), which must lie within
@@ -296,8 +296,8 @@ class TurbineConfig:
     """Turbine map scaling point (the keys' "design point"): the generic map is scaled to it.
 
     As for the compressor, this is where the generic map's normalised point falls, not a
-    consistent match point: the default engine at MCR runs the turbine at expansion ratio 3.53,
-    about 24.4 kg/s and 761 K, not at 3.8, 26 kg/s and 790 K. The turbine speed scale is the
+    consistent match point: the default engine at MCR runs the turbine at expansion ratio 3.54,
+    about 24.4 kg/s and 759 K, not at 3.8, 26 kg/s and 790 K. The turbine speed scale is the
     compressor's ``design_speed_rpm`` corrected to ``design_inlet_temperature``.
     """
 

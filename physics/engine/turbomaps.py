@@ -3,7 +3,7 @@
 The "design point" of the config is the *map scaling point*: the values the normalised point
 (speed 1, head or expansion ratio 1, flow 1) is scaled to. It is not a consistent match point of
 compressor, turbine and engine; the default engine at MCR settles at compressor pressure ratio
-4.04 (scaling point 4.6) and turbine expansion ratio 3.53 (3.8).
+4.05 (scaling point 4.6) and turbine expansion ratio 3.54 (3.8).
 
 Compressor. In normalised coordinates, head ``psi_n = (PR^k - 1) / (PR_d^k - 1)`` (k = 0.2857)
 and corrected flow ``phi_n = m_corr / m_corr_d`` at normalised corrected speed

@@ -20,7 +20,7 @@ from physics.hull.equilibrium import equilibrium
 from physics.hull.mesh import HullMesh
 from physics.hull.panels import PanelIntegrator
 
-__all__ = ["WaveBalance", "balance_on_wave", "gm_on_wave"]
+__all__ = ["WaveBalance", "balance_on_wave", "gm_on_wave", "gm_at_pose"]
 
 
 @dataclass(frozen=True)
@@ -113,4 +113,24 @@ def gm_on_wave(mesh: HullMesh, mass: float, cg, *, wavelength: float, height: fl
                              crest_x=-cg[0] + wavelength / 2, rho=rho, g=g)
     return crest.gm, trough.gm
 
+
+def gm_at_pose(integ: PanelIntegrator, mass: float, pose, *, wavelength: float,
+               height: float, crest_x: float, heel: float = math.radians(1.0),
+               rho: float = RHO_SEAWATER, g: float = G) -> float:
+    """GM [m] from the righting moment at ``pose`` on a regular wave, unbalanced.
+
+    Unlike :func:`balance_on_wave` the hull is not balanced on the wave: its heave and pitch
+    are those of ``pose`` (6,) (e.g. the ones a seakeeping run goes through), and GM is the
+    central difference of the roll moment at +-``heel`` about ``pose``'s heel of 0,
+    ``GM = -(M_x(+heel) - M_x(-heel)) / (2 m g sin(heel))``. ``crest_x`` [m] is the earth x of
+    a crest; ``integ`` a :class:`PanelIntegrator` of the hull about its CG.
+    """
+    k, amp = 2 * math.pi / wavelength, height / 2
+    moments = []
+    for sign in (1.0, -1.0):
+        p = np.array(pose, dtype=np.float64).copy()
+        p[3] = sign * heel
+        _, m = _loads(integ, p, k, amp, crest_x, rho, g)
+        moments.append(m[0])
+    return float(-(moments[0] - moments[1]) / (2.0 * mass * g * math.sin(heel)))
 
