@@ -232,18 +232,18 @@ def parametric_roll_case(out: Path, quick: bool) -> CaseResult:
     plot_mathieu_sweep(ds, out / "parametric_roll.png")
     checks = []
     margin = float(ds.attrs["judged_margin"])
-    for i, r in enumerate(ds["ratio"].values):
+    for i, r in enumerate(ds["ratio_wave"].values):
         pred, meas = float(ds["sigma_mathieu"][i]), float(ds["sigma_model"][i])
+        label = f"roll growth rate at omega_e / w0 = {r:.3f}"
         if abs(pred) < margin:
-            checks.append(Check(f"roll growth rate at omega_e/omega_phi {r:.2f}", meas, pred,
+            checks.append(Check(label, meas, pred,
                                 "not judged", "1/s", None,
                                 f"Mathieu's rate is within {margin} 1/s of zero: the band's "
                                 "edge"))
             continue
         same_sign = (pred > 0) == (meas > 0)
         close = pred < 0 or abs(meas - pred) <= 0.005 + 0.3 * abs(pred)
-        checks.append(Check(f"roll growth rate at omega_e/omega_phi {r:.2f}", meas, pred,
-                            "sign; 0.005 1/s + 30 % where unstable", "1/s",
+        checks.append(Check(label, meas, pred, "sign; 0.005 1/s + 30 % where unstable", "1/s",
                             bool(same_sign and close)))
     notes = [
         "Regular head waves of length Lpp and height 1.6 m on the reference ro-pax; the speed "
@@ -252,7 +252,9 @@ def parametric_roll_case(out: Path, quick: bool) -> CaseResult:
         "(omega_e/(2 w0) - 1)^2) - zeta w0 of the first instability region, with the model's "
         "own roll period and damping ratio (a calm-water decay at that speed, w0 scaled to the "
         "mean GM on the wave) and its own GM variation h (the righting moment at the heave and "
-        "pitch the model goes through on the wave, sampled over two encounter periods).",
+        "pitch the model goes through on the wave, sampled over two encounter periods). The "
+        "reference of each row is Mathieu's rate, the value the model's; w0 is the roll "
+        "frequency on the wave.",
         f"The quasi-static GM variation (the hull balanced on a frozen wave) is h = "
         f"{ds.attrs['h_quasi_static']:.3f}, the dynamic one {float(ds['h'].mean()):.3f}: the "
         "heave and pitch response near its resonance deepens the swing, so the band of the "

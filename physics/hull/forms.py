@@ -17,9 +17,10 @@ from physics.hull.mesh import HullMesh, MeshError
 
 __all__ = ["hull_mesh", "resolution_applies", "mesh_file_path"]
 
-EXTENT_TOLERANCE = 0.02
-"""Largest relative difference between a mesh file's length, beam or depth and the config's
-``lpp``, ``beam``, ``depth`` [-] (2 %: a mesh in another unit or frame is off by far more)."""
+EXTENT_RANGES = {"lpp": (0.95, 1.25), "beam": (0.95, 1.15), "depth": (0.95, 2.0)}
+"""Allowed ratio of a mesh file's extent (x, y, z) to the config's ``lpp``, ``beam``, ``depth``
+[-]: loose enough for overhangs, flare, sheer and bulwarks (the reference ro-pax's surface is
+1.016 Lpp long and 1.11 D high), tight enough to catch a file in another unit or frame."""
 
 
 def resolution_applies(hull: HullFormConfig) -> bool:
@@ -43,9 +44,8 @@ def hull_mesh(hull: HullFormConfig, resolution: MeshResolutionConfig | None = No
     """The hull surface of ``hull`` at ``resolution`` (panel counts; None: the form's default).
 
     A ``mesh_file`` form ignores ``resolution`` (its panels are the file's) and is checked
-    against the config's particulars: its length, beam and depth (the extents in x, y, z)
-    within :data:`EXTENT_TOLERANCE` of ``lpp``, ``beam``, ``depth``, and its keel on the
-    baseline (z = 0) to 1 % of the depth.
+    against the config's particulars: its extents in x, y, z over ``lpp``, ``beam``, ``depth``
+    within :data:`EXTENT_RANGES`, and its keel on the baseline (z = 0) to 1 % of the depth.
 
     Raises
     ------
@@ -84,15 +84,15 @@ def hull_mesh(hull: HullFormConfig, resolution: MeshResolutionConfig | None = No
 
 def _check_extents(mesh: HullMesh, hull: HullFormConfig, path) -> None:
     lo = mesh.vertices.min(axis=0)
-    hi = mesh.vertices.max(axis=0)
-    size = hi - lo
-    for axis, (key, want) in enumerate((("lpp", hull.lpp), ("beam", hull.beam),
-                                        ("depth", hull.depth))):
-        if abs(size[axis] - want) > EXTENT_TOLERANCE * want:
+    size = mesh.vertices.max(axis=0) - lo
+    for axis, key in enumerate(("lpp", "beam", "depth")):
+        want = getattr(hull, key)
+        a, b = EXTENT_RANGES[key]
+        if not a * want <= size[axis] <= b * want:
             raise MeshError(
-                f"{path}: the mesh's extent along {'xyz'[axis]} is {size[axis]:.4g} m but "
-                f"hull.{key} = {want} m (allowed difference {EXTENT_TOLERANCE:.0%}); check "
-                "hull.mesh_file_scale (the file's unit) and the config's particulars")
+                f"{path}: the mesh's extent along {'xyz'[axis]} is {size[axis]:.4g} m, "
+                f"{size[axis] / want:.3g} x hull.{key} = {want} m (allowed {a:g} to {b:g} x); "
+                "check hull.mesh_file_scale (the file's unit) and the config's particulars")
     if abs(lo[2]) > 0.01 * hull.depth:
         raise MeshError(f"{path}: the keel is at z = {lo[2]:.4g} m; the hull frame has the "
                         "baseline at z = 0 (set hull.mesh_file_offset)")

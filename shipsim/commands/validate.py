@@ -4,8 +4,8 @@ Runs the validation cases of :mod:`shipsim.validate` (waves, hydrostatics, RAOs 
 BEM, decays, parametric roll against Mathieu's equation, the propeller table, the engine's
 steady map, the governor's ramp test and the seed's findings) and writes into ``--out``
 ``validation_report.md`` (a pass/fail table with the tolerances, the notes and the figures)
-with its figures. ``--quick`` runs every case with fewer points and shorter records (about a
-minute); the full report (about 10 minutes on 2 cores) is kept in ``docs/validation/``. The
+with its figures. ``--quick`` runs every case with fewer points and shorter records (under a
+minute); the full report (about 3 minutes on 2 cores) is kept in ``docs/validation/``. The
 exit status is 1 when a check fails.
 """
 

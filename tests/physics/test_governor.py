@@ -164,13 +164,15 @@ def test_seed_ramp_test(cycle):
 def test_load_step_with_smoke_limiter(cycle):
     """20 % MCR load step from 50 % MCR against ISO 8528-5 class G2 (and IACS UR M3.2): speed
     dip at most 10 %, back into +-2 % within 5 s (and into +-1 % within 5 s); the smoke limiter
-    sets the rack for at least a second of the transient."""
+    sets the rack during the turbocharger's lag (measured: 0.29 s, the dip 2.8 %, back into
+    +-1 % in 2.7 s; it acted for over a second while the compressor table's false
+    low-efficiency region slowed the boost at part load, fixed since)."""
     r, m = load_step_test(cycle, governor_params_of(cycle))
     assert m.dip_pct < 10.0
     assert m.recovery_2pct_s < 5.0
     assert m.recovery_1pct_s < 5.0
     act = r["smoke_limited"] > 0
-    assert act.sum() * (r["t"][1] - r["t"][0]) > 1.0
+    assert act.sum() * (r["t"][1] - r["t"][0]) > 0.2
     # the smoke limit is below the mechanical stop while it acts: it visibly cuts the fuel
     assert np.all(r["rack_max"][act] < 1.0)
 
