@@ -88,9 +88,9 @@ residual:
   base: peak_shaving
   scale: 0.5
   params:
-    tau: 3.0
-    share: 4.0
-    speed_gain: 3.0
+    tau: 8.0
+    share: 2.0
+    speed_gain: 1.5
     soc_gain: 4.0
 network:
   policy: MlpPolicy
