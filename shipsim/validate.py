@@ -241,8 +241,8 @@ def parametric_roll_case(out: Path, quick: bool) -> CaseResult:
                                 f"Mathieu's rate is within {margin} 1/s of zero: the band's "
                                 "edge"))
             continue
-        same_sign = (pred > 0) == (meas > 0)
-        close = pred < 0 or abs(meas - pred) <= 0.005 + 0.3 * abs(pred)
+        same_sign = math.isfinite(meas) and (pred > 0) == (meas > 0)
+        close = math.isfinite(meas) and (pred < 0 or abs(meas - pred) <= 0.005 + 0.3 * abs(pred))
         checks.append(Check(label, meas, pred, "sign; 0.005 1/s + 30 % where unstable", "1/s",
                             bool(same_sign and close)))
     notes = [

@@ -32,7 +32,8 @@ class HullFormConfig:
       trimesh, :func:`physics.hull.io.load_hull_mesh`), scaled by ``mesh_file_scale`` and
       shifted by ``mesh_file_offset`` into the hull frame. Its panels are used as they are at
       every resolution: the ship's ``mesh`` and ``hydro.bem_mesh`` resolutions and a fidelity's
-      mesh settings do not apply (a fidelity that asks for another resolution is refused).
+      ``mesh`` do not apply (the environments' training mesh is not used for it), and a
+      fidelity's ``mesh_scale`` other than 1 is refused.
 
     ``lpp``, ``beam``, ``depth`` and ``draft`` are the particulars of every form (a mesh file's
     are checked against its extents). The hull frame has x forward from midships (Lpp / 2
@@ -97,8 +98,9 @@ class HullFormConfig:
         if self.draft >= self.depth:
             raise ValueError(f"draft = {self.draft} m must be below depth = {self.depth} m")
         if (self.form == "mesh_file") != (self.mesh_file is not None):
-            raise ValueError(f"form = {self.form!r} with mesh_file = {self.mesh_file!r}: a "
-                             "mesh file is given with form 'mesh_file', and only then")
+            raise ValueError(f"form = {self.form!r} with mesh_file = {self.mesh_file!r}: set "
+                             "hull.form: mesh_file together with hull.mesh_file, or remove "
+                             "hull.mesh_file")
         if len(self.mesh_file_offset) != 3:
             raise ValueError(f"mesh_file_offset = {list(self.mesh_file_offset)} m: give three "
                              "values (x, y, z)")

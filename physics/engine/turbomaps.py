@@ -253,8 +253,9 @@ def compressor_point(params, p_in, t_in, p_out, omega):
     head_n = (math.exp(K_COMP * math.log(pr)) - 1.0) / params[L.P_C_HEAD_D]
     theta = math.sqrt(t_in / T_STD)
     n_n = omega / theta / params[L.P_C_SPEED_D]
-    # head coefficient y = head_n / N_n^2 (below the table's lowest speed, that speed's)
-    n_y = n_n if n_n > L.CN_0 else L.CN_0
+    # head coefficient y = head_n / N_n^2 at the table's speed: outside its speeds the edge
+    # line is read at the actual head (a plain clamp of the speed)
+    n_y = min(max(n_n, L.CN_0), L.CN_1)
     y = head_n / (n_y * n_y)
     phi = _bilinear(params, L.T_C_FLOW, L.N_CN, L.N_CH, L.CN_0, L.CN_1, L.CH_0, L.CH_1,
                     n_n, y)

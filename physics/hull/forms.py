@@ -44,8 +44,10 @@ def hull_mesh(hull: HullFormConfig, resolution: MeshResolutionConfig | None = No
     """The hull surface of ``hull`` at ``resolution`` (panel counts; None: the form's default).
 
     A ``mesh_file`` form ignores ``resolution`` (its panels are the file's) and is checked
-    against the config's particulars: its extents in x, y, z over ``lpp``, ``beam``, ``depth``
-    within :data:`EXTENT_RANGES`, and its keel on the baseline (z = 0) to 1 % of the depth.
+    against the config's particulars and the hull frame: its extents in x, y, z over ``lpp``,
+    ``beam``, ``depth`` within :data:`EXTENT_RANGES`, its keel on the baseline (z = 0) to 1 %
+    of the depth, the middle of its length within 5 % of Lpp of midships (x = 0) and its
+    breadth centred on y = 0 to 1 % of the beam.
 
     Raises
     ------
@@ -83,8 +85,11 @@ def hull_mesh(hull: HullFormConfig, resolution: MeshResolutionConfig | None = No
 
 
 def _check_extents(mesh: HullMesh, hull: HullFormConfig, path) -> None:
+    if not np.all(np.isfinite(mesh.vertices)):
+        raise MeshError(f"{path}: non-finite vertex coordinates")
     lo = mesh.vertices.min(axis=0)
-    size = mesh.vertices.max(axis=0) - lo
+    hi = mesh.vertices.max(axis=0)
+    size = hi - lo
     for axis, key in enumerate(("lpp", "beam", "depth")):
         want = getattr(hull, key)
         a, b = EXTENT_RANGES[key]
@@ -96,5 +101,12 @@ def _check_extents(mesh: HullMesh, hull: HullFormConfig, path) -> None:
     if abs(lo[2]) > 0.01 * hull.depth:
         raise MeshError(f"{path}: the keel is at z = {lo[2]:.4g} m; the hull frame has the "
                         "baseline at z = 0 (set hull.mesh_file_offset)")
-    if not np.all(np.isfinite(mesh.vertices)):
-        raise MeshError(f"{path}: non-finite vertex coordinates")
+    mid_x = 0.5 * (lo[0] + hi[0])
+    if abs(mid_x) > 0.05 * hull.lpp:
+        raise MeshError(f"{path}: the hull spans x = {lo[0]:.4g} .. {hi[0]:.4g} m, its middle "
+                        f"{mid_x:.4g} m from x = 0; the hull frame has x from midships (set "
+                        "hull.mesh_file_offset, e.g. -Lpp/2 in x for a file from the aft "
+                        "perpendicular)")
+    if abs(lo[1] + hi[1]) > 0.01 * hull.beam:
+        raise MeshError(f"{path}: the hull spans y = {lo[1]:.4g} .. {hi[1]:.4g} m, off the "
+                        "centre plane y = 0 (set hull.mesh_file_offset)")

@@ -42,13 +42,21 @@ class WaveBalance:
     heel: float
 
 
-def _loads(integ: PanelIntegrator, pose, k, amp, x_crest, rho, g):
-    """Force and moment of the wave-hydrostatic pressure at pose."""
+def _loads(integ: PanelIntegrator, pose, k, amp, x_crest, rho, g, smith: bool = False):
+    """Force and moment of the wave pressure at pose.
+
+    ``smith`` False: hydrostatic to the local elevation, ``p = rho g (eta - z)``; True: the
+    seakeeping model's Froude-Krylov pressure, ``p = rho g (eta exp(k (z - eta)) - z)`` (the
+    linear dynamic pressure with Wheeler stretching, :mod:`physics.seakeeping
+    .froude_krylov_kernels`).
+    """
     ve = integ.earth_vertices(pose)
     eta_v = amp * np.cos(k * (ve[:, 0] - x_crest))
     n = integ.clip(pose, eta_v)
     pts = integ.points[:n]
-    p = rho * g * (amp * np.cos(k * (pts[:, 0] - x_crest)) - pts[:, 2])
+    eta = amp * np.cos(k * (pts[:, 0] - x_crest))
+    decay = np.exp(k * (pts[:, 2] - eta)) if smith else 1.0
+    p = rho * g * (eta * decay - pts[:, 2])
     return integ.integrate(p)
 
 
@@ -123,14 +131,17 @@ def gm_at_pose(integ: PanelIntegrator, mass: float, pose, *, wavelength: float,
     are those of ``pose`` (6,) (e.g. the ones a seakeeping run goes through), and GM is the
     central difference of the roll moment at +-``heel`` about ``pose``'s heel of 0,
     ``GM = -(M_x(+heel) - M_x(-heel)) / (2 m g sin(heel))``. ``crest_x`` [m] is the earth x of
-    a crest; ``integ`` a :class:`PanelIntegrator` of the hull about its CG.
+    a crest (the elevation is ``height/2 cos(k (x - crest_x))``); ``integ`` a
+    :class:`PanelIntegrator` of the hull about its CG. The pressure is the seakeeping model's
+    Froude-Krylov pressure (the dynamic part decaying with depth, Wheeler-stretched), not the
+    hydrostatic-to-the-local-elevation pressure of :func:`balance_on_wave`.
     """
     k, amp = 2 * math.pi / wavelength, height / 2
     moments = []
     for sign in (1.0, -1.0):
         p = np.array(pose, dtype=np.float64).copy()
         p[3] = sign * heel
-        _, m = _loads(integ, p, k, amp, crest_x, rho, g)
+        _, m = _loads(integ, p, k, amp, crest_x, rho, g, smith=True)
         moments.append(m[0])
     return float(-(moments[0] - moments[1]) / (2.0 * mass * g * math.sin(heel)))
 

@@ -15,9 +15,11 @@ on the wave, not of a second estimate of the hull's stability:
 - ``zeta`` and the calm-water roll frequency from a calm-water roll decay at the same speed
   (:func:`physics.seakeeping.validation.decay_test`); ``w0`` is that frequency scaled by the
   square root of the mean GM on the wave over the still-water GM;
-- ``h`` (half the peak-to-peak swing of GM over its mean) from the righting moment at the heave
-  and pitch the model goes through on the wave (:func:`physics.hull.wave_stability.gm_at_pose`,
-  sampled over two encounter periods of the run before the roll has grown).
+- ``h`` (the amplitude of GM's harmonic at the encounter frequency over its mean: the
+  equation's parametric term) from the righting moment, under the model's Froude-Krylov
+  pressure, at the heave and pitch the model goes through on the wave
+  (:func:`physics.hull.wave_stability.gm_at_pose`, sampled over two encounter periods of the run
+  before the roll has grown).
 
 The quasi-static GM swing (the hull balanced on a frozen wave, crest and trough amidships,
 :func:`physics.hull.wave_stability.gm_on_wave`) is reported beside it.
@@ -69,19 +71,26 @@ def mathieu_sweep(ratios, *, ship=None, seakeeping=None, amplitude: float = 0.8,
     ``ratios`` are encounter frequencies over the calm-water roll frequency at zero speed (they
     set the speeds); ``ship``, ``seakeeping`` default to the reference ro-pax configs;
     ``amplitude`` [m] of the waves (length Lpp); ``duration`` [s] of each run; ``mesh_scale``
-    scales the ship's panel resolution [-].
+    scales the ship's panel resolution [-] (a mesh-file hull has only its file's: 1).
     """
     from physics.config import load
     from physics.config.hull import ShipConfig
     from physics.config.seakeeping import SeakeepingConfig
-    from physics.hull.forms import hull_mesh
+    from physics.hull.forms import hull_mesh, resolution_applies
     from physics.hull.panels import PanelIntegrator
     from physics.hull.wave_stability import gm_at_pose, gm_on_wave
     from physics.seakeeping.ship import build_ship_motions
-    from physics.seakeeping.validation import decay_test, parametric_roll_run
+    from physics.seakeeping.validation import (
+        decay_test,
+        harmonic_amplitude,
+        parametric_roll_run,
+    )
 
     ship = ship or load(ShipConfig, "ships/ropax.yaml")
     sk = seakeeping or load(SeakeepingConfig, "seakeeping/ropax.yaml")
+    if mesh_scale != 1.0 and not resolution_applies(ship.hull):
+        raise ValueError(f"mesh_scale = {mesh_scale}: ship '{ship.name}' has a mesh-file hull; "
+                         "allowed: 1.0")
     res = ship.mesh if mesh_scale == 1.0 else ship.mesh.scaled(mesh_scale)
     mesh = hull_mesh(ship.hull, res, name=ship.name)
     mass, cg = ship.mass.mass, np.array(ship.mass.cg, dtype=np.float64)
@@ -109,13 +118,18 @@ def mathieu_sweep(ratios, *, ship=None, seakeeping=None, amplitude: float = 0.8,
         omega_e = omega + k * u
         te = 2.0 * math.pi / omega_e
         pick = np.flatnonzero((t > 60.0) & (t < 60.0 + 2.0 * te))[::3]
+        if pick.size < 12:
+            raise ValueError(f"ratio {r}: the run ended at {t[-1]:.0f} s "
+                             f"({ds.attrs.get('stop_reason', 'completed')}), before the GM "
+                             f"samples of 60 s + two encounter periods ({2 * te:.0f} s); "
+                             f"duration = {duration} s")
         gms = np.array([gm_at_pose(integ, mass, [ds["x"].values[i], 0.0, ds["z"].values[i],
                                                  0.0, ds["pitch"].values[i], 0.0],
                                    wavelength=lpp, height=2 * amplitude,
                                    crest_x=-omega * t[i] / k, rho=ship.water_density)
                         for i in pick])
-        gm_mean = 0.5 * (gms.max() + gms.min())
-        h = (gms.max() - gms.min()) / (2.0 * gm_mean)
+        gm_mean = float(gms.mean())
+        h = abs(harmonic_amplitude(t[pick], gms, omega_e)) / gm_mean
         w0 = 2.0 * math.pi / t_roll * math.sqrt(gm_mean / part.gm)
         roll = ds["roll"].values
         rows.append((float(r), u, t_roll, zeta, gm_mean, h, w0, omega_e / w0,

@@ -204,15 +204,15 @@ def default_prop_position(ship: ShipConfig) -> tuple[float, float, float]:
 
     The hub of ``configs/propulsion/ropax_twin_screw.yaml`` scaled with the hull: x at
     -83.8037 / 180 Lpp from midships (84.5 m aft of the reference ship's CG), y at 5.4 / 28 B,
-    its height above the keel 3.478 / 6.6 T (for the reference ro-pax exactly that hub,
-    (-84.5, 5.4, -9.6) from its CG). Used by the
+    its height above the keel 2.6 / 6.6 T (4.0 m below the waterline at T 6.6 m); for the
+    reference ro-pax that hub, (-84.5, 5.4, -10.478) from its CG. Used by the
     seakeeping model alone (the thrust's moments); the coupled plant takes its propulsion
     config's hub.
     """
     h = ship.hull
     x = -83.8037 / 180.0 * h.lpp
     y = 5.4 / 28.0 * h.beam
-    z = 3.478 / 6.6 * h.draft
+    z = 2.6 / 6.6 * h.draft
     cg = ship.mass.cg
     return (x - cg[0], y - cg[1], z - cg[2])
 
@@ -237,7 +237,8 @@ def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
         the thrust lines. Default :func:`default_prop_position` (the coupled plant passes its
         propulsion config's hub).
     mesh : HullMesh, optional
-        Hull mesh (default: the ship's parametric hull at its configured resolution).
+        Hull mesh (default: the ship's hull, :func:`physics.hull.forms.hull_mesh`, at its
+        configured resolution).
     db : xarray.Dataset, optional
         Hydrodynamic database (default: the committed or cached one of ``ship``).
     free_dofs : sequence of 6 bool

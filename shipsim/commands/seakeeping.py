@@ -45,7 +45,7 @@ def register(subparsers) -> None:
                    help="wave amplitude of the RAO runs [m] (small: the model is non-linear)")
     v.add_argument("--speeds", type=float, nargs="+", default=[0.0, 24.0], metavar="KN",
                    help="ship speeds of the RAO runs [kn] (within the seakeeping config's "
-                        "resistance curve)")
+                        "resistance curve; give the ship file before --speeds)")
     v.add_argument("--ar-speed", type=float, default=20.0, metavar="KN",
                    help="ship speed of the added-resistance runs [kn]")
     v.add_argument("--quick", action="store_true",

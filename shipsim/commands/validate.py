@@ -37,7 +37,8 @@ def run(args: argparse.Namespace) -> int:
         if unknown:
             raise ValueError(f"--cases {' '.join(unknown)}: unknown; cases: {', '.join(CASES)}")
     results = run_validation(args.out, quick=args.quick, cases=args.cases)
-    command = "shipsim validate" + (" --quick" if args.quick else "")
+    command = "shipsim validate" + (" --quick" if args.quick else "") + \
+        (f" --cases {' '.join(args.cases)}" if args.cases else "")
     path = write_report(results, args.out, quick=args.quick, command=command)
     failed = [(r.name, c) for r in results for c in r.checks if c.passed is False]
     for r in results:

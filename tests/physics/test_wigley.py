@@ -103,3 +103,34 @@ def test_hull_form_and_mesh_file_go_together(data):
 
     with pytest.raises((ConfigError, ValueError), match="form"):
         from_mapping(HullFormConfig, {"lpp": L, "beam": B, "depth": 10.0, "draft": T, **data})
+
+
+@pytest.mark.parametrize("offset, match", [((50.0, 0.0, 0.0), "middle"),
+                                           ((0.0, 5.0, 0.0), "centre plane"),
+                                           ((0.0, 0.0, 1.0), "keel")])
+def test_misplaced_mesh_file_is_refused(offset, match):
+    mf = load(ShipConfig, "ships/wigley_mesh.yaml")
+    with pytest.raises(MeshError, match=match):
+        hull_mesh(dataclasses.replace(mf.hull, mesh_file_offset=offset))
+
+
+def test_mesh_file_hull_keeps_its_panels_at_every_fidelity():
+    from physics.config.scenario import FidelityConfig
+    from physics.plant.model import fidelity_mesh
+    from ship_env import TRAINING_FIDELITY
+
+    mf = load(ShipConfig, "ships/ropax_mesh.yaml")
+    assert fidelity_mesh(mf, TRAINING_FIDELITY) is None       # the file's panels
+    with pytest.raises(ValueError, match="mesh_scale"):
+        fidelity_mesh(mf, dataclasses.replace(FidelityConfig(), mesh_scale=0.5))
+    par = load(ShipConfig, "ships/ropax.yaml")
+    assert fidelity_mesh(par, TRAINING_FIDELITY).n_faces < hull_mesh(par.hull, par.mesh).n_faces
+
+
+def test_default_thrust_line_is_the_reference_plants_hub():
+    from physics.config.propulsion import PropulsionConfig
+    from physics.seakeeping.ship import default_prop_position
+
+    hub = load(PropulsionConfig, "propulsion/ropax_twin_screw.yaml").propeller.position
+    np.testing.assert_allclose(default_prop_position(load(ShipConfig, "ships/ropax.yaml")), hub,
+                               atol=0.01)
