@@ -540,6 +540,25 @@ def _interval_text(name: str, row: dict[str, Any]) -> str:
     return f"{_fmt(mean)} [{_fmt(lo)}, {_fmt(hi)}]"
 
 
+def tick_label(label: str, width: int = 14) -> str:
+    """``label`` broken into lines of about ``width`` characters at underscores and spaces.
+
+    Policy names such as ``ppo_pto_pti_head_hs6.5`` are long: side by side under a box plot
+    they would overlap.
+    """
+    name, paren, rest = label.partition(" (")
+    lines, line = [], ""
+    for part in re.split(r"(?<=[_ ])", name):
+        if line and len(line) + len(part) > width:
+            lines.append(line)
+            line = ""
+        line += part
+    lines.append(line)
+    if paren:
+        lines.append("(" + rest)       # a folder suffix of unique_labels on its own line
+    return "\n".join(x.strip() for x in lines)
+
+
 def charge_sustained(result: dict[str, Any], scenario: str, label: str) -> bool:
     """True if ``label`` sustained the charge on every seed of ``scenario``."""
     return bool(np.all(result["per_seed"][(scenario, label)]["charge_sustained"] == 1.0))
@@ -642,8 +661,8 @@ def comparison_figures(result: dict[str, Any], out: str | Path, stem: str = "eva
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
         data = [0.5 * (result["per_seed"][(sc, lab)]["power_std_port"]
                        + result["per_seed"][(sc, lab)]["power_std_stbd"]) for lab in labels]
-        ax[0].boxplot(data, tick_labels=[lab if charge_sustained(result, sc, lab) else f"{lab}*"
-                                         for lab in labels])
+        ax[0].boxplot(data, tick_labels=[
+            tick_label(lab if charge_sustained(result, sc, lab) else f"{lab}*") for lab in labels])
         if not all(charge_sustained(result, sc, lab) for lab in labels):
             ax[0].set_xlabel("* charge not sustained (end SOC beyond +-0.05 of the start, or "
                              "a SOC limit touched)", fontsize=7)

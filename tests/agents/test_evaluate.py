@@ -340,3 +340,12 @@ def test_interval_text_says_when_the_seeds_are_too_few():
     assert _interval_text("power_std_change", row).startswith("1.500 [")
     one = dict(zip(("mean", "ci_low", "ci_high"), summarise(np.array([2.0])), strict=True))
     assert _interval_text("fuel", {**one, "n_seeds": 1}) == "2.000 (n = 1: no interval)"
+
+
+def test_box_plot_labels_are_wrapped():
+    from agents.evaluate import tick_label
+
+    assert tick_label("ppo_pto_pti_head_hs6.5*") == "ppo_pto_pti_\nhead_hs6.5*"
+    assert tick_label("PI governor") == "PI governor"
+    assert tick_label("ppo_pto_pti_voyage (run_a/best)") == "ppo_pto_pti_\nvoyage\n(run_a/best)"
+    assert all(len(line) <= 14 for line in tick_label("ppo_setpoint_head_hs6.5").split("\n"))
