@@ -230,16 +230,28 @@ def parametric_roll_case(out: Path, quick: bool) -> CaseResult:
     ds = mathieu_sweep(ratios, amplitude=0.8, duration=200.0 if quick else 300.0,
                        mesh_scale=0.5 if quick else 1.0)
     plot_mathieu_sweep(ds, out / "parametric_roll.png")
+    from physics.seakeeping.mathieu import band_edges, mathieu_curve
+
     checks = []
-    margin = float(ds.attrs["judged_margin"])
-    for i, r in enumerate(ds["ratio_wave"].values):
+    margin = float(ds.attrs["edge_margin"])
+    x = ds["ratio_wave"].values
+    fine = np.linspace(x.min(), x.max(), 2001)
+    pred_edges = band_edges(fine, mathieu_curve(ds, fine))
+    meas_edges = band_edges(x, ds["sigma_model"].values)
+    # the model's edges are interpolated between the sweep's points: coarser in --quick
+    edge_tol = 0.08 if quick else 0.05
+    for name, pred, meas in zip(("lower", "upper"), pred_edges, meas_edges, strict=True):
+        checks.append(Check(f"{name} edge of the unstable band, omega_e / w0", meas, pred,
+                            f"{edge_tol:g}", "-",
+                            bool(math.isfinite(meas) and abs(meas - pred) <= edge_tol),
+                            "the model's: the zero crossing of its growth rates between the "
+                            "sweep's points"))
+    for i, r in enumerate(x):
         pred, meas = float(ds["sigma_mathieu"][i]), float(ds["sigma_model"][i])
         label = f"roll growth rate at omega_e / w0 = {r:.3f}"
-        if abs(pred) < margin:
-            checks.append(Check(label, meas, pred,
-                                "not judged", "1/s", None,
-                                f"Mathieu's rate is within {margin} 1/s of zero: the band's "
-                                "edge"))
+        if min(abs(r - e) for e in pred_edges if math.isfinite(e)) < margin:
+            checks.append(Check(label, meas, pred, "not judged", "1/s", None,
+                                f"within {margin} of a band edge of Mathieu's equation"))
             continue
         same_sign = math.isfinite(meas) and (pred > 0) == (meas > 0)
         close = math.isfinite(meas) and (pred < 0 or abs(meas - pred) <= 0.005 + 0.3 * abs(pred))

@@ -34,17 +34,59 @@ import xarray as xr
 
 from physics.constants import G
 
-__all__ = ["mathieu_growth_rate", "mathieu_sweep", "plot_mathieu_sweep", "envelope_growth_rate"]
+__all__ = ["mathieu_growth_rate", "mathieu_sweep", "plot_mathieu_sweep", "envelope_growth_rate",
+           "band_edges", "mathieu_curve"]
 
-JUDGED_MARGIN = 0.003
-"""Growth rates within this of zero [1/s] are at the band's edge, where neither sign is
-asserted (the first-order theory's error there is of that size)."""
+EDGE_MARGIN = 0.05
+"""Distance in encounter-frequency ratio [-] from a band edge of Mathieu's equation within which
+a sweep point's growth rate is not judged: the rate changes sign there, and the edge itself is
+uncertain by about this much (the roll frequency from a decay fit, GM's higher harmonics on
+the wave). The edges are compared on their own (:func:`band_edges`)."""
 
 
 def mathieu_growth_rate(omega_e: float, w0: float, h: float, zeta: float) -> float:
     """Growth rate [1/s] of the damped Mathieu equation's first region (module docstring)."""
     detune = omega_e / (2.0 * w0) - 1.0
     return w0 * math.sqrt(max((h / 4.0) ** 2 - detune**2, 0.0)) - zeta * w0
+
+
+def mathieu_curve(ds: xr.Dataset, ratios: np.ndarray, h=None) -> np.ndarray:
+    """Mathieu's growth rate [1/s] at ``ratios`` (encounter over roll frequency on the wave).
+
+    The coefficients (``w0``, ``zeta``, and ``h`` unless given) are interpolated between the
+    sweep's points, as they vary a little with the speed.
+    """
+    x = ds["ratio_wave"].values
+    order = np.argsort(x)
+    xs = x[order]
+    w0 = np.interp(ratios, xs, ds["w0"].values[order])
+    zeta = np.interp(ratios, xs, ds["zeta"].values[order])
+    hh = np.interp(ratios, xs, ds["h"].values[order]) if h is None else np.broadcast_to(
+        h, np.shape(ratios))
+    return np.array([mathieu_growth_rate(r * w, w, a, z)
+                     for r, w, a, z in zip(ratios, w0, hh, zeta, strict=True)])
+
+
+def band_edges(ratios: np.ndarray, rates: np.ndarray) -> tuple[float, float]:
+    """Lower and upper edge [-] of the unstable band: the zero crossings of ``rates`` [1/s].
+
+    Linear interpolation between the points where the rate changes sign, around the largest
+    rate; NaN for an edge with no sign change on its side.
+    """
+    order = np.argsort(ratios)
+    x, y = np.asarray(ratios, float)[order], np.asarray(rates, float)[order]
+    i = int(np.nanargmax(y))
+    if not y[i] > 0:
+        return math.nan, math.nan
+
+    def cross(j0, j1):
+        return float(x[j0] + (x[j1] - x[j0]) * y[j0] / (y[j0] - y[j1]))
+
+    lo = next((cross(j, j + 1) for j in range(i - 1, -1, -1) if y[j] <= 0 < y[j + 1]),
+              math.nan)
+    hi = next((cross(j, j + 1) for j in range(i, x.size - 1) if y[j] > 0 >= y[j + 1]),
+              math.nan)
+    return lo, hi
 
 
 def envelope_growth_rate(t: np.ndarray, roll: np.ndarray, period: float, *,
@@ -146,7 +188,7 @@ def mathieu_sweep(ratios, *, ship=None, seakeeping=None, amplitude: float = 0.8,
                       coords={"ratio": ("ratio", a[:, 0], {"units": "-"})},
                       attrs={"h_quasi_static": h_qs, "wave_amplitude_m": amplitude,
                              "wavelength_m": lpp, "duration_s": duration,
-                             "judged_margin": JUDGED_MARGIN, "mesh_scale": mesh_scale})
+                             "edge_margin": EDGE_MARGIN, "mesh_scale": mesh_scale})
 
 
 def plot_mathieu_sweep(ds: xr.Dataset, path) -> None:
@@ -162,19 +204,11 @@ def plot_mathieu_sweep(ds: xr.Dataset, path) -> None:
     order = np.argsort(x)
     xs = x[order]
     fine = np.linspace(xs[0] - 0.05, xs[-1] + 0.05, 301)
-
-    def curve(h):
-        # the coefficients vary a little with the speed: interpolated between the runs
-        w0 = np.interp(fine, xs, ds["w0"].values[order])
-        zeta = np.interp(fine, xs, ds["zeta"].values[order])
-        return [mathieu_growth_rate(r * w, w, hh, z)
-                for r, w, hh, z in zip(fine, w0, np.broadcast_to(h, fine.shape), zeta,
-                                       strict=True)]
-
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    ax.plot(fine, curve(np.interp(fine, xs, ds["h"].values[order])), "-", color="C0",
+    ax.plot(fine, mathieu_curve(ds, fine), "-", color="C0",
             label="Mathieu, the model's GM swing and damping")
-    ax.plot(fine, curve(ds.attrs["h_quasi_static"]), "--", color="C0", alpha=0.6,
+    ax.plot(fine, mathieu_curve(ds, fine, h=ds.attrs["h_quasi_static"]), "--", color="C0",
+            alpha=0.6,
             label=f"Mathieu, quasi-static GM swing (h {ds.attrs['h_quasi_static']:.3f})")
     ax.plot(xs, ds["sigma_model"].values[order], "o", color="C3",
             label="6-DoF model, roll envelope")
