@@ -8,12 +8,12 @@ env:
   episode_length: null
   fidelity:
     mesh_scale: 0.5
-    mesh: null                  # the ship config's mesh (x mesh_scale)
+    mesh: null
     n_components: 40
     engine_model: mean_value
     motion_dt: 0.5
-    pressure_quadrature: null   # the seakeeping config's (edge midpoints)
-    engine_substep: null        # the engine model's (0.004 s)
+    pressure_quadrature: null
+    engine_substep: null
     propulsion_substeps: 5
   reward:
     load: 1.0
@@ -23,6 +23,7 @@ env:
     termination: 100.0
     load_scale: 0.05
     load_time_constant: 300.0
+    soc_price: 0.0
     soc_target: null
   observations:
   - engine_speed_port
@@ -61,6 +62,7 @@ env:
   max_machine_torque: 1.0
   machine_action: tracking
   available_speed_margin: 0.0
+  domain: null
   terminate_on_soc: false
   soc_limits: null
   settle: 120.0

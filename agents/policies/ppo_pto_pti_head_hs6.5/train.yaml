@@ -8,9 +8,12 @@ env:
   episode_length: null
   fidelity:
     mesh_scale: 0.5
+    mesh: null
     n_components: 40
     engine_model: mean_value
     motion_dt: 0.5
+    pressure_quadrature: null
+    engine_substep: null
     propulsion_substeps: 5
   reward:
     load: 1.0
@@ -20,6 +23,7 @@ env:
     termination: 100.0
     load_scale: 0.05
     load_time_constant: 300.0
+    soc_price: 0.0
     soc_target: null
   observations: null
   wave_preview: []
@@ -30,6 +34,7 @@ env:
   max_machine_torque: 1.0
   machine_action: tracking
   available_speed_margin: 0.0
+  domain: null
   terminate_on_soc: false
   soc_limits: null
   settle: 120.0
@@ -40,6 +45,7 @@ n_envs: 12
 extra_scenarios:
 - scenarios/head_hs6.5.yaml
 parallel: false
+residual: null
 total_timesteps: 400000
 seed: 10
 torch_threads: 1
