@@ -303,11 +303,13 @@ def engine_case(out: Path, quick: bool) -> CaseResult:
     from physics.engine.model import Engine
     from physics.engine.reference import CLASS_RANGES
     from physics.engine.scenarios import mean_value_error_steady
-    from physics.engine.testbed import dynamometer_run, propeller_law, steady_states
+    from physics.engine.testbed import dynamometer_run, propeller_law
 
     cycle = Engine.from_file(model="cycle")
     loads = (0.25, 0.5, 1.0) if quick else (0.25, 0.5, 0.75, 0.85, 1.0)
-    points = steady_states(cycle, loads, t_end=30.0)
+    mv = Engine.from_file(model="mean_value")
+    # the cycle model's steady points, and the mean-value model at the same speed and fuel
+    points, rows = mean_value_error_steady(cycle, mv, loads=loads, t_end=30.0)
     checks = []
     keys = (("sfoc_g_kwh", "sfoc", 0.0, 1.0, "g/kWh"), ("charge_air_bar_abs", "p_im", 0.0,
                                                          1e-5, "bar"),
@@ -325,8 +327,6 @@ def engine_case(out: Path, quick: bool) -> CaseResult:
     spread = (max(boost) - min(boost)) / np.mean(boost)
     checks.append(Check("boost spread over four starts at 49 % load", spread, 0.0, "0.5 %",
                         "-", bool(spread <= 0.005), "one steady state from any start"))
-    mv = Engine.from_file(model="mean_value")
-    _, rows = mean_value_error_steady(cycle, mv, loads=loads)
     for key, label in (("torque", "brake torque"), ("sfoc", "SFOC"), ("p_im", "boost")):
         worst = max(abs(r[key]) for r in rows)
         checks.append(Check(f"mean-value against cycle model: {label}, largest error", worst,

@@ -24,11 +24,10 @@ interpolation in the kernels. The compressor table's second coordinate is the he
 ``y = psi_n / N_n^2`` (head over the square of speed, the fan-law similarity variable), not the
 head itself: every speed line then has its shut-off at the same column (``y = H0``), and
 interpolating between two speed lines never mixes a point on one line with a point beyond the
-other's shut-off. (On a (speed, head) grid it did: between the lines 0.5 and 0.6 the
-interpolated flow and efficiency fell together into a false low-efficiency region where a
-second, stable turbocharger match existed, and the engine settled at 49 % load in one of two
-states depending on its start.) A user compressor map (.npz, normalised speed and head) is
-resampled onto the same grid after checking that it covers the design point.
+other's shut-off (on a (speed, head) grid that makes a false low-efficiency region between the
+lines, in which the turbocharger can find a second stable match). A user compressor map (.npz,
+normalised speed and head) is resampled onto the same grid after checking that it covers the
+design point.
 """
 
 from __future__ import annotations
@@ -44,7 +43,7 @@ from physics.engine import layout as L
 __all__ = [
     "K_COMP", "KG_TURB", "SURGE_EXP", "CP_TURB", "T_STD", "P_STD", "generic_compressor_map",
     "load_compressor_map", "check_compressor_map", "generic_turbine_map", "compressor_point",
-    "turbine_point", "compressor_grid", "compressor_heads", "turbine_grid", "surge_flows",
+    "turbine_point", "compressor_grid", "compressor_points", "turbine_grid", "surge_flows",
 ]
 
 K_COMP = 0.4 / 1.4
@@ -68,10 +67,11 @@ def compressor_grid():
     return np.linspace(L.CN_0, L.CN_1, L.N_CN), np.linspace(L.CH_0, L.CH_1, L.N_CH)
 
 
-def compressor_heads():
-    """Normalised head psi_n [-] of every table point, (N_CN, N_CH): y N_n^2 on each line."""
+def compressor_points():
+    """Normalised speed N_n and head psi_n = y N_n^2 [-] of every table point, (N_CN, N_CH)."""
     n, y = compressor_grid()
-    return y[None, :] * n[:, None] ** 2
+    nn = np.broadcast_to(n[:, None], (L.N_CN, L.N_CH))
+    return nn, y[None, :] * nn**2
 
 
 def turbine_grid():
@@ -95,9 +95,8 @@ def generic_compressor_map():
     surge_k : float
         Surge-line coefficient K of ``psi_n = K phi_n^SURGE_EXP`` [-].
     """
-    n, _ = compressor_grid()
-    nn = np.broadcast_to(n[:, None], (L.N_CN, L.N_CH))
-    flow = _generic_speed_line(nn, compressor_heads())
+    nn, heads = compressor_points()
+    flow = _generic_speed_line(nn, heads)
     rho = flow / (0.95 * nn)
     eta = np.clip(1.0 - 0.6 * (rho - 1.0) ** 2 - 0.25 * (nn - 0.9) ** 2, 0.3, 1.0)
     phi_s = _SURGE_FLOW_AT_DESIGN_SPEED
@@ -139,7 +138,7 @@ def surge_flows(flow, surge_k):
     ``flow`` is the (N_CN, N_CH) normalised flow table; a line is scanned from low to high head
     and the surge point is the last head whose flow still lies right of the parabola.
     """
-    heads = compressor_heads()
+    _, heads = compressor_points()
     out = np.empty(flow.shape[0])
     for i in range(flow.shape[0]):
         h = heads[i]
@@ -173,10 +172,9 @@ def load_compressor_map(path):
     check_compressor_map(speed, head, flow, name=f"compressor map {path}")
     from scipy.interpolate import RegularGridInterpolator
 
-    n, _ = compressor_grid()
-    nn = np.broadcast_to(n[:, None], (L.N_CN, L.N_CH))
+    nn, heads = compressor_points()
     pts = np.stack([np.clip(nn, speed.min(), speed.max()),
-                    np.clip(compressor_heads(), head.min(), head.max())], axis=-1)
+                    np.clip(heads, head.min(), head.max())], axis=-1)
     fi = RegularGridInterpolator((speed, head), flow)(pts)
     ei = RegularGridInterpolator((speed, head), eff)(pts)
     return fi, ei, surge_k

@@ -177,7 +177,7 @@ def compressor_map_lines(ds: xr.Dataset):
     else:
         flow, _, surge_k = turbomaps.generic_compressor_map()
     n, _ = turbomaps.compressor_grid()
-    heads = turbomaps.compressor_heads()
+    _, heads = turbomaps.compressor_points()
     head_d = comp["design_pressure_ratio"] ** turbomaps.K_COMP - 1.0
     m_d = comp["design_corrected_flow"]
 

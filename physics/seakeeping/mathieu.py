@@ -143,7 +143,7 @@ def mathieu_sweep(ratios, *, ship=None, seakeeping=None, amplitude: float = 0.8,
     crest, trough = gm_on_wave(mesh, mass, cg, wavelength=lpp, height=2 * amplitude,
                                rho=ship.water_density)
     h_qs = (trough - crest) / (trough + crest)
-    sm0, p0 = build_ship_motions(ship, sk, speed=0.0, mesh=mesh)
+    sm0, _ = build_ship_motions(ship, sk, speed=0.0, mesh=mesh)
     t_roll0, _, _ = decay_test(sm0, "roll", math.radians(2.0), 150.0)
     w_calm0 = 2.0 * math.pi / t_roll0
     rows = []

@@ -99,11 +99,14 @@ def _gz(args) -> int:
 
     from physics.atomic import save_figure
     from physics.hull.equilibrium import gz_curve
-    from physics.hull.forms import hull_mesh
+    from physics.hull.forms import hull_mesh, resolution_applies
 
     cfg = _load(args.ship)
     if not 0 < args.max_heel <= 90:
         raise ValueError(f"--max-heel = {args.max_heel} deg must be in 0 < heel <= 90 deg")
+    if args.scale != 1.0 and not resolution_applies(cfg.hull):
+        raise ValueError(f"--scale = {args.scale}: ship '{cfg.name}' has a mesh-file hull, "
+                         "whose panels are the file's; allowed: 1.0")
     mesh = hull_mesh(cfg.hull, cfg.mesh.scaled(args.scale), name=cfg.name)
     heel = np.arange(0.0, args.max_heel + 1e-9, 1.0)
     c = gz_curve(mesh, cfg.mass.mass, cfg.mass.cg, heel, rho=cfg.water_density)

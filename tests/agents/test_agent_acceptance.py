@@ -76,9 +76,8 @@ def test_shipped_policy_beats_peak_shaving_by_15_percent(hs65, policy=POLICY):
     assert _std(hs65[policy]).mean() <= 0.85 * _std(hs65["peak shaving"]).mean()
 
 
-@pytest.mark.xfail(strict=True, reason="not met on the corrected plant: -42.2 % (0.610 vs "
-                   "1.056 MW); -50.8 % on the plant whose compressor map had the false "
-                   "turbocharger match, retrained with the same configs on the corrected one")
+@pytest.mark.xfail(strict=True, reason="not met by the shipped policy: -42.2 % (0.610 vs "
+                   "1.056 MW) over the 600 s sprint")
 def test_shipped_policy_halves_the_fluctuation(hs65, policy=POLICY):
     """The sprint policy's target, >= 50 % below the PI as the ratio of the mean stds over 600 s
     (a target of the filled-battery sprint, superseded by the voyage protocol). Strict xfail:

@@ -125,10 +125,8 @@ def test_packaged_maps_are_those_of_the_cycle_model():
 def test_steady_state_is_the_same_from_any_start(model, load, cycle, mean_value):
     """One steady state at a speed and torque, whatever the start: receivers and turbocharger
     from 10 % to 100 % load. Boost, SFOC, exhaust temperature and turbocharger speed agree
-    within 0.5 %. (With the compressor map tabulated over speed and head, interpolation
-    between speed lines across the shut-off head made a false low-efficiency region: at 49 %
-    load the cycle engine settled at 1.79 or 2.01 bar, SFOC 190.4 or 185.5 g/kWh, by its
-    start.)"""
+    within 0.5 % (a false low-efficiency region of the compressor table would let the
+    turbocharger settle in a second match from a low start)."""
     from physics.engine.testbed import dynamometer_run, propeller_law
 
     eng = cycle if model == "cycle" else mean_value

@@ -165,8 +165,7 @@ def test_load_step_with_smoke_limiter(cycle):
     """20 % MCR load step from 50 % MCR against ISO 8528-5 class G2 (and IACS UR M3.2): speed
     dip at most 10 %, back into +-2 % within 5 s (and into +-1 % within 5 s); the smoke limiter
     sets the rack during the turbocharger's lag (measured: 0.29 s, the dip 2.8 %, back into
-    +-1 % in 2.7 s; it acted for over a second while the compressor table's false
-    low-efficiency region slowed the boost at part load, fixed since)."""
+    +-1 % in 2.7 s)."""
     r, m = load_step_test(cycle, governor_params_of(cycle))
     assert m.dip_pct < 10.0
     assert m.recovery_2pct_s < 5.0
