@@ -14,6 +14,7 @@ import sys
 
 from shipsim import __version__
 from shipsim.commands import (
+    campaign,
     compare,
     demo,
     engine,
@@ -33,7 +34,7 @@ from shipsim.commands._args import resolve as resolve_config_arguments
 __all__ = ["main", "build_parser", "plain_text", "COMMANDS"]
 
 COMMANDS = (demo, simulate, compare, waves, hydro, seakeeping, engine, propeller, validate,
-            train, evaluate, tune, policy)
+            train, evaluate, tune, policy, campaign)
 """The sub-command modules, each with a ``register(subparsers)`` function."""
 
 

@@ -151,6 +151,7 @@ class Simulator:
             "calm_water_speed_kn": op.speed / KNOT,
             "calm_water_engine_load": op.engine_load,
             "engine_mcr_kw": float(b.engine.cfg.geometry.rated_power) / 1e3,
+            "rack_max": float(self.scenario.engine.governor.rack_max),
             "roll_period_s": b.particulars.roll_period,
             "engine_model": b.engine.model,
         }
