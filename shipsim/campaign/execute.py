@@ -68,11 +68,12 @@ def _ray(todo, record, stop, address: str | None, workers: int | None) -> dict[s
     t0 = time.perf_counter()
     started = not ray.is_initialized()
     if started:
-        address = address or os.environ.get("RAY_ADDRESS") or None
+        # "local": a new local instance even where a cluster runs on this machine
+        address = address or os.environ.get("RAY_ADDRESS") or "local"
         kw: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
                               "logging_level": "ERROR",
                               "runtime_env": {"env_vars": dict(WORKER_ENV)}}
-        if address is None:
+        if address == "local":
             kw["num_cpus"] = workers or os.cpu_count() or 1
         ray.init(address=address, **kw)
     startup = time.perf_counter() - t0
