@@ -5,6 +5,9 @@
 name: operability
 base_scenario: scenarios/head_hs6.5.yaml
 kind: simulate
+fidelity:            # the full model, multi-rate (ship_env.FULL_FIDELITY)
+  {mesh_scale: 1.0, n_components: 100, engine_model: mean_value, motion_dt: 0.5,
+   pressure_quadrature: edge_midpoint, propulsion_substeps: 5}
 axes:
   sea_state.hs: [2.0, 4.0, 6.0]                 # m
   sea_state.tz: [6.0, 8.0, 10.0, 12.5]          # s
@@ -43,4 +46,4 @@ quick:
   duration: 200.0
   warmup: 40.0
   settle: 60.0
-  fidelity: {mesh_scale: 0.5, n_components: 30}
+  fidelity: {mesh_scale: 0.5, n_components: 30, motion_dt: 0.5, propulsion_substeps: 5}

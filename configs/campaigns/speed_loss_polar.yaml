@@ -6,6 +6,9 @@
 name: speed_loss_polar
 base_scenario: scenarios/head_hs6.5.yaml
 kind: simulate
+fidelity:            # the full model, multi-rate (ship_env.FULL_FIDELITY)
+  {mesh_scale: 1.0, n_components: 100, engine_model: mean_value, motion_dt: 0.5,
+   pressure_quadrature: edge_midpoint, propulsion_substeps: 5}
 axes:
   sea_state.hs: [2.0, 4.0, 6.0]                                       # m
   sea_state.heading_deg: [0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0]  # 180: head seas
@@ -26,4 +29,4 @@ quick:               # the tests' variant: 2 x 3 points, 1 seed, 200 s at a coar
   duration: 200.0
   warmup: 40.0
   settle: 60.0
-  fidelity: {mesh_scale: 0.5, n_components: 30}
+  fidelity: {mesh_scale: 0.5, n_components: 30, motion_dt: 0.5, propulsion_substeps: 5}

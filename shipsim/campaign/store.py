@@ -81,6 +81,8 @@ class ResultsStore:
         else:
             self.out.mkdir(parents=True, exist_ok=True)
             self.group = self._create()
+        # the arrays opened once (each lookup reads their metadata from the store)
+        self._arrays = {name: arr for name, arr in self.group.arrays()}
 
     # -- creation -------------------------------------------------------------------------
 
@@ -148,18 +150,18 @@ class ResultsStore:
 
     def status(self) -> np.ndarray:
         """The status of every run (axes..., seed)."""
-        return np.asarray(self.group["status"][...])
+        return np.asarray(self._arrays["status"][...])
 
     def leave_out(self, run, reason: str) -> None:
         """Mark ``run`` left out (never run) with its reason."""
         idx = tuple(run.index)
-        self.group["error"][idx] = reason
-        self.group["status"][idx] = LEFT_OUT
+        self._arrays["error"][idx] = reason
+        self._arrays["status"][idx] = LEFT_OUT
 
     def record(self, run, result: dict[str, Any]) -> int:
         """Write a finished run's result (status last); returns its status."""
         idx = tuple(run.index)
-        g = self.group
+        g = self._arrays
         failed = "error" in result
         if not failed:
             for name in self.units:
