@@ -64,6 +64,8 @@ class PlantFacts:
     fuel_equivalent: FuelEquivalent  # fuel per J of battery energy drawn / stored [kg/J]
     observation_scales: Mapping[str, float]  # output change of observation +1, per name
     #                                          (the output's unit; wave preview in m)
+    settled_outputs: Mapping[str, float]     # each observed output at the calm-water settled
+    #                                          state (the operating point; not the preview)
 
 
 
@@ -265,7 +267,10 @@ class ShipBatch:
             soc_limits=(float(battery.soc_min), float(battery.soc_max)),
             fuel_equivalent=self.fuel_equivalent,
             observation_scales=MappingProxyType(dict(zip(self.obs_names, map(float, self.scale),
-                                                         strict=True))))
+                                                         strict=True))),
+            settled_outputs=MappingProxyType({
+                name: float(plant.out[col]) for name, col in
+                zip(self.obs_names[:len(self.src)], self.src, strict=True)}))
         self._infos = self._info_table()     # the arrays are kept (written in place)
 
     # ------------------------------------------------------------------------------------------

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from agents.baselines import PIGovernorPolicy
+from agents.evaluate import policy_spec, run_episodes
 from agents.policy import TrainedPolicy
 from agents.train import load_train_config
 from shipsim.cli import main
@@ -222,3 +223,18 @@ def test_cli_rllib_refuses_sac(tiny_config, capsys):
     assert main(["train", str(tiny_config(name="sac.yaml", algorithm="sac")), "--backend",
                  "rllib"]) == 2
     assert "the RLlib backend trains PPO only" in capsys.readouterr().err
+
+
+def test_cli_rllib_trains_the_shipped_voyage_config(ray_session, tmp_path):
+    """The shipped PPO config (train/ppo_pto_pti_voyage.yaml: 12 ships over three speed
+    settings, domain randomisation, the residual on the peak shaving) trains one update
+    (12,288 steps) with RLlib, and its policy evaluates like an SB3 one."""
+    out = tmp_path / "runs"
+    assert main(["train", "train/ppo_pto_pti_voyage.yaml", "--backend", "rllib",
+                 "--total-timesteps", "12288", "--env-runners", "1", "--out", str(out),
+                 "--no-progress"]) == 0
+    run = out / "ppo_pto_pti_voyage"
+    s = json.loads((run / "summary.json").read_text())
+    assert s["total_timesteps"] == 12288
+    h = run_episodes(policy_spec(str(run / "final")), "scenarios/head_hs6.5.yaml", [3], 30.0)
+    assert h["power"].shape[1] == 1 and np.all(np.isfinite(h["power"]))
