@@ -175,6 +175,16 @@ def policy_spec(token: str) -> PolicySpec:
         kw = dataclasses.asdict(peak_shaving_parameters())
         return PolicySpec("peak shaving", lambda v: PeakShavingPolicy.from_env(v, **kw),
                           {"action_mode": "pto_pti"})
+    if token in ("mpc", "mpc_preview"):
+        from agents.baselines.mpc import MPCPolicy, mpc_observations
+        from agents.baselines.mpc_model import load_mpc
+
+        preview = token == "mpc_preview"
+        env = {"action_mode": "pto_pti", "observations": list(mpc_observations())}
+        if preview:
+            env["wave_preview"] = list(load_mpc()[0].preview)
+        return PolicySpec("MPC with preview" if preview else "MPC",
+                          lambda v: MPCPolicy.from_env(v, preview=preview), env)
     from agents.policy import TrainedPolicy
 
     try:

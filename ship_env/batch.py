@@ -66,6 +66,9 @@ class PlantFacts:
     #                                          (the output's unit; wave preview in m)
     settled_outputs: Mapping[str, float]     # each observed output at the calm-water settled
     #                                          state (the operating point; not the preview)
+    battery_capacity: float = math.nan       # energy stored between SOC 0 and 1 [J]
+    battery_power_limits: tuple[float, float] = (math.nan, math.nan)  # charge, discharge [W]
+    hotel_power: float = 0.0                 # hotel load on the bus [W]
 
 
 
@@ -270,7 +273,11 @@ class ShipBatch:
                                                          strict=True))),
             settled_outputs=MappingProxyType({
                 name: float(plant.out[col]) for name, col in
-                zip(self.obs_names[:len(self.src)], self.src, strict=True)}))
+                zip(self.obs_names[:len(self.src)], self.src, strict=True)}),
+            battery_capacity=float(battery.capacity_kwh) * 3.6e6,
+            battery_power_limits=(float(battery.max_charge_power),
+                                  float(battery.max_discharge_power)),
+            hotel_power=float(scenario.propulsion.hotel.power))
         self._infos = self._info_table()     # the arrays are kept (written in place)
 
     # ------------------------------------------------------------------------------------------

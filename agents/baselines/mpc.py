@@ -1,0 +1,395 @@
+"""Model-predictive control of the shaft machines: a receding-horizon QP solved by OSQP.
+
+Control model (per shaft, at the env's control interval dt; identified from the simulator by
+:mod:`agents.baselines.mpc_model`, stored in ``configs/baselines/mpc.yaml``):
+
+- the engine's torque follows the torque its shaft demands with a first-order lag,
+
+      Qe[k+1] = a Qe[k] + (1 - a) D[k],   D[k] = g Qp[k+1] - r M[k],
+
+  where Qp is the propeller shaft torque (the shaft torque meter), g the torque one newton
+  metre of it costs the engine (1 / (gear ratio x gear efficiency) plus the shaft losses'
+  share), M the machine torque (motoring > 0) and r the machine's speed ratio: the governor
+  holds the speed, so within a few tenths of a second the engine supplies whatever the
+  shaft asks for (its PI loop's time constant is about 0.5 s for the reference plant);
+- the engine cannot give more than ``torque_limit`` (its rack stop near the operating point):
+  a soft constraint Qe <= torque_limit + slack, so the controller keeps the demand within what
+  the engine can deliver (beyond it the engine saturates and the shaft slows, which the model
+  does not describe);
+- the battery: SOC[k+1] = SOC[k] - dt omega_m (M_port + M_stbd) / E (machine power at the
+  operating speed omega_m, the battery's energy E; efficiencies and the hotel load are left to
+  the feedback: the QP starts from the measured SOC at every step);
+- the brake power is omega0 Qe, so the cost is the deviation of Qe from its moving mean (the
+  fluctuation; the mean load itself is the engine's, not the battery's).
+
+QP over the horizon (``horizon`` steps) in the machine torques of both shafts:
+
+    min  sum_k sum_s (Qe_s[k+1] - Qm_s)^2 + rho (M_s[k] - M_s[k-1])^2 + lambda slack
+         + q_T (SOC* - SOC[0]) (SOC[0] - SOC[N])
+    s.t. machine torque within its rating (as delivered, the hotel share included),
+         battery power within its charge and discharge limits,
+         SOC within [soc_min + margin, soc_max - margin] (soft),
+         Qe <= torque_limit + slack, slack >= 0,
+
+with the torques scaled by the machine's rated torque at the engine. The disturbance Qp over
+the horizon is predicted linearly (:class:`LinearPredictor`): from its own recent history
+(``mpc``) or with the wave radar's elevations ahead of the bow as well (``mpc_preview``). The
+first move is applied, the rest discarded (receding horizon). OSQP (a maintained sparse QP
+solver, warm-started between steps; its matrices are fixed, only the linear term and the bounds
+change each step) solves it in about a millisecond.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["MPCConfig", "LinearPredictor", "MPCPolicy", "MPC_CONFIG", "mpc_observations"]
+
+MPC_CONFIG = "baselines/mpc.yaml"
+"""The identified control model and the MPC's weights, in the configs folder."""
+
+
+@dataclass(frozen=True)
+class MPCConfig:
+    """The MPC's control model (identified) and weights (``configs/baselines/mpc.yaml``)."""
+
+    horizon: int                     # steps
+    lag: float                       # a, engine-torque pole per control interval [-]
+    load_gain: float                 # g, engine torque per N m of propeller shaft torque [-]
+    torque_limit: float              # engine torque at the rack stop near the operating point [N m]
+    weight_rate: float               # rho, per (rated machine torque)^2 of change
+    weight_limit: float              # lambda, per rated machine torque of limit excess
+    weight_soc: float                # q_T, price of SOC drawn per SOC below the target
+    soc_margin: float                # [-] kept from the battery's SOC limits
+    mean_time_constant: float        # [s] of the moving means (brake torque, shaft torque)
+    preview: tuple[float, ...]       # wave-radar distances ahead of the bow [m] (mpc_preview)
+
+
+def mpc_observations(side_names=("port", "stbd")) -> tuple[str, ...]:
+    """The observations the MPC reads."""
+    out = []
+    for s in side_names:
+        out += [f"engine_speed_{s}", f"brake_power_{s}", f"shaft_torque_{s}",
+                f"machine_torque_{s}", f"fuel_rack_{s}"]
+    return tuple(out) + ("soc",)
+
+
+class LinearPredictor:
+    """Direct multi-step linear forecast of the propeller shaft torque's fluctuation.
+
+    ``Qp[k+j] - Qm = mean[j] + ((f - f_mean) / f_std) @ gain[:, j]``, j = 1..N, with the
+    feature vector f of one shaft: its last ``lags`` shaft-torque fluctuations and, with
+    preview, the last ``preview_lags`` samples of every wave-radar elevation. Fitted by ridge
+    regression on training seeds (:mod:`agents.baselines.mpc_model`).
+    """
+
+    def __init__(self, lags: int, preview_lags: int, f_mean, f_std, mean, gain):
+        self.lags, self.preview_lags = int(lags), int(preview_lags)
+        self.f_mean, self.f_std = np.asarray(f_mean, float), np.asarray(f_std, float)
+        self.mean, self.gain = np.asarray(mean, float), np.asarray(gain, float)
+        if self.gain.shape != (self.f_mean.shape[0], self.mean.shape[0]):
+            raise ValueError(f"predictor gain {self.gain.shape} does not match its "
+                             f"{self.f_mean.shape[0]} features and {self.mean.shape[0]} steps")
+
+    @property
+    def horizon(self) -> int:
+        """Steps predicted."""
+        return self.mean.shape[0]
+
+    def predict(self, features: np.ndarray) -> np.ndarray:
+        """(..., N) forecast from features (..., n_features)."""
+        return self.mean + ((features - self.f_mean) / self.f_std) @ self.gain
+
+    @classmethod
+    def load(cls, path) -> LinearPredictor:
+        """From an ``.npz`` written by :meth:`save` (read with ``allow_pickle=False``)."""
+        with np.load(path, allow_pickle=False) as d:
+            return cls(int(d["lags"]), int(d["preview_lags"]), d["f_mean"], d["f_std"],
+                       d["mean"], d["gain"])
+
+    def save(self, path) -> None:
+        """Write the predictor as plain arrays."""
+        from physics.atomic import atomic_path
+
+        with atomic_path(path) as tmp, open(tmp, "wb") as f:
+            np.savez(f, lags=self.lags, preview_lags=self.preview_lags, f_mean=self.f_mean,
+                     f_std=self.f_std, mean=self.mean, gain=self.gain)
+
+
+class _Problem:
+    """The QP of one ship (fixed matrices, OSQP warm-started)."""
+
+    def __init__(self, cfg: MPCConfig, dt: float, r: float, m_scale: float,
+                 soc_gain: float, with_soc_slack: bool = True):
+        import osqp
+        import scipy.sparse as sp
+
+        n = cfg.horizon
+        a = cfg.lag
+        # Qe[j+1] (scaled) = a^(j+1) Qe0 + sum_i a^(j-i) (1-a) (g Qp_i - r M_i); M = M0 + u
+        idx = np.arange(n)
+        phi = np.where(idx[:, None] >= idx[None, :],
+                       (1.0 - a) * a ** (idx[:, None] - idx[None, :]).clip(0), 0.0)
+        self.phi = phi                               # (n, n): response to a unit demand
+        self.decay = a ** (idx + 1)                  # response to the initial state
+        self.r = r
+        self.n = n
+        # variables: u_p (n), u_s (n), z_p (n), z_s (n), soc slack lo/hi (2) ; scaled units
+        nv = 4 * n + 2
+        self.nv = nv
+        rho, lam, qt = cfg.weight_rate, cfg.weight_limit, cfg.weight_soc
+        g_u = -r * phi                               # dQe/du (both scaled by m_scale)
+        d = sp.diags([np.ones(n), -np.ones(n - 1)], [0, -1], shape=(n, n))
+        block = g_u.T @ g_u + rho * (d.T @ d).toarray()
+        cum = np.tril(np.ones((n, n)))               # SOC[j+1] - SOC0 = -soc_gain * cum @ (u_p+u_s)
+        self.soc_row = soc_gain * np.ones(n)         # SOC[N] - SOC0 = -soc_row @ (u_p + u_s)
+        P = np.zeros((nv, nv))
+        P[:n, :n] = block
+        P[n:2 * n, n:2 * n] = block
+        sr = self.soc_row
+        big = 1e3 if with_soc_slack else 0.0
+        P[4 * n, 4 * n] = P[4 * n + 1, 4 * n + 1] = big
+        self.g_u = g_u
+        self.lam = lam
+        self.qt = qt
+        self.rho = rho
+        # constraints: u bounds (2n), battery power (n), SOC (n, soft with the two slacks),
+        # torque limit (2n, soft), slacks >= 0 (2n + 2)
+        eye = np.eye(n)
+        zero = np.zeros((n, n))
+        rows = [
+            np.hstack([eye, zero, zero, zero, np.zeros((n, 2))]),
+            np.hstack([zero, eye, zero, zero, np.zeros((n, 2))]),
+            np.hstack([eye, eye, zero, zero, np.zeros((n, 2))]),
+            np.hstack([-soc_gain * cum, -soc_gain * cum, zero, zero,
+                       np.column_stack([np.ones(n), -np.ones(n)])]),
+            np.hstack([g_u, zero, -eye, zero, np.zeros((n, 2))]),
+            np.hstack([zero, g_u, zero, -eye, np.zeros((n, 2))]),
+            np.hstack([np.zeros((2 * n + 2, 2 * n)), np.eye(2 * n + 2)]),
+        ]
+        A = np.vstack(rows)
+        self.m = A.shape[0]
+        self.solver = osqp.OSQP()
+        self.solver.setup(P=sp.csc_matrix(np.triu(P)), q=np.zeros(nv), A=sp.csc_matrix(A),
+                          l=-np.inf * np.ones(self.m), u=np.inf * np.ones(self.m),
+                          verbose=False, polishing=False, eps_abs=1e-5, eps_rel=1e-5,
+                          max_iter=4000, warm_starting=True)
+        self.prev = np.zeros(2)
+
+    def solve(self, qe0, demand, qe_ref, u_prev, u_lo, u_hi, p_lo, p_hi, soc_lo, soc_hi,
+              soc_err, limit):
+        """First move [u_port, u_stbd] (scaled) of the QP at the current state.
+
+        ``qe0`` (2,) engine torques, ``demand`` (2, n) g Qp - r M0 over the horizon,
+        ``qe_ref`` (2,) moving-mean engine torques, ``u_prev`` (2,) last move; bounds in
+        scaled torque (``u_lo``, ``u_hi`` per shaft; ``p_lo``, ``p_hi`` on the sum), SOC
+        change bounds ``soc_lo``, ``soc_hi`` [-], ``soc_err`` = SOC0 - SOC* [-], ``limit``
+        (2,) scaled engine-torque limit.
+        """
+        n = self.n
+        q = np.zeros(self.nv)
+        lo = np.empty(self.m)
+        hi = np.empty(self.m)
+        for s in range(2):
+            c = self.decay * qe0[s] + self.phi @ demand[s] - qe_ref[s]   # Qe - ref at u = 0
+            q[s * n:(s + 1) * n] = self.g_u.T @ c
+            q[s * n] -= self.rho * u_prev[s]
+            q[2 * n + s * n:2 * n + (s + 1) * n] = self.lam
+            lo[s * n:(s + 1) * n] = u_lo[s]
+            hi[s * n:(s + 1) * n] = u_hi[s]
+            base = self.decay * qe0[s] + self.phi @ demand[s]
+            lo[4 * n + s * n:4 * n + (s + 1) * n] = -np.inf
+            hi[4 * n + s * n:4 * n + (s + 1) * n] = limit[s] - base
+        # the battery energy's price: q_T (SOC* - SOC0) per unit of SOC drawn over the
+        # horizon (SOC0 - SOC_N = soc_row @ (u_p + u_s)); a draw below the target costs
+        sr = self.soc_row
+        q[:2 * n] += -self.qt * soc_err * np.concatenate([sr, sr])
+        lo[2 * n:3 * n] = p_lo
+        hi[2 * n:3 * n] = p_hi
+        lo[3 * n:4 * n] = soc_lo
+        hi[3 * n:4 * n] = soc_hi
+        lo[6 * n:] = 0.0
+        hi[6 * n:] = np.inf
+        self.solver.update(q=q, l=lo, u=hi)
+        res = self.solver.solve()
+        x = res.x
+        if x is None or not np.all(np.isfinite(x[:2 * n])):
+            return np.clip(np.zeros(2), u_lo, u_hi), res.info.status
+        return np.array([x[0], x[n]]), res.info.status
+
+
+class Tracker:
+    """Moving means and recent histories of the measurements, the predictor's features.
+
+    One definition for the MPC and for fitting its predictor (:mod:`agents.baselines.mpc_model`):
+    exponential moving means (factor ``alpha`` per step) of the engine and shaft torques, the
+    last shaft-torque fluctuations (shaft torque minus its moving mean) and the last wave-radar
+    elevations. A new episode starts from its first measurement.
+    """
+
+    def __init__(self, n: int, n_preview: int, predictor: LinearPredictor, alpha: float):
+        self.pred = predictor
+        self.alpha = alpha
+        self.lags = max(predictor.lags, predictor.preview_lags, 1)
+        self.qe_mean = self.qp_mean = None
+        self.hist = np.zeros((n, 2, self.lags))
+        self.prev = np.zeros((n, n_preview, self.lags))
+
+    def update(self, qe, qp, prev, starts) -> None:
+        """Take one step's measurements (n, 2), (n, 2), (n, n_preview); ``starts`` (n,)."""
+        if self.qe_mean is None:
+            self.qe_mean, self.qp_mean = qe.copy(), qp.copy()
+        for i in np.flatnonzero(starts):
+            self.qe_mean[i], self.qp_mean[i] = qe[i], qp[i]
+            self.hist[i] = 0.0
+            self.prev[i] = 0.0
+        a = self.alpha
+        self.qe_mean = (1 - a) * self.qe_mean + a * qe
+        self.qp_mean = (1 - a) * self.qp_mean + a * qp
+        self.hist = np.concatenate([self.hist[:, :, 1:], (qp - self.qp_mean)[:, :, None]], 2)
+        if self.prev.shape[1]:
+            self.prev = np.concatenate([self.prev[:, :, 1:], prev[:, :, None]], 2)
+
+    def features(self) -> np.ndarray:
+        """(n, 2, n_features): per shaft its last ``lags`` fluctuations (newest first), then
+        the ``preview_lags`` last samples of every elevation (newest first, the same for both
+        shafts)."""
+        p = self.pred
+        feats = np.stack([self.hist[:, :, -1 - j] for j in range(p.lags)], axis=-1)
+        if p.preview_lags:
+            pv = np.concatenate([self.prev[:, :, -1 - j] for j in range(p.preview_lags)],
+                                axis=-1)
+            feats = np.concatenate([feats, np.repeat(pv[:, None, :], 2, axis=1)], axis=-1)
+        return feats
+
+
+class MPCPolicy:
+    """Receding-horizon MPC of both shaft machines (see the module docstring).
+
+    Built for an env by :meth:`from_env`; ``predict`` has the interface of SB3 models.
+    """
+
+    def __init__(self, cfg: MPCConfig, predictor: LinearPredictor, *, observation_names,
+                 facts, battery_capacity: float, hotel_power: float,
+                 max_charge_power: float, max_discharge_power: float, settled_soc: float):
+        self.cfg = cfg
+        self.pred = predictor
+        if predictor.horizon != cfg.horizon:
+            raise ValueError(f"predictor horizon {predictor.horizon} != horizon {cfg.horizon}")
+        names = list(observation_names)
+        need = list(mpc_observations())
+        need += [f"wave_preview_{d:g}m" for d in cfg.preview] if predictor.preview_lags else []
+        missing = [o for o in need if o not in names]
+        if missing:
+            raise ValueError(f"the MPC needs the observations {', '.join(missing)}")
+        self.idx = {o: names.index(o) for o in need}
+        self.facts = facts
+        sc, ref = facts.observation_scales, facts.settled_outputs
+        self.scale = {o: sc[o] for o in need}
+        self.ref = {o: ref.get(o, 0.0) for o in need}
+        self.dt = facts.control_interval
+        self.r = facts.machine_speed_ratio
+        self.w_m = facts.machine_speed_ratio * facts.setpoint_speed     # machine speed [rad/s]
+        self.m_rated = facts.machine_rated_torque
+        self.m_scale = self.r * self.m_rated                           # engine-side [N m]
+        self.torque_per_action = facts.torque_per_action
+        if not math.isfinite(self.torque_per_action):
+            raise ValueError("the MPC needs machine_action 'rated' (a fixed torque per action)")
+        self.m0 = np.array([ref["machine_torque_port"], ref["machine_torque_stbd"]])
+        self.E = battery_capacity
+        self.hotel = hotel_power
+        self.p_ch, self.p_dis = max_charge_power, max_discharge_power
+        self.soc_target = settled_soc
+        lo, hi = facts.soc_limits
+        self.soc_band = (lo + cfg.soc_margin, hi - cfg.soc_margin)
+        soc_gain = self.dt * self.w_m * self.m_rated / self.E          # per scaled torque step
+        self.soc_gain = soc_gain
+        self.problems: list[_Problem] = []
+        self._soc_gain = soc_gain
+        self.alpha = min(1.0, self.dt / cfg.mean_time_constant)
+        self._state = None
+        self.solve_times: list[float] = []
+
+    @classmethod
+    def from_env(cls, env, cfg: MPCConfig | None = None, predictor=None, preview=False):
+        """The MPC for a vector env (its facts and plant nameplate)."""
+        from agents.baselines.mpc_model import load_mpc
+
+        core = env.unwrapped
+        if core.config.machine_action != "rated":
+            raise ValueError("the MPC needs machine_action 'rated'")
+        if cfg is None or predictor is None:
+            cfg0, pred0, pred_prev = load_mpc()
+            cfg = cfg or cfg0
+            predictor = predictor or (pred_prev if preview else pred0)
+        f = core.plant_facts
+        return cls(cfg, predictor, observation_names=core.observation_names, facts=f,
+                   battery_capacity=f.battery_capacity, hotel_power=f.hotel_power,
+                   max_charge_power=f.battery_power_limits[0],
+                   max_discharge_power=f.battery_power_limits[1],
+                   settled_soc=f.settled_outputs["soc"])
+
+    def _value(self, obs, name):
+        return obs[:, self.idx[name]] * self.scale[name] + self.ref[name]
+
+    def reset(self, n: int) -> None:
+        """Fresh moving means, histories and solvers for ``n`` ships."""
+        self.problems = [_Problem(self.cfg, self.dt, 1.0, self.m_scale, self._soc_gain)
+                         for _ in range(n)]
+        n_prev = len(self.cfg.preview) if self.pred.preview_lags else 0
+        self._state = {"track": Tracker(n, n_prev, self.pred, self.alpha),
+                       "u": np.zeros((n, 2))}
+
+    def measurements(self, obs):
+        """(engine torque, shaft torque, SOC, preview) [N m, N m, -, m] of a batch."""
+        v = self._value
+        w = np.stack([v(obs, "engine_speed_port"), v(obs, "engine_speed_stbd")], 1)
+        p = np.stack([v(obs, "brake_power_port"), v(obs, "brake_power_stbd")], 1)
+        qp = np.stack([v(obs, "shaft_torque_port"), v(obs, "shaft_torque_stbd")], 1)
+        prev = (np.stack([v(obs, f"wave_preview_{d:g}m") for d in self.cfg.preview], 1)
+                if self.pred.preview_lags else np.zeros((obs.shape[0], 0)))
+        return p / w, qp, v(obs, "soc"), prev
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        """(action, None) for a batch of observations (n_env, n_obs) or one (n_obs,)."""
+        import time
+
+        obs = np.asarray(observation, float)
+        single = obs.ndim == 1
+        obs = obs[None] if single else obs
+        n = obs.shape[0]
+        if self._state is None or len(self.problems) != n:
+            self.reset(n)
+        st = self._state
+        starts = np.zeros(n, bool) if episode_start is None else np.asarray(episode_start, bool)
+        st["u"][starts] = 0.0
+        qe, qp, soc, prev = self.measurements(obs)
+        tr = st["track"]
+        tr.update(qe, qp, prev, starts)
+        forecast = tr.qp_mean[:, :, None] + self.pred.predict(tr.features())   # (n, 2, N)
+        g, ms = self.cfg.load_gain, self.m_scale
+        demand = (g * forecast - self.r * self.m0[None, :, None]) / ms
+        # machine torque bounds (delivered, at the machine), in scaled engine torque
+        u_lo = (-self.m_rated - self.m0) / self.m_rated
+        u_hi = (self.m_rated - self.m0) / self.m_rated
+        p_unit = self.w_m * self.m_rated                     # battery power per scaled step
+        pb0 = self.hotel + self.w_m * self.m0.sum()          # battery power at u = 0 [W]
+        p_lo = (-self.p_ch - pb0) / p_unit
+        p_hi = (self.p_dis - pb0) / p_unit
+        actions = np.zeros((n, 2))
+        for i in range(n):
+            soc_lo = np.full(self.cfg.horizon, self.soc_band[0] - soc[i])
+            soc_hi = np.full(self.cfg.horizon, self.soc_band[1] - soc[i])
+            t0 = time.perf_counter()
+            u, _ = self.problems[i].solve(
+                qe[i] / ms, demand[i], tr.qe_mean[i] / ms, st["u"][i], u_lo, u_hi, p_lo,
+                p_hi, soc_lo, soc_hi, soc[i] - self.soc_target,
+                np.full(2, self.cfg.torque_limit / ms))
+            self.solve_times.append(time.perf_counter() - t0)
+            st["u"][i] = u
+            actions[i] = u * self.m_rated / self.torque_per_action
+        actions = np.clip(actions, -1.0, 1.0).astype(np.float32)
+        return (actions[0] if single else actions), None
