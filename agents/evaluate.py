@@ -147,6 +147,8 @@ class PolicySpec:
     factory: Any                 # callable(venv) -> object with predict(obs, ...)
     env: dict[str, Any]          # env keyword arguments of the policy (observations, ...)
     source: Path | None = None   # a trained policy's folder (None: a baseline)
+    prepare: Any = None          # callable(scenario, seeds, duration, fidelity, settle) ->
+    #                              policy, for a policy made for the episodes (hindsight)
 
 
 PEAK_SHAVING_CONFIG = "baselines/peak_shaving.yaml"
@@ -164,8 +166,21 @@ def peak_shaving_parameters():
     return load(PeakShavingConfig, PEAK_SHAVING_CONFIG)
 
 
+@dataclasses.dataclass(frozen=True)
+class _Deferred:
+    """A prepared policy that is built for the evaluation's own env (``factory(venv)``)."""
+
+    factory: Any
+
+
 def policy_spec(token: str) -> PolicySpec:
-    """``pi``, ``peak_shaving``, or a trained policy (folder or shipped name)."""
+    """A policy by its token.
+
+    ``pi``, ``peak_shaving``, ``mpc`` and ``mpc_preview`` (:mod:`agents.baselines.mpc`),
+    ``hindsight`` (the clairvoyant MPC of :func:`agents.bounds.hindsight_mpc`: the achievable
+    row), ``hindsight_open_loop`` (the whole-episode QP replayed open loop,
+    :func:`agents.bounds.hindsight_actions`), or a trained policy (folder or shipped name).
+    """
     from agents.baselines import PeakShavingPolicy, PIGovernorPolicy
 
     if token == "pi":
@@ -175,6 +190,27 @@ def policy_spec(token: str) -> PolicySpec:
         kw = dataclasses.asdict(peak_shaving_parameters())
         return PolicySpec("peak shaving", lambda v: PeakShavingPolicy.from_env(v, **kw),
                           {"action_mode": "pto_pti"})
+    if token == "hindsight":
+        from agents.baselines.mpc import mpc_observations
+        from agents.bounds import hindsight_mpc
+
+        def prepare_mpc(scenario, seeds, duration, fidelity, settle):
+            venv_factory = hindsight_mpc(scenario, seeds, duration, fidelity=fidelity,
+                                         settle=settle)
+            return _Deferred(venv_factory)
+
+        return PolicySpec("hindsight", None,
+                          {"action_mode": "pto_pti", "observations": list(mpc_observations())},
+                          prepare=prepare_mpc)
+    if token == "hindsight_open_loop":
+        from agents.bounds import ReplayPolicy, hindsight_actions
+
+        def prepare(scenario, seeds, duration, fidelity, settle):
+            return ReplayPolicy(hindsight_actions(scenario, seeds, duration,
+                                                  fidelity=fidelity, settle=settle))
+
+        return PolicySpec("hindsight, open loop", None, {"action_mode": "pto_pti"},
+                          prepare=prepare)
     if token in ("mpc", "mpc_preview"):
         from agents.baselines.mpc import MPCPolicy, mpc_observations
         from agents.baselines.mpc_model import load_mpc
@@ -308,7 +344,12 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
                                                                      if v is not None})
     p_mcr = venv.plant_facts.rated_power
     p_limit = OVERLOAD_LIMIT * p_mcr
-    policy = spec.factory(venv)
+    if spec.prepare is not None:
+        policy = spec.prepare(scenario, seeds, duration, fidelity, settle)
+        if isinstance(policy, _Deferred):
+            policy = policy.factory(venv)
+    else:
+        policy = spec.factory(venv)
     obs, info0 = venv.reset(seed=seeds)
     n = len(seeds)
     h = {k: np.zeros((n_steps, n, 2)) for k in ("power", "speed")}

@@ -69,6 +69,7 @@ class PlantFacts:
     battery_capacity: float = math.nan       # energy stored between SOC 0 and 1 [J]
     battery_power_limits: tuple[float, float] = (math.nan, math.nan)  # charge, discharge [W]
     hotel_power: float = 0.0                 # hotel load on the bus [W]
+    machine_efficiencies: tuple[float, float] = (1.0, 1.0)  # motor, generator [-]
 
 
 
@@ -277,7 +278,9 @@ class ShipBatch:
             battery_capacity=float(battery.capacity_kwh) * 3.6e6,
             battery_power_limits=(float(battery.max_charge_power),
                                   float(battery.max_discharge_power)),
-            hotel_power=float(scenario.propulsion.hotel.power))
+            hotel_power=float(scenario.propulsion.hotel.power),
+            machine_efficiencies=(float(machine.efficiency_motor),
+                                  float(machine.efficiency_generator)))
         self._infos = self._info_table()     # the arrays are kept (written in place)
 
     # ------------------------------------------------------------------------------------------

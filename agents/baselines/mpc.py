@@ -46,8 +46,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["MPCConfig", "LinearPredictor", "MPCPolicy", "MPC_CONFIG", "mpc_observations"]
+__all__ = ["MPCConfig", "LinearPredictor", "MPCPolicy", "MPC_CONFIG", "mpc_observations",
+           "battery_bounds", "Tracker"]
 
+SOC_SLACK_WEIGHT = 1.0e8
+"""Weight of the SOC band's slack (per SOC^2, the QP's cost units): the band is soft only so
+that the QP stays feasible when the measured SOC is outside it."""
 MPC_CONFIG = "baselines/mpc.yaml"
 """The identified control model and the MPC's weights, in the configs folder."""
 
@@ -66,6 +70,29 @@ class MPCConfig:
     soc_margin: float                # [-] kept from the battery's SOC limits
     mean_time_constant: float        # [s] of the moving means (brake torque, shaft torque)
     preview: tuple[float, ...]       # wave-radar distances ahead of the bow [m] (mpc_preview)
+
+
+LOSS_MARGIN = 0.05
+"""Share of the battery's power limits kept for what the bounds leave out (the battery's
+internal resistance, the machines' speed changing within an interval)."""
+
+
+def battery_bounds(facts, m0) -> tuple[float, float]:
+    """(low, high) of u_port + u_stbd that keep the battery within its power limits.
+
+    u are the machine-torque changes over the rated torque. The battery delivers the hotel
+    load plus the machines' electrical power: the mechanical power over the motor efficiency
+    when motoring, times the generator efficiency when generating, at the machines' operating
+    speed, with LOSS_MARGIN of the limits kept.
+    """
+    w_m = facts.machine_speed_ratio * facts.setpoint_speed
+    eta_m, eta_g = facts.machine_efficiencies
+    p_ch, p_dis = facts.battery_power_limits
+    k = 1.0 - LOSS_MARGIN
+    hi = eta_m * (k * p_dis - facts.hotel_power) / w_m
+    lo = (-k * p_ch - facts.hotel_power) / (w_m * eta_g)
+    m_sum = float(np.sum(m0))
+    return (lo - m_sum) / facts.machine_rated_torque, (hi - m_sum) / facts.machine_rated_torque
 
 
 def mpc_observations(side_names=("port", "stbd")) -> tuple[str, ...]:
@@ -149,8 +176,7 @@ class _Problem:
         P = np.zeros((nv, nv))
         P[:n, :n] = block
         P[n:2 * n, n:2 * n] = block
-        sr = self.soc_row
-        big = 1e3 if with_soc_slack else 0.0
+        big = SOC_SLACK_WEIGHT if with_soc_slack else 0.0
         P[4 * n, 4 * n] = P[4 * n + 1, 4 * n + 1] = big
         self.g_u = g_u
         self.lam = lam
@@ -214,7 +240,7 @@ class _Problem:
         lo[6 * n:] = 0.0
         hi[6 * n:] = np.inf
         self.solver.update(q=q, l=lo, u=hi)
-        res = self.solver.solve()
+        res = self.solver.solve(raise_error=False)
         x = res.x
         if x is None or not np.all(np.isfinite(x[:2 * n])):
             return np.clip(np.zeros(2), u_lo, u_hi), res.info.status
@@ -254,9 +280,11 @@ class Tracker:
             self.prev = np.concatenate([self.prev[:, :, 1:], prev[:, :, None]], 2)
 
     def features(self) -> np.ndarray:
-        """(n, 2, n_features): per shaft its last ``lags`` fluctuations (newest first), then
-        the ``preview_lags`` last samples of every elevation (newest first, the same for both
-        shafts)."""
+        """(n, 2, n_features): the predictor's features of every shaft.
+
+        Per shaft its last ``lags`` fluctuations (newest first), then the ``preview_lags``
+        last samples of every elevation (newest first, the same for both shafts).
+        """
         p = self.pred
         feats = np.stack([self.hist[:, :, -1 - j] for j in range(p.lags)], axis=-1)
         if p.preview_lags:
@@ -312,6 +340,9 @@ class MPCPolicy:
         self.alpha = min(1.0, self.dt / cfg.mean_time_constant)
         self._state = None
         self.solve_times: list[float] = []
+        self.oracle = None          # (T+1, n, 2) shaft torques known in advance (hindsight)
+        self.oracle_mean = None     # (n, 2) the episodes' mean engine torques (hindsight)
+        self._k = 0
 
     @classmethod
     def from_env(cls, env, cfg: MPCConfig | None = None, predictor=None, preview=False):
@@ -369,23 +400,32 @@ class MPCPolicy:
         qe, qp, soc, prev = self.measurements(obs)
         tr = st["track"]
         tr.update(qe, qp, prev, starts)
-        forecast = tr.qp_mean[:, :, None] + self.pred.predict(tr.features())   # (n, 2, N)
+        if self.oracle is not None:
+            # hindsight: the shaft torque the ships meet over the horizon, known in advance
+            k = min(self._k + 1, self.oracle.shape[0] - 1)
+            idx = np.minimum(np.arange(k, k + self.cfg.horizon), self.oracle.shape[0] - 1)
+            forecast = np.transpose(self.oracle[idx], (1, 2, 0))              # (n, 2, N)
+        else:
+            forecast = tr.qp_mean[:, :, None] + self.pred.predict(tr.features())
+        self._k += 1
+        qe_ref = tr.qe_mean if self.oracle_mean is None else self.oracle_mean
         g, ms = self.cfg.load_gain, self.m_scale
         demand = (g * forecast - self.r * self.m0[None, :, None]) / ms
         # machine torque bounds (delivered, at the machine), in scaled engine torque
         u_lo = (-self.m_rated - self.m0) / self.m_rated
         u_hi = (self.m_rated - self.m0) / self.m_rated
-        p_unit = self.w_m * self.m_rated                     # battery power per scaled step
-        pb0 = self.hotel + self.w_m * self.m0.sum()          # battery power at u = 0 [W]
-        p_lo = (-self.p_ch - pb0) / p_unit
-        p_hi = (self.p_dis - pb0) / p_unit
+        p_lo, p_hi = battery_bounds(self.facts, self.m0)
+        # the actions are clipped at +-1 (the command), the delivered torque is the command
+        # plus the hotel share
+        u_lo = np.maximum(u_lo, -self.torque_per_action / self.m_rated)
+        u_hi = np.minimum(u_hi, self.torque_per_action / self.m_rated)
         actions = np.zeros((n, 2))
         for i in range(n):
             soc_lo = np.full(self.cfg.horizon, self.soc_band[0] - soc[i])
             soc_hi = np.full(self.cfg.horizon, self.soc_band[1] - soc[i])
             t0 = time.perf_counter()
             u, _ = self.problems[i].solve(
-                qe[i] / ms, demand[i], tr.qe_mean[i] / ms, st["u"][i], u_lo, u_hi, p_lo,
+                qe[i] / ms, demand[i], qe_ref[i] / ms, st["u"][i], u_lo, u_hi, p_lo,
                 p_hi, soc_lo, soc_hi, soc[i] - self.soc_target,
                 np.full(2, self.cfg.torque_limit / ms))
             self.solve_times.append(time.perf_counter() - t0)

@@ -1,4 +1,8 @@
-"""``shipsim tune peak-shaving``: tune the rule-based baseline on training seeds.
+"""``shipsim tune peak-shaving|mpc``: tune the rule-based baseline, identify the MPC's model.
+
+``mpc`` runs :func:`agents.baselines.mpc_model.identify` (env runs on training seeds; the
+engine-torque lag model and the disturbance predictors) and writes ``mpc.yaml`` and the
+predictors' ``.npz`` files, by default into ``configs/baselines``.
 
 Runs :func:`agents.baselines.tuning.tune` (a coordinate search over the high-pass time
 constant, the power share, the speed and the SOC gains; candidates that do not sustain the
@@ -26,6 +30,22 @@ def register(subparsers) -> None:
     t.add_argument("--out", default=None,
                    help="YAML to write (default: configs/baselines/peak_shaving.yaml)")
     t.set_defaults(func=_peak_shaving)
+    m = sub.add_parser("mpc", help="identify the MPC's control model and predictors")
+    m.add_argument("--duration", type=float, default=900.0,
+                   help="simulated time per identification run [s] (900)")
+    m.add_argument("--out", default=None,
+                   help="folder to write into (default: configs/baselines)")
+    m.set_defaults(func=_mpc)
+
+
+def _mpc(args) -> int:
+    from agents.baselines.mpc_model import identify
+    from physics.limits import check_duration
+
+    check_duration(args.duration, "--duration")
+    path = identify(args.out, duration=args.duration)
+    print(f"wrote {path} and the predictors beside it")
+    return 0
 
 
 def _peak_shaving(args) -> int:
