@@ -106,6 +106,8 @@ METRICS = {  # name: (unit, description)
     "max_roll": ("deg", "largest roll angle"),
     "power_std_change": ("%", "paired change of brake-power std vs the first policy"),
     "fuel_equivalent_change": ("kg", "paired change of fuel_equivalent vs the first policy"),
+    "hindsight_share": ("%", "share of the hindsight bound's power_std_change (100: as good "
+                             "as the bound; - without a hindsight row)"),
 }
 """The table's metrics (see the module docstring)."""
 
@@ -553,6 +555,15 @@ def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: 
             std = 0.5 * (m["power_std_port"] + m["power_std_stbd"])
             m["power_std_change"] = 100.0 * (std / base_std - 1.0)
             m["fuel_equivalent_change"] = m["fuel_equivalent"] - base["fuel_equivalent"]
+        bound = per_seed.get((sc, HINDSIGHT_LABEL))
+        for spec in specs:
+            m = per_seed[(sc, spec.label)]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                m["hindsight_share"] = (100.0 * m["power_std_change"]
+                                        / bound["power_std_change"] if bound is not None
+                                        else np.full(len(seeds), np.nan))
+        for spec in specs:
+            m = per_seed[(sc, spec.label)]
             for name in METRICS:
                 mean, lo, hi = summarise(m[name])
                 rows.append({"scenario": sc, "policy": spec.label, "metric": name,
@@ -572,7 +583,10 @@ def _fmt(x: float) -> str:
     return f"{x:.3f}" if a < 10 else (f"{x:.1f}" if a < 1000 else f"{x:.0f}")
 
 
-SIGNED_METRICS = frozenset({"power_std_change", "fuel_equivalent_change", "soc_change"})
+SIGNED_METRICS = frozenset({"power_std_change", "fuel_equivalent_change", "soc_change",
+                            "hindsight_share"})
+HINDSIGHT_LABEL = "hindsight"
+"""The label of the hindsight bound's row (``policy_spec("hindsight")``)."""
 """The metrics that may be negative; every other metric is a quantity >= 0."""
 
 

@@ -350,7 +350,8 @@ def summary(cfg: MatrixConfig, records: list[dict[str, Any]],
                        "heading_deg": cell.heading_deg, "speed_kn": cell.speed_kn,
                        "policy": lab, "seed": seed, "power_std_change": float(change[i])}
                 row.update({k: v[i] for k, v in m[lab].items()
-                            if k not in ("power_std_change", "fuel_equivalent_change")})
+                            if k not in ("power_std_change", "fuel_equivalent_change",
+                                         "hindsight_share")})
                 row["fuel_equivalent_change"] = (m[lab]["fuel_equivalent"][i]
                                                  - m[ref]["fuel_equivalent"][i])
                 rows.append(row)

@@ -120,7 +120,8 @@ def evaluate_statistics() -> dict[str, tuple[str, str]]:
 
     out = {"power_std": ("MW", "brake-power std, mean of the engines")}
     out.update({k: v for k, v in METRICS.items()
-                if k not in ("power_std_change", "fuel_equivalent_change")})
+                if k not in ("power_std_change", "fuel_equivalent_change",
+                             "hindsight_share")})
     return out
 
 
