@@ -292,7 +292,8 @@ def hindsight_actions(scenario, seeds, duration, *, fidelity=None, settle=None,
 
 
 def hindsight_mpc(scenario, seeds, duration, *, fidelity=None, settle=None,
-                  iterations: int = HINDSIGHT_ITERATIONS, horizon: int | None = None):
+                  iterations: int = HINDSIGHT_ITERATIONS, horizon: int | None = None,
+                  use_episode_mean: bool = False):
     """The hindsight bound as a clairvoyant MPC: (policy factory, last rollout's record).
 
     The MPC of :mod:`agents.baselines.mpc` whose forecast is the shaft torque the ship meets
@@ -320,7 +321,7 @@ def hindsight_mpc(scenario, seeds, duration, *, fidelity=None, settle=None,
     for _ in range(int(iterations)):
         policy = None
         if oracle is not None:
-            policy = (oracle, mean)
+            policy = (oracle, mean if use_episode_mean else None)
         rec, names, f = _rollout_policy(scenario, seeds, duration, fidelity, settle, cfg, pred,
                                         policy)
         i = {o: names.index(o) for o in names}
@@ -329,6 +330,9 @@ def hindsight_mpc(scenario, seeds, duration, *, fidelity=None, settle=None,
         qe = np.stack([rec[:, :, i[f"brake_power_{s}"]] / rec[:, :, i[f"engine_speed_{s}"]]
                        for s in ("port", "stbd")], 2)
         mean = qe[1:].mean(axis=0)
+
+    if not use_episode_mean:
+        mean = None
 
     def factory(venv):
         pol = MPCPolicy.from_env(venv, cfg=cfg, predictor=pred)

@@ -508,6 +508,23 @@ def summarise(values: np.ndarray) -> tuple[float, float, float]:
     return mean, mean - half, mean + half
 
 
+def _paired_metrics(per_seed, sc: str, labels, n_seeds: int) -> None:
+    """Add the changes against the first policy and the hindsight share to every policy."""
+    base = per_seed[(sc, labels[0])]
+    base_std = 0.5 * (base["power_std_port"] + base["power_std_stbd"])
+    for lab in labels:
+        m = per_seed[(sc, lab)]
+        std = 0.5 * (m["power_std_port"] + m["power_std_stbd"])
+        m["power_std_change"] = 100.0 * (std / base_std - 1.0)
+        m["fuel_equivalent_change"] = m["fuel_equivalent"] - base["fuel_equivalent"]
+    bound = per_seed.get((sc, HINDSIGHT_LABEL))
+    for lab in labels:
+        m = per_seed[(sc, lab)]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            m["hindsight_share"] = (100.0 * m["power_std_change"] / bound["power_std_change"]
+                                    if bound is not None else np.full(n_seeds, np.nan))
+
+
 def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: Sequence[int],
                       *, duration: float = DEFAULT_DURATION, warmup: float = 60.0,
                       parallel: bool = False, fidelity=None, settle: float | None = None,
@@ -548,20 +565,7 @@ def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: 
             per_seed[(sc, spec.label)] = episode_metrics(h, warmup)
             if keep_histories:
                 hists[(sc, spec.label)] = h
-        base = per_seed[(sc, labels[0])]
-        base_std = 0.5 * (base["power_std_port"] + base["power_std_stbd"])
-        for spec in specs:
-            m = per_seed[(sc, spec.label)]
-            std = 0.5 * (m["power_std_port"] + m["power_std_stbd"])
-            m["power_std_change"] = 100.0 * (std / base_std - 1.0)
-            m["fuel_equivalent_change"] = m["fuel_equivalent"] - base["fuel_equivalent"]
-        bound = per_seed.get((sc, HINDSIGHT_LABEL))
-        for spec in specs:
-            m = per_seed[(sc, spec.label)]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                m["hindsight_share"] = (100.0 * m["power_std_change"]
-                                        / bound["power_std_change"] if bound is not None
-                                        else np.full(len(seeds), np.nan))
+        _paired_metrics(per_seed, sc, labels, len(seeds))
         for spec in specs:
             m = per_seed[(sc, spec.label)]
             for name in METRICS:

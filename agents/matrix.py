@@ -357,9 +357,13 @@ def summary(cfg: MatrixConfig, records: list[dict[str, Any]],
                 rows.append(row)
         per_cell.append(entry)
     overall = {}
+    bound = "hindsight" if "hindsight" in labels else None
     for lab in labels[1:]:
         ch = np.array([e["change"][lab] for e in per_cell])
+        share = (float(np.median([100.0 * e["change"][lab] / e["change"][bound]
+                                  for e in per_cell])) if bound is not None else None)
         overall[lab] = {
+            "median_hindsight_share": share,
             "median_change": float(np.median(ch)),
             "cells_worse_than_reference": int(np.sum(ch > 0.0)),
             "cells_not_sustained": int(sum(not e["sustained"][lab] for e in per_cell)),
@@ -421,13 +425,17 @@ def markdown(result: dict[str, Any]) -> str:
                  for lab in others]
         lines.append(f"| {c.hs:g} | {c.tz:g} | {c.heading_deg:g} | {c.speed_kn:g} | "
                      + " | ".join(cells) + " |")
-    lines += ["", "## Summary", "", "| policy | median change [%] | cells worse than "
-              f"{ref} | cells charge not sustained | cells better than |", "|---|---|---|---|---|"]
+    lines += ["", "## Summary", "", "| policy | median change [%] | median share of the "
+              f"hindsight reduction [%] | cells worse than {ref} | cells charge not sustained "
+              "| cells better than |", "|---|---|---|---|---|---|"]
     n = result["n_cells"]
     for lab, o in result["overall"].items():
         better = ", ".join(f"{k}: {v}/{n}" for k, v in o["better_than"].items()) or "-"
-        lines.append(f"| {lab} | {o['median_change']:+.1f} | {o['cells_worse_than_reference']}"
-                     f"/{n} | {o['cells_not_sustained']}/{n} | {better} |")
+        share = o.get("median_hindsight_share")
+        share = "-" if share is None else f"{share:.0f}"
+        lines.append(f"| {lab} | {o['median_change']:+.1f} | {share} | "
+                     f"{o['cells_worse_than_reference']}/{n} | {o['cells_not_sustained']}/{n} "
+                     f"| {better} |")
     lines += ["", "## Left out", ""]
     lines += [f"- {c.name}: {why}" for c, why in result["left_out"]] or ["- none"]
     return "\n".join(lines) + "\n"
