@@ -366,7 +366,11 @@ def _rollout_policy(scenario, seeds, duration, fidelity, settle, cfg, pred, orac
     rec = [obs.copy()]
     zero = np.zeros((len(seeds), 2), np.float32)
     start = np.ones(len(seeds), bool)
-    for _ in range(n_steps):
+    from tqdm.auto import tqdm
+
+    what = "PI governor" if pol is None else "clairvoyant MPC"
+    for _ in tqdm(range(n_steps), desc=f"hindsight: rollout of the {what}", unit="step",
+                  leave=False, disable=n_steps * len(seeds) < 20_000):
         a = zero if pol is None else pol.predict(obs, episode_start=start)[0]
         start[:] = False
         obs, *_ = venv.step(a)
