@@ -26,7 +26,6 @@ two machines could put into it together).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -211,32 +210,47 @@ class ReplayPolicy:
         return (a if obs.ndim == 2 else a[0]), None
 
 
-def _rollout(scenario, seeds, duration, fidelity, settle, actions=None):
-    """Physical observations (T+1, n, n_obs), their names and the facts of one rollout."""
-    from agents.baselines.mpc import mpc_observations
+def _rollout(scenario, seeds, duration, fidelity, settle, *, actions=None, oracle=None):
+    """Physical observations (T+1, n, n_obs), their names and the facts of one rollout.
+
+    The ships sail under the PI governor alone, the ``actions`` (T, n, 2) replayed open loop,
+    or, with ``oracle``, the clairvoyant MPC that knows those shaft torques in advance.
+    """
+    from tqdm.auto import tqdm
+
+    from agents.baselines.mpc import MPCPolicy, mpc_observations, physical_observations
+    from agents.baselines.mpc_model import load_mpc
     from ship_env.vector import ShipPropulsionVectorEnv
 
-    n_steps = int(round(duration / 0.5))
     env_kw = {"observations": list(mpc_observations()), "fidelity": fidelity,
               "settle": settle}
     venv = ShipPropulsionVectorEnv(len(seeds), scenario=scenario,
-                                   max_episode_steps=n_steps + 1,
+                                   max_episode_steps=int(round(duration / 0.5)) + 1,
                                    **{k: v for k, v in env_kw.items() if v is not None})
     f = venv.plant_facts
+    n_steps = int(round(duration / f.control_interval))
     names = venv.observation_names
-    if not math.isclose(f.control_interval * n_steps, duration):
-        n_steps = int(round(duration / f.control_interval))
-    scale = np.array([f.observation_scales[o] for o in names])
-    ref = np.array([f.settled_outputs.get(o, 0.0) for o in names])
+    pol = None
+    if oracle is not None:
+        cfg, pred, _ = load_mpc()
+        pol = MPCPolicy.from_env(venv, cfg=cfg, predictor=pred, oracle=oracle)
     obs, _ = venv.reset(seed=list(seeds))
     rec = [obs.copy()]
     zero = np.zeros((len(seeds), 2), np.float32)
-    for k in range(n_steps):
-        a = zero if actions is None else np.asarray(actions[k], np.float32)
+    start = np.ones(len(seeds), bool)
+    what = ("clairvoyant MPC" if pol is not None else
+            "replay" if actions is not None else "PI governor")
+    for k in tqdm(range(n_steps), desc=f"hindsight: rollout of the {what}", unit="step",
+                  leave=False, disable=n_steps * len(seeds) < 20_000):
+        if pol is not None:
+            a = pol.predict(obs, episode_start=start)[0]
+        else:
+            a = zero if actions is None else np.asarray(actions[k], np.float32)
+        start[:] = False
         obs, *_ = venv.step(a)
         rec.append(obs.copy())
     venv.close()
-    return np.array(rec) * scale + ref, list(names), f
+    return physical_observations(np.array(rec), names, f), list(names), f
 
 
 def hindsight_actions(scenario, seeds, duration, *, fidelity=None, settle=None,
@@ -252,17 +266,17 @@ def hindsight_actions(scenario, seeds, duration, *, fidelity=None, settle=None,
     actions = None
     soc_extra = np.zeros(len(seeds))
     for _ in range(int(iterations)):
-        rec, names, f = _rollout(scenario, seeds, duration, fidelity, settle, actions)
+        rec, names, f = _rollout(scenario, seeds, duration, fidelity, settle, actions=actions)
         i = {o: names.index(o) for o in names}
         r, m_rated = f.machine_speed_ratio, f.machine_rated_torque
         ms = r * m_rated
         w_m = f.machine_speed_ratio * f.setpoint_speed
         m0 = np.array([f.settled_outputs["machine_torque_port"],
                        f.settled_outputs["machine_torque_stbd"]])
-        from agents.baselines.mpc import battery_bounds
+        from agents.baselines.mpc import battery_bounds, machine_bounds
 
         p_lo, p_hi = battery_bounds(f, m0)
-        cmd = f.torque_per_action / m_rated
+        u_lo, u_hi = machine_bounds(f, m0)
         soc_gain = f.control_interval * w_m * m_rated / f.battery_capacity
         lo, hi = f.soc_limits
         T = rec.shape[0] - 1
@@ -279,9 +293,7 @@ def hindsight_actions(scenario, seeds, duration, *, fidelity=None, settle=None,
             pb = HindsightProblem(
                 demand=(cfg.load_gain * qp - r * m0[:, None]) / ms, qe0=qe0 / ms,
                 lag=cfg.lag, limit=cfg.torque_limit / ms,
-                u_lo=np.maximum((-m_rated - m0) / m_rated, -cmd),
-                u_hi=np.minimum((m_rated - m0) / m_rated, cmd),
-                p_lo=p_lo, p_hi=p_hi, soc0=soc0,
+                u_lo=u_lo, u_hi=u_hi, p_lo=p_lo, p_hi=p_hi, soc0=soc0,
                 soc_gain=soc_gain, soc_band=(lo + cfg.soc_margin, hi - cfg.soc_margin),
                 soc_end=min(hi - cfg.soc_margin, soc0 + soc_extra[n]),
                 weight_rate=cfg.weight_rate, weight_limit=cfg.weight_limit)
@@ -292,88 +304,26 @@ def hindsight_actions(scenario, seeds, duration, *, fidelity=None, settle=None,
 
 
 def hindsight_mpc(scenario, seeds, duration, *, fidelity=None, settle=None,
-                  iterations: int = HINDSIGHT_ITERATIONS, horizon: int | None = None,
-                  use_episode_mean: bool = False):
-    """The hindsight bound as a clairvoyant MPC: (policy factory, last rollout's record).
+                  iterations: int = HINDSIGHT_ITERATIONS):
+    """The hindsight bound as a clairvoyant MPC: a policy factory ``factory(venv)``.
 
-    The MPC of :mod:`agents.baselines.mpc` whose forecast is the shaft torque the ship meets
+    The MPC of :mod:`agents.baselines.mpc` whose forecast is the shaft torque the ships meet
     (recorded on the previous rollout of the same seeds: first under the PI governor, then
-    under this controller itself, ``iterations`` rollouts in all) and whose reference is the
-    episode's mean engine torque, re-planned at every step from the measured state: the
-    open-loop replay of the whole-episode QP (:func:`hindsight_actions`) loses to the causal
-    MPC where the lag model is off (half of the one-step torque change is not explained), the
-    feedback does not.
+    under this controller itself, ``iterations`` rollouts in all), re-planned at every step
+    from the measured state: the open-loop replay of the whole-episode QP
+    (:func:`hindsight_actions`) loses to the causal MPC where the lag model is off (half of
+    the one-step torque change is not explained), the feedback does not.
     """
-    import dataclasses
-
     from agents.baselines.mpc import MPCPolicy
-    from agents.baselines.mpc_model import load_mpc
 
-    cfg, pred, _ = load_mpc()
-    if horizon is not None:
-        cfg = dataclasses.replace(cfg, horizon=int(horizon))
-        from agents.baselines.mpc import LinearPredictor
-
-        pred = LinearPredictor(pred.lags, 0, pred.f_mean, pred.f_std,
-                               np.zeros(cfg.horizon), np.zeros((pred.f_mean.shape[0],
-                                                                cfg.horizon)))
-    oracle = mean = None
+    oracle = None
     for _ in range(int(iterations)):
-        policy = None
-        if oracle is not None:
-            policy = (oracle, mean if use_episode_mean else None)
-        rec, names, f = _rollout_policy(scenario, seeds, duration, fidelity, settle, cfg, pred,
-                                        policy)
+        rec, names, _ = _rollout(scenario, seeds, duration, fidelity, settle, oracle=oracle)
         i = {o: names.index(o) for o in names}
         oracle = np.stack([rec[:, :, i["shaft_torque_port"]],
                            rec[:, :, i["shaft_torque_stbd"]]], 2)
-        qe = np.stack([rec[:, :, i[f"brake_power_{s}"]] / rec[:, :, i[f"engine_speed_{s}"]]
-                       for s in ("port", "stbd")], 2)
-        mean = qe[1:].mean(axis=0)
-
-    if not use_episode_mean:
-        mean = None
 
     def factory(venv):
-        pol = MPCPolicy.from_env(venv, cfg=cfg, predictor=pred)
-        pol.oracle, pol.oracle_mean = oracle, mean
-        return pol
+        return MPCPolicy.from_env(venv, oracle=oracle)
 
     return factory
-
-
-def _rollout_policy(scenario, seeds, duration, fidelity, settle, cfg, pred, oracle):
-    """A rollout of the PI governor (``oracle`` None) or of the clairvoyant MPC."""
-    from agents.baselines.mpc import MPCPolicy, mpc_observations
-    from ship_env.vector import ShipPropulsionVectorEnv
-
-    env_kw = {"observations": list(mpc_observations()), "fidelity": fidelity,
-              "settle": settle}
-    n_steps = int(round(duration / 0.5))
-    venv = ShipPropulsionVectorEnv(len(seeds), scenario=scenario,
-                                   max_episode_steps=n_steps + 1,
-                                   **{k: v for k, v in env_kw.items() if v is not None})
-    f = venv.plant_facts
-    n_steps = int(round(duration / f.control_interval))
-    names = venv.observation_names
-    scale = np.array([f.observation_scales[o] for o in names])
-    ref = np.array([f.settled_outputs.get(o, 0.0) for o in names])
-    pol = None
-    if oracle is not None:
-        pol = MPCPolicy.from_env(venv, cfg=cfg, predictor=pred)
-        pol.oracle, pol.oracle_mean = oracle
-    obs, _ = venv.reset(seed=list(seeds))
-    rec = [obs.copy()]
-    zero = np.zeros((len(seeds), 2), np.float32)
-    start = np.ones(len(seeds), bool)
-    from tqdm.auto import tqdm
-
-    what = "PI governor" if pol is None else "clairvoyant MPC"
-    for _ in tqdm(range(n_steps), desc=f"hindsight: rollout of the {what}", unit="step",
-                  leave=False, disable=n_steps * len(seeds) < 20_000):
-        a = zero if pol is None else pol.predict(obs, episode_start=start)[0]
-        start[:] = False
-        obs, *_ = venv.step(a)
-        rec.append(obs.copy())
-    venv.close()
-    return np.array(rec) * scale + ref, list(names), f

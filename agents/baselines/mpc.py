@@ -17,8 +17,9 @@ Control model (per shaft, at the env's control interval dt; identified from the 
   the engine can deliver (beyond it the engine saturates and the shaft slows, which the model
   does not describe);
 - the battery: SOC[k+1] = SOC[k] - dt omega_m (M_port + M_stbd) / E (machine power at the
-  operating speed omega_m, the battery's energy E; efficiencies and the hotel load are left to
-  the feedback: the QP starts from the measured SOC at every step);
+  operating speed omega_m, the battery's energy E; the SOC model leaves the efficiencies and the
+  hotel load to the feedback: the QP starts from the measured SOC at every step, while the
+  battery-power bounds include them, :func:`battery_bounds`);
 - the brake power is omega0 Qe, so the cost is the deviation of Qe from its moving mean (the
   fluctuation; the mean load itself is the engine's, not the battery's).
 
@@ -42,12 +43,15 @@ change each step) solves it in about a millisecond.
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
 
+from physics.config.base import param
+
 __all__ = ["MPCConfig", "LinearPredictor", "MPCPolicy", "MPC_CONFIG", "mpc_observations",
-           "battery_bounds", "Tracker"]
+           "battery_bounds", "machine_bounds", "physical_observations", "Tracker"]
 
 SOC_SLACK_WEIGHT = 1.0e8
 """Weight of the SOC band's slack (per SOC^2, the QP's cost units): the band is soft only so
@@ -60,16 +64,24 @@ MPC_CONFIG = "baselines/mpc.yaml"
 class MPCConfig:
     """The MPC's control model (identified) and weights (``configs/baselines/mpc.yaml``)."""
 
-    horizon: int                     # steps
-    lag: float                       # a, engine-torque pole per control interval [-]
-    load_gain: float                 # g, engine torque per N m of propeller shaft torque [-]
-    torque_limit: float              # engine torque at the rack stop near the operating point [N m]
-    weight_rate: float               # rho, per (rated machine torque)^2 of change
-    weight_limit: float              # lambda, per rated machine torque of limit excess
-    weight_soc: float                # q_T, price of SOC drawn per SOC below the target
-    soc_margin: float                # [-] kept from the battery's SOC limits
-    mean_time_constant: float        # [s] of the moving means (brake torque, shaft torque)
-    preview: tuple[float, ...]       # wave-radar distances ahead of the bow [m] (mpc_preview)
+    horizon: int = param(unit="-", ge=1, le=500, doc="steps of the receding horizon")
+    lag: float = param(unit="-", ge=0.0, lt=1.0,
+                       doc="a, the engine torque's pole per control interval")
+    load_gain: float = param(unit="-", gt=0.0, le=10.0,
+                             doc="g, engine torque per N m of propeller shaft torque")
+    torque_limit: float = param(unit="N m", gt=0.0, le=1e8,
+                                doc="engine torque at the rack stop near the operating point")
+    weight_rate: float = param(unit="-", ge=0.0, le=1e6,
+                               doc="rho, per (rated machine torque)^2 of change")
+    weight_limit: float = param(unit="-", ge=0.0, le=1e6,
+                                doc="lambda, per rated machine torque of limit excess")
+    weight_soc: float = param(unit="-", ge=0.0, le=1e12,
+                              doc="q_T, price of SOC drawn per SOC below the target")
+    soc_margin: float = param(unit="-", ge=0.0, lt=0.5, doc="kept from the battery's SOC limits")
+    mean_time_constant: float = param(unit="s", gt=0.0, le=3600.0,
+                                      doc="time constant of the moving means")
+    preview: tuple[float, ...] = param((), unit="m", ge=0.0, le=1000.0,
+                                       doc="wave-radar distances ahead of the bow (mpc_preview)")
 
 
 LOSS_MARGIN = 0.05
@@ -95,6 +107,27 @@ def battery_bounds(facts, m0) -> tuple[float, float]:
     return (lo - m_sum) / facts.machine_rated_torque, (hi - m_sum) / facts.machine_rated_torque
 
 
+def machine_bounds(facts, m0) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high) per shaft of u, the machine-torque change over the rated torque.
+
+    The delivered torque M0 + u M_rated stays within the rating, and the command u M_rated
+    within what an action in [-1, 1] asks for (the delivered torque is the command plus the
+    hotel share M0).
+    """
+    m_rated = facts.machine_rated_torque
+    cmd = facts.torque_per_action / m_rated
+    m0 = np.asarray(m0, float)
+    return (np.maximum((-m_rated - m0) / m_rated, -cmd),
+            np.minimum((m_rated - m0) / m_rated, cmd))
+
+
+def physical_observations(obs, names, facts) -> np.ndarray:
+    """Observations (..., n_obs) of an env as the outputs they measure (SI units)."""
+    scale = np.array([facts.observation_scales[o] for o in names])
+    ref = np.array([facts.settled_outputs.get(o, 0.0) for o in names])
+    return np.asarray(obs, float) * scale + ref
+
+
 def mpc_observations(side_names=("port", "stbd")) -> tuple[str, ...]:
     """The observations the MPC reads."""
     out = []
@@ -117,9 +150,17 @@ class LinearPredictor:
         self.lags, self.preview_lags = int(lags), int(preview_lags)
         self.f_mean, self.f_std = np.asarray(f_mean, float), np.asarray(f_std, float)
         self.mean, self.gain = np.asarray(mean, float), np.asarray(gain, float)
-        if self.gain.shape != (self.f_mean.shape[0], self.mean.shape[0]):
-            raise ValueError(f"predictor gain {self.gain.shape} does not match its "
-                             f"{self.f_mean.shape[0]} features and {self.mean.shape[0]} steps")
+        if self.gain.shape != (self.f_mean.shape[0], self.mean.shape[0]) \
+                or self.f_std.shape != self.f_mean.shape:
+            raise ValueError(f"predictor gain {self.gain.shape} and feature scales "
+                             f"{self.f_std.shape} do not match its {self.f_mean.shape[0]} "
+                             f"features and {self.mean.shape[0]} steps")
+        if not (np.all(np.isfinite(self.gain)) and np.all(np.isfinite(self.mean))
+                and np.all(np.isfinite(self.f_mean)) and np.all(self.f_std > 0.0)):
+            raise ValueError("predictor arrays must be finite, its feature scales positive")
+        if self.lags < 1 or self.preview_lags < 0:
+            raise ValueError(f"predictor lags = {self.lags}, preview_lags = "
+                             f"{self.preview_lags}: allowed lags >= 1, preview_lags >= 0")
 
     @property
     def horizon(self) -> int:
@@ -149,8 +190,7 @@ class LinearPredictor:
 class _Problem:
     """The QP of one ship (fixed matrices, OSQP warm-started)."""
 
-    def __init__(self, cfg: MPCConfig, dt: float, r: float, m_scale: float,
-                 soc_gain: float, with_soc_slack: bool = True):
+    def __init__(self, cfg: MPCConfig, soc_gain: float):
         import osqp
         import scipy.sparse as sp
 
@@ -162,13 +202,12 @@ class _Problem:
                        (1.0 - a) * a ** (idx[:, None] - idx[None, :]).clip(0), 0.0)
         self.phi = phi                               # (n, n): response to a unit demand
         self.decay = a ** (idx + 1)                  # response to the initial state
-        self.r = r
         self.n = n
         # variables: u_p (n), u_s (n), z_p (n), z_s (n), soc slack lo/hi (2) ; scaled units
         nv = 4 * n + 2
         self.nv = nv
         rho, lam, qt = cfg.weight_rate, cfg.weight_limit, cfg.weight_soc
-        g_u = -r * phi                               # dQe/du (both scaled by m_scale)
+        g_u = -phi                                   # dQe/du (both scaled by m_scale)
         d = sp.diags([np.ones(n), -np.ones(n - 1)], [0, -1], shape=(n, n))
         block = g_u.T @ g_u + rho * (d.T @ d).toarray()
         cum = np.tril(np.ones((n, n)))               # SOC[j+1] - SOC0 = -soc_gain * cum @ (u_p+u_s)
@@ -176,8 +215,7 @@ class _Problem:
         P = np.zeros((nv, nv))
         P[:n, :n] = block
         P[n:2 * n, n:2 * n] = block
-        big = SOC_SLACK_WEIGHT if with_soc_slack else 0.0
-        P[4 * n, 4 * n] = P[4 * n + 1, 4 * n + 1] = big
+        P[4 * n, 4 * n] = P[4 * n + 1, 4 * n + 1] = SOC_SLACK_WEIGHT
         self.g_u = g_u
         self.lam = lam
         self.qt = qt
@@ -203,7 +241,6 @@ class _Problem:
                           l=-np.inf * np.ones(self.m), u=np.inf * np.ones(self.m),
                           verbose=False, polishing=False, eps_abs=1e-5, eps_rel=1e-5,
                           max_iter=4000, warm_starting=True)
-        self.prev = np.zeros(2)
 
     def solve(self, qe0, demand, qe_ref, u_prev, u_lo, u_hi, p_lo, p_hi, soc_lo, soc_hi,
               soc_err, limit):
@@ -301,8 +338,7 @@ class MPCPolicy:
     """
 
     def __init__(self, cfg: MPCConfig, predictor: LinearPredictor, *, observation_names,
-                 facts, battery_capacity: float, hotel_power: float,
-                 max_charge_power: float, max_discharge_power: float, settled_soc: float):
+                 facts, oracle: np.ndarray | None = None):
         self.cfg = cfg
         self.pred = predictor
         if predictor.horizon != cfg.horizon:
@@ -314,7 +350,6 @@ class MPCPolicy:
         if missing:
             raise ValueError(f"the MPC needs the observations {', '.join(missing)}")
         self.idx = {o: names.index(o) for o in need}
-        self.facts = facts
         sc, ref = facts.observation_scales, facts.settled_outputs
         self.scale = {o: sc[o] for o in need}
         self.ref = {o: ref.get(o, 0.0) for o in need}
@@ -327,26 +362,29 @@ class MPCPolicy:
         if not math.isfinite(self.torque_per_action):
             raise ValueError("the MPC needs machine_action 'rated' (a fixed torque per action)")
         self.m0 = np.array([ref["machine_torque_port"], ref["machine_torque_stbd"]])
-        self.E = battery_capacity
-        self.hotel = hotel_power
-        self.p_ch, self.p_dis = max_charge_power, max_discharge_power
-        self.soc_target = settled_soc
+        self.soc_target = ref["soc"]
         lo, hi = facts.soc_limits
         self.soc_band = (lo + cfg.soc_margin, hi - cfg.soc_margin)
-        soc_gain = self.dt * self.w_m * self.m_rated / self.E          # per scaled torque step
-        self.soc_gain = soc_gain
+        # SOC drawn per scaled torque step
+        self.soc_gain = self.dt * self.w_m * self.m_rated / facts.battery_capacity
+        self.u_lo, self.u_hi = machine_bounds(facts, self.m0)
+        self.p_lo, self.p_hi = battery_bounds(facts, self.m0)
+        self.limit = np.full(2, cfg.torque_limit / self.m_scale)
         self.problems: list[_Problem] = []
-        self._soc_gain = soc_gain
         self.alpha = min(1.0, self.dt / cfg.mean_time_constant)
         self._state = None
-        self.solve_times: list[float] = []
-        self.oracle = None          # (T+1, n, 2) shaft torques known in advance (hindsight)
-        self.oracle_mean = None     # (n, 2) the episodes' mean engine torques (hindsight)
+        self.solve_times: deque[float] = deque(maxlen=100_000)   # the last QP solves [s]
+        self.oracle = oracle        # (T+1, n, 2) shaft torques known in advance (hindsight)
         self._k = 0
 
     @classmethod
-    def from_env(cls, env, cfg: MPCConfig | None = None, predictor=None, preview=False):
-        """The MPC for a vector env (its facts and plant nameplate)."""
+    def from_env(cls, env, cfg: MPCConfig | None = None, predictor=None, preview=False,
+                 oracle=None):
+        """The MPC for a vector env (its facts and plant nameplate).
+
+        ``oracle`` (T+1, n_ships, 2): the shaft torques the ships will meet [N m], used as the
+        forecast instead of the predictor (the hindsight bound, :mod:`agents.bounds`).
+        """
         from agents.baselines.mpc_model import load_mpc
 
         core = env.unwrapped
@@ -356,20 +394,15 @@ class MPCPolicy:
             cfg0, pred0, pred_prev = load_mpc()
             cfg = cfg or cfg0
             predictor = predictor or (pred_prev if preview else pred0)
-        f = core.plant_facts
-        return cls(cfg, predictor, observation_names=core.observation_names, facts=f,
-                   battery_capacity=f.battery_capacity, hotel_power=f.hotel_power,
-                   max_charge_power=f.battery_power_limits[0],
-                   max_discharge_power=f.battery_power_limits[1],
-                   settled_soc=f.settled_outputs["soc"])
+        return cls(cfg, predictor, observation_names=core.observation_names,
+                   facts=core.plant_facts, oracle=oracle)
 
     def _value(self, obs, name):
         return obs[:, self.idx[name]] * self.scale[name] + self.ref[name]
 
     def reset(self, n: int) -> None:
         """Fresh moving means, histories and solvers for ``n`` ships."""
-        self.problems = [_Problem(self.cfg, self.dt, 1.0, self.m_scale, self._soc_gain)
-                         for _ in range(n)]
+        self.problems = [_Problem(self.cfg, self.soc_gain) for _ in range(n)]
         n_prev = len(self.cfg.preview) if self.pred.preview_lags else 0
         self._state = {"track": Tracker(n, n_prev, self.pred, self.alpha),
                        "u": np.zeros((n, 2))}
@@ -408,26 +441,16 @@ class MPCPolicy:
         else:
             forecast = tr.qp_mean[:, :, None] + self.pred.predict(tr.features())
         self._k += 1
-        qe_ref = tr.qe_mean if self.oracle_mean is None else self.oracle_mean
         g, ms = self.cfg.load_gain, self.m_scale
         demand = (g * forecast - self.r * self.m0[None, :, None]) / ms
-        # machine torque bounds (delivered, at the machine), in scaled engine torque
-        u_lo = (-self.m_rated - self.m0) / self.m_rated
-        u_hi = (self.m_rated - self.m0) / self.m_rated
-        p_lo, p_hi = battery_bounds(self.facts, self.m0)
-        # the actions are clipped at +-1 (the command), the delivered torque is the command
-        # plus the hotel share
-        u_lo = np.maximum(u_lo, -self.torque_per_action / self.m_rated)
-        u_hi = np.minimum(u_hi, self.torque_per_action / self.m_rated)
         actions = np.zeros((n, 2))
         for i in range(n):
             soc_lo = np.full(self.cfg.horizon, self.soc_band[0] - soc[i])
             soc_hi = np.full(self.cfg.horizon, self.soc_band[1] - soc[i])
             t0 = time.perf_counter()
             u, _ = self.problems[i].solve(
-                qe[i] / ms, demand[i], qe_ref[i] / ms, st["u"][i], u_lo, u_hi, p_lo,
-                p_hi, soc_lo, soc_hi, soc[i] - self.soc_target,
-                np.full(2, self.cfg.torque_limit / ms))
+                qe[i] / ms, demand[i], tr.qe_mean[i] / ms, st["u"][i], self.u_lo, self.u_hi,
+                self.p_lo, self.p_hi, soc_lo, soc_hi, soc[i] - self.soc_target, self.limit)
             self.solve_times.append(time.perf_counter() - t0)
             st["u"][i] = u
             actions[i] = u * self.m_rated / self.torque_per_action

@@ -30,7 +30,13 @@ from pathlib import Path
 
 import numpy as np
 
-from agents.baselines.mpc import LinearPredictor, MPCConfig, Tracker, mpc_observations
+from agents.baselines.mpc import (
+    LinearPredictor,
+    MPCConfig,
+    Tracker,
+    mpc_observations,
+    physical_observations,
+)
 
 __all__ = ["IDENTIFICATION_POINTS", "load_mpc", "identify", "PREDICTOR_FILES"]
 
@@ -53,18 +59,25 @@ def _config_dir() -> Path:
 
 
 def load_mpc(folder: str | Path | None = None):
-    """(MPCConfig, predictor, preview predictor) from ``configs/baselines`` (or ``folder``)."""
+    """(MPCConfig, predictor, preview predictor) from ``configs/baselines`` (or ``folder``).
+
+    The config is validated like every config (keys, types, ranges); the predictors must
+    match its horizon and, the preview one, its preview distances.
+    """
+    from physics.config.base import from_mapping
     from physics.config.loader import read_yaml
 
     folder = Path(folder) if folder is not None else _config_dir()
-    data = read_yaml(folder / "mpc.yaml")
-    fields = {f.name for f in dataclasses.fields(MPCConfig)}
-    unknown = set(data) - fields
-    if unknown:
-        raise ValueError(f"{folder / 'mpc.yaml'}: unknown keys {sorted(unknown)}")
-    data["preview"] = tuple(float(x) for x in data.get("preview", ()))
-    cfg = MPCConfig(**data)
+    path = folder / "mpc.yaml"
+    cfg = from_mapping(MPCConfig, read_yaml(path), file=path)
     preds = [LinearPredictor.load(folder / f) for f in PREDICTOR_FILES]
+    for pred, f, preview in zip(preds, PREDICTOR_FILES, (False, True), strict=True):
+        n_feat = pred.lags + (len(cfg.preview) * pred.preview_lags if preview else 0)
+        if pred.horizon != cfg.horizon or pred.f_mean.shape[0] != n_feat \
+                or (pred.preview_lags > 0) != preview:
+            raise ValueError(f"{folder / f}: {pred.horizon} steps and {pred.f_mean.shape[0]} "
+                             f"features do not match {path} (horizon {cfg.horizon}, "
+                             f"{n_feat} features); run `shipsim tune mpc` again")
     return cfg, preds[0], preds[1]
 
 
@@ -89,8 +102,6 @@ def _collect(point, seeds, duration, excite, preview, rng):
                                   max_episode_steps=int(duration / 0.5) + 5)
     f = env.plant_facts
     names = env.observation_names
-    scale = np.array([f.observation_scales[o] for o in names])
-    ref = np.array([f.settled_outputs.get(o, 0.0) for o in names])
     obs, _ = env.reset(seed=list(seeds))
     n = len(seeds)
     act = np.zeros((n, 2), np.float32)
@@ -105,7 +116,7 @@ def _collect(point, seeds, duration, excite, preview, rng):
         obs, *_ = env.step(act)
         rec.append(obs.copy())
     env.close()
-    return np.array(rec) * scale + ref, names, f
+    return physical_observations(np.array(rec), names, f), names, f
 
 
 def _lag_fit(runs, names):
@@ -221,6 +232,8 @@ def identify(out: str | Path | None = None, *, seeds=(11, 12), duration: float =
         f"{facts.machine_speed_ratio:.3f}).\n"
         "# Predictor skill (1 - residual / variance, held-out half) at 1, 2, 4, 8, 12 and\n"
         f"# {horizon} steps ahead: history only {sk}; with the wave radar {skp}.\n"
+        "# The weights are the defaults of identify(), chosen by a search on training seeds\n"
+        "# (docs/experiments.md).\n"
         f"horizon: {horizon}             # steps of {facts.control_interval:g} s\n"
         f"lag: {a:.6g}\n"
         f"load_gain: {g:.6g}\n"

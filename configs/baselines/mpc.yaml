@@ -6,6 +6,8 @@
 # machine torque ratio 3.348 (the machine's speed ratio: 2.918).
 # Predictor skill (1 - residual / variance, held-out half) at 1, 2, 4, 8, 12 and
 # 20 steps ahead: history only 0.61 0.20 -0.03 -0.05 -0.06 0.00; with the wave radar 0.65 0.35 0.27 0.26 0.26 0.25.
+# The weights are the defaults of identify(), chosen by a search on training seeds
+# (docs/experiments.md).
 horizon: 20             # steps of 0.5 s
 lag: 0.443535
 load_gain: 0.304422

@@ -97,8 +97,6 @@ def _ray(todo, record, stop, address: str | None, workers: int | None) -> dict[s
                 except ray.exceptions.RayError as exc:
                     result = _ray_error(exc)
                 record(run, result)
-            if stop() and not queue:
-                queue.clear()
     finally:
         if started:
             ray.shutdown()

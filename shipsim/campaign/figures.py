@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import itertools
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -207,12 +206,3 @@ def draw(camp, out: str | Path) -> list[Path]:
     if fig == "operability":
         return operability(ds, out)
     return weather_matrix(ds, out, camp)
-
-
-def summary_lines(result: dict[str, Any]) -> str:
-    """One line of a campaign run's outcome for the terminal."""
-    extra = (f", Ray start-up {result['ray_startup_s']:.1f} s"
-             if "ray_startup_s" in result else "")
-    return (f"{result['done']}/{result['runs']} runs done, {result['failed']} failed, "
-            f"{result.get('left_out', 0)} left out ({result['ran']} run now, "
-            f"{result['skipped']} already in the store) in {result['wall_s']:.1f} s{extra}")

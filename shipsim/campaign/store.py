@@ -39,7 +39,6 @@ STORE = "results.zarr"
 LOG = "runs.jsonl"
 PENDING, DONE, FAILED, LEFT_OUT = 0, 1, 2, 3
 HISTORY_PREFIX = "history_"
-_SIDES = ("port", "starboard")
 
 
 def _coordinate(values: tuple) -> np.ndarray:
@@ -131,8 +130,10 @@ class ResultsStore:
             self._array(g, "time", ("time",), t.shape, np.float64, None,
                         attrs={"units": "s"})[:] = t
             if any(len(s) > 1 for s in self.histories.values()):
+                from physics.plant.signals import SIDES
+
                 self._array(g, "side", ("side",), (2,), str, None)[:] = np.array(
-                    _SIDES, dtype=object)
+                    SIDES, dtype=object)
             for name, (unit, doc, has_side) in self.histories.items():
                 hd = dims + (("time", "side") if has_side else ("time",))
                 hs = shape + ((t.shape[0], 2) if has_side else (t.shape[0],))

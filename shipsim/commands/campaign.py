@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from shipsim.campaign import load_campaign, run_campaign
-    from shipsim.campaign.figures import draw, summary_lines
+    from shipsim.campaign.figures import draw
 
     camp = load_campaign(args.campaign, quick=args.quick)
     if args.address is not None and args.backend == "serial":
@@ -64,3 +64,12 @@ def run(args: argparse.Namespace) -> int:
         for path in draw(camp, out):
             print(f"wrote {path}")
     return 1 if result["failed"] else 0
+
+
+def summary_lines(result: dict) -> str:
+    """One line of a campaign run's outcome for the terminal."""
+    extra = (f", Ray start-up {result['ray_startup_s']:.1f} s"
+             if "ray_startup_s" in result else "")
+    return (f"{result['done']}/{result['runs']} runs done, {result['failed']} failed, "
+            f"{result.get('left_out', 0)} left out ({result['ran']} run now, "
+            f"{result['skipped']} already in the store) in {result['wall_s']:.1f} s{extra}")
