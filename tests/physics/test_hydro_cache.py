@@ -61,7 +61,9 @@ def test_concurrent_builders_store_one_valid_database(tmp_path):
                                   text=True) for _ in range(2)]
         outs = [p.communicate(timeout=300) for p in procs]
         assert all(p.returncode == 0 for p in procs), [o[1][-2000:] for o in outs]
-        paths = {o[0].strip() for o in outs}
+        # the path is the last line: Capytaine may log to stdout before it (the first
+        # solve on a machine precomputes its Green function's tabulation and says so)
+        paths = {o[0].strip().splitlines()[-1] for o in outs}
         assert len(paths) == 1
         files = sorted(f.name for f in cache.iterdir())
         assert files == [f"tiny-{database_key(cfg)}.nc", f"tiny-{database_key(cfg)}.nc.lock"]
