@@ -117,6 +117,8 @@ CHARGE_TOLERANCE = 0.05
 """A voyage is charge-sustaining when its end SOC is within this of its start SOC [-] ..."""
 SOC_LIMIT_MARGIN = 0.005
 """... and its SOC never comes within this of the battery's limits [-]."""
+DEFAULT_WARMUP = 60.0
+"""Time at the start of an episode left out of its statistics [s] (the plant settling)."""
 DEFAULT_DURATION = 3600.0
 """Episode length of an evaluation [s]: a voyage hour, long enough that a policy cannot win by
 filling or emptying the battery (:data:`CHARGE_TOLERANCE`)."""
@@ -168,20 +170,13 @@ def peak_shaving_parameters():
     return load(PeakShavingConfig, PEAK_SHAVING_CONFIG)
 
 
-@dataclasses.dataclass(frozen=True)
-class _Deferred:
-    """A prepared policy that is built for the evaluation's own env (``factory(venv)``)."""
-
-    factory: Any
-
-
 def policy_spec(token: str) -> PolicySpec:
     """A policy by its token.
 
     ``pi``, ``peak_shaving``, ``mpc`` and ``mpc_preview`` (:mod:`agents.baselines.mpc`),
-    ``hindsight`` (the clairvoyant MPC of :func:`agents.bounds.hindsight_mpc`: the achievable
-    row), ``hindsight_open_loop`` (the whole-episode QP replayed open loop,
-    :func:`agents.bounds.hindsight_actions`), or a trained policy (folder or shipped name).
+    ``hindsight`` (the achievable row: the machine torques learnt on the episodes' own seas by
+    :func:`agents.bounds.hindsight_actions`, replayed open loop), or a trained policy (folder
+    or shipped name).
     """
     from agents.baselines import PeakShavingPolicy, PIGovernorPolicy
 
@@ -193,26 +188,13 @@ def policy_spec(token: str) -> PolicySpec:
         return PolicySpec("peak shaving", lambda v: PeakShavingPolicy.from_env(v, **kw),
                           {"action_mode": "pto_pti"})
     if token == "hindsight":
-        from agents.baselines.mpc import mpc_observations
-        from agents.bounds import hindsight_mpc
-
-        def prepare_mpc(scenario, seeds, duration, fidelity, settle):
-            venv_factory = hindsight_mpc(scenario, seeds, duration, fidelity=fidelity,
-                                         settle=settle)
-            return _Deferred(venv_factory)
-
-        return PolicySpec("hindsight", None,
-                          {"action_mode": "pto_pti", "observations": list(mpc_observations())},
-                          prepare=prepare_mpc)
-    if token == "hindsight_open_loop":
         from agents.bounds import ReplayPolicy, hindsight_actions
 
         def prepare(scenario, seeds, duration, fidelity, settle):
             return ReplayPolicy(hindsight_actions(scenario, seeds, duration,
-                                                  fidelity=fidelity, settle=settle))
+                                                  fidelity=fidelity, settle=settle).actions)
 
-        return PolicySpec("hindsight, open loop", None, {"action_mode": "pto_pti"},
-                          prepare=prepare)
+        return PolicySpec("hindsight", None, {"action_mode": "pto_pti"}, prepare=prepare)
     if token in ("mpc", "mpc_preview"):
         from agents.baselines.mpc import MPCPolicy, mpc_observations
         from agents.baselines.mpc_model import load_mpc
@@ -348,8 +330,6 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     p_limit = OVERLOAD_LIMIT * p_mcr
     if spec.prepare is not None:
         policy = spec.prepare(scenario, seeds, duration, fidelity, settle)
-        if isinstance(policy, _Deferred):
-            policy = policy.factory(venv)
     else:
         policy = spec.factory(venv)
     obs, info0 = venv.reset(seed=seeds)
@@ -526,7 +506,7 @@ def _paired_metrics(per_seed, sc: str, labels, n_seeds: int) -> None:
 
 
 def evaluate_policies(policies: Sequence[str], scenarios: Sequence[str], seeds: Sequence[int],
-                      *, duration: float = DEFAULT_DURATION, warmup: float = 60.0,
+                      *, duration: float = DEFAULT_DURATION, warmup: float = DEFAULT_WARMUP,
                       parallel: bool = False, fidelity=None, settle: float | None = None,
                       progress: bool = True, keep_histories: bool = True) -> dict[str, Any]:
     """Run every policy on every scenario and seed (see the module docstring).

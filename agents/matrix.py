@@ -196,13 +196,19 @@ def policy_key(token: str) -> str:
     if token in ("peak_shaving", "peak-shaving"):
         params = json.dumps(dataclasses.asdict(peak_shaving_parameters()), sort_keys=True)
         return "peak_shaving:" + hashlib.sha256(params.encode()).hexdigest()[:16]
-    if token in ("mpc", "mpc_preview", "hindsight", "hindsight_open_loop"):
+    if token in ("mpc", "mpc_preview", "hindsight"):
         from physics.config.loader import resolve_config_path
 
         folder = resolve_config_path("baselines/mpc.yaml").parent
         h = hashlib.sha256()
         for name in ("mpc.yaml", "mpc_predictor.npz", "mpc_preview_predictor.npz"):
             h.update((folder / name).read_bytes())
+        if token == "hindsight":
+            from agents import bounds
+
+            h.update(repr((bounds.HINDSIGHT_ITERATIONS, bounds.HINDSIGHT_TRUST,
+                           bounds.HINDSIGHT_BACKTRACK, bounds.HINDSIGHT_TAPS,
+                           [policy_key(t) for t in bounds.HINDSIGHT_WARM_STARTS])).encode())
         return f"{token}:{h.hexdigest()[:16]}"
     folder = resolve_policy_path(token)
     digest = hashlib.sha256((folder / MANIFEST).read_bytes()).hexdigest()[:16]

@@ -5,8 +5,10 @@
 One ship in the head seas (Hs 6.5 m, Tz 12.5 s, 24 kn, held-out seed 10001) at the env's
 default fidelity: for ``mpc`` and ``mpc_preview`` the wall time of ``predict`` per control step
 (after 100 steps of warm-up) beside the plant's own step, and the median and 99th percentile of
-the QP solves; for ``hindsight`` the wall time of its preparation (three rollouts of the
-episode) for that ship. The machine's load average is printed before and after.
+the QP solves; for ``hindsight`` the wall time of its preparation for that ship (the warm
+starts' runs, ``HINDSIGHT_ITERATIONS`` whole-episode QPs and the rollouts), and of one
+whole-episode QP of a 1,800 s episode (3,600 control steps). The replay then costs nothing per
+step. The machine's load average is printed before and after.
 """
 
 from __future__ import annotations
@@ -48,11 +50,34 @@ def main() -> None:
         print(f"{tok}: {1e3 * t_pol / n:.2f} ms per control step (QP median "
               f"{1e3 * np.median(qp):.2f} ms, 99th percentile {1e3 * np.percentile(qp, 99):.2f}"
               f" ms); the plant's step {1e3 * t_env / n:.2f} ms")
+    from agents.bounds import (
+        HINDSIGHT_ITERATIONS,
+        HINDSIGHT_TAPS,
+        HINDSIGHT_WARM_STARTS,
+        HindsightProblem,
+        hindsight_qp,
+        lag_response,
+    )
+
     t0 = time.perf_counter()
     policy_spec("hindsight").prepare("scenarios/head_hs6.5.yaml", [10_001],
                                      0.5 * args.steps, None, None)
-    print(f"hindsight: preparation (three rollouts of {0.5 * args.steps:g} s) "
-          f"{time.perf_counter() - t0:.1f} s for one ship; then the MPC's cost per step")
+    print(f"hindsight: preparation (the warm starts {', '.join(HINDSIGHT_WARM_STARTS)}, "
+          f"{HINDSIGHT_ITERATIONS} QPs, {HINDSIGHT_ITERATIONS + 1 + len(HINDSIGHT_WARM_STARTS)} "
+          f"rollouts of {0.5 * args.steps:g} s) {time.perf_counter() - t0:.1f} s for one ship; "
+          "the replay then costs nothing per step")
+    rng = np.random.default_rng(0)
+    T = 3600
+    pb = HindsightProblem(base=rng.normal(6.0, 0.6, (2, T)),
+                          response=lag_response(0.44, HINDSIGHT_TAPS), u_ref=np.zeros((2, T)),
+                          limit=6.5, u_lo=np.full(2, -0.7),
+                          u_hi=np.full(2, 1.3), p_lo=-1.2, p_hi=1.5, soc0=0.6, soc_gain=1.5e-4,
+                          soc_band=(0.33, 0.87),
+                          soc_end=0.6, weight_rate=0.002, weight_limit=0.2,
+                          weight_trust=0.1, cost_from=120)
+    t0 = time.perf_counter()
+    hindsight_qp(pb)
+    print(f"hindsight QP of {T} steps: {time.perf_counter() - t0:.2f} s")
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 

@@ -50,8 +50,9 @@ import numpy as np
 
 from physics.config.base import param
 
-__all__ = ["MPCConfig", "LinearPredictor", "MPCPolicy", "MPC_CONFIG", "mpc_observations",
-           "battery_bounds", "machine_bounds", "physical_observations", "Tracker"]
+__all__ = ["MPCConfig", "LinearPredictor", "ForecastBlend", "MPCPolicy", "MPC_CONFIG",
+           "mpc_observations", "battery_bounds", "machine_bounds", "lag_response",
+           "physical_observations", "Tracker"]
 
 SOC_SLACK_WEIGHT = 1.0e8
 """Weight of the SOC band's slack (per SOC^2, the QP's cost units): the band is soft only so
@@ -82,6 +83,10 @@ class MPCConfig:
                                       doc="time constant of the moving means")
     preview: tuple[float, ...] = param((), unit="m", ge=0.0, le=1000.0,
                                        doc="wave-radar distances ahead of the bow (mpc_preview)")
+    blend_time_constant: float = param(
+        60.0, unit="s", gt=0.0, le=3600.0,
+        doc="time constant of the realised forecast errors that weigh the wave-radar forecast "
+            "against the history-only one (mpc_preview, :class:`ForecastBlend`)")
 
 
 LOSS_MARGIN = 0.05
@@ -105,6 +110,15 @@ def battery_bounds(facts, m0) -> tuple[float, float]:
     lo = (-k * p_ch - facts.hotel_power) / (w_m * eta_g)
     m_sum = float(np.sum(m0))
     return (lo - m_sum) / facts.machine_rated_torque, (hi - m_sum) / facts.machine_rated_torque
+
+
+def lag_response(lag: float, taps: int) -> np.ndarray:
+    """(taps,) the lag model's engine-torque response, ``-(1 - a) a^i``, scaled units.
+
+    The response to a unit machine-torque change i steps ago; it sums to -1 (a sustained
+    machine torque is all taken off the engine).
+    """
+    return -(1.0 - lag) * lag ** np.arange(taps)
 
 
 def machine_bounds(facts, m0) -> tuple[np.ndarray, np.ndarray]:
@@ -198,8 +212,8 @@ class _Problem:
         a = cfg.lag
         # Qe[j+1] (scaled) = a^(j+1) Qe0 + sum_i a^(j-i) (1-a) (g Qp_i - r M_i); M = M0 + u
         idx = np.arange(n)
-        phi = np.where(idx[:, None] >= idx[None, :],
-                       (1.0 - a) * a ** (idx[:, None] - idx[None, :]).clip(0), 0.0)
+        lagged = idx[:, None] - idx[None, :]
+        phi = np.where(lagged >= 0, -lag_response(a, n)[lagged.clip(0)], 0.0)
         self.phi = phi                               # (n, n): response to a unit demand
         self.decay = a ** (idx + 1)                  # response to the initial state
         self.n = n
@@ -331,6 +345,67 @@ class Tracker:
         return feats
 
 
+class ForecastBlend:
+    """Combines two forecasts by their realised errors (Bates and Granger's combination).
+
+    The wave-radar predictor is fitted on the identification's seas; in seas whose radar
+    elevations mean something else for the shaft (beam seas: the elevations ahead of the bow
+    lie on the crests already at the ship) it forecasts loads that never come, and an MPC
+    that believes it makes the load worse. So the MPC with preview weighs its two forecasts,
+    per ship and per step ahead j, by how well each has done lately:
+
+        F_j = w_j P_j + (1 - w_j) H_j,
+        1 - w_j = clip(E[(y - P_j) (H_j - P_j)] / E[(H_j - P_j)^2], 0, 1),
+
+    the weight that minimises the squared error of the combination over the recent past (H
+    the history-only forecast, P the radar one, y the shaft torque that came; E an exponential
+    moving sum over both shafts with ``factor`` per step). Until a ship has 2 N forecasts
+    checked in its episode (N the horizon) the history forecast alone is used.
+    """
+
+    def __init__(self, n: int, horizon: int, factor: float):
+        if not 0.0 < factor < 1.0:
+            raise ValueError(f"blend factor = {factor}: allowed 0 < factor < 1")
+        self.N, self.factor = int(horizon), float(factor)
+        self.h = np.zeros((self.N, n, 2, self.N))      # [m]: the forecast made m + 1 steps ago
+        self.p = np.zeros((self.N, n, 2, self.N))
+        self.s_ed = np.zeros((self.N, n))
+        self.s_dd = np.zeros((self.N, n))
+        self.steps = np.zeros(n, int)
+
+    @property
+    def weight(self) -> np.ndarray:
+        """(n, N): the radar forecast's weight w_j of every ship."""
+        with np.errstate(invalid="ignore", divide="ignore"):
+            v = np.where(self.s_dd > 0.0, self.s_ed / self.s_dd, 1.0)
+        w = 1.0 - np.clip(v, 0.0, 1.0)
+        w[:, self.steps < 2 * self.N] = 0.0
+        return w.T
+
+    def update(self, y, history, radar, starts) -> np.ndarray:
+        """The combination (n, 2, N) of the new forecasts (n, 2, N).
+
+        The past forecasts are checked against the shaft torque ``y`` (n, 2) that came, then
+        the new ones stored; ``starts`` (n,) marks new episodes.
+        """
+        N = self.N
+        for i in np.flatnonzero(starts):
+            self.s_ed[:, i] = self.s_dd[:, i] = 0.0
+            self.steps[i] = 0
+        m = np.arange(N)
+        h_now, p_now = self.h[m, :, :, m], self.p[m, :, :, m]       # (N, n, 2) for y now
+        d = h_now - p_now
+        valid = (m[:, None] < self.steps[None, :])                   # made in this episode
+        f = self.factor
+        self.s_ed = f * self.s_ed + valid * ((y[None] - p_now) * d).sum(-1)
+        self.s_dd = f * self.s_dd + valid * (d * d).sum(-1)
+        self.h = np.concatenate([history[None], self.h[:-1]], 0)
+        self.p = np.concatenate([radar[None], self.p[:-1]], 0)
+        self.steps += 1
+        w = self.weight[:, None, :]
+        return w * radar + (1.0 - w) * history
+
+
 class MPCPolicy:
     """Receding-horizon MPC of both shaft machines (see the module docstring).
 
@@ -338,11 +413,21 @@ class MPCPolicy:
     """
 
     def __init__(self, cfg: MPCConfig, predictor: LinearPredictor, *, observation_names,
-                 facts, oracle: np.ndarray | None = None):
+                 facts, fallback: LinearPredictor | None = None):
         self.cfg = cfg
         self.pred = predictor
+        self.fallback = fallback
         if predictor.horizon != cfg.horizon:
             raise ValueError(f"predictor horizon {predictor.horizon} != horizon {cfg.horizon}")
+        if fallback is not None:
+            if not predictor.preview_lags or fallback.preview_lags:
+                raise ValueError("the fallback forecast is the history-only predictor of an MPC "
+                                 "with preview")
+            if fallback.horizon != cfg.horizon \
+                    or fallback.lags > max(predictor.lags, predictor.preview_lags):
+                raise ValueError(f"fallback predictor: horizon {fallback.horizon} and "
+                                 f"{fallback.lags} lags; the MPC's: {cfg.horizon} and at most "
+                                 f"{max(predictor.lags, predictor.preview_lags)}")
         names = list(observation_names)
         need = list(mpc_observations())
         need += [f"wave_preview_{d:g}m" for d in cfg.preview] if predictor.preview_lags else []
@@ -374,28 +459,21 @@ class MPCPolicy:
         self.alpha = min(1.0, self.dt / cfg.mean_time_constant)
         self._state = None
         self.solve_times: deque[float] = deque(maxlen=100_000)   # the last QP solves [s]
-        self.oracle = oracle        # (T+1, n, 2) shaft torques known in advance (hindsight)
-        self._k = 0
 
     @classmethod
-    def from_env(cls, env, cfg: MPCConfig | None = None, predictor=None, preview=False,
-                 oracle=None):
-        """The MPC for a vector env (its facts and plant nameplate).
-
-        ``oracle`` (T+1, n_ships, 2): the shaft torques the ships will meet [N m], used as the
-        forecast instead of the predictor (the hindsight bound, :mod:`agents.bounds`).
-        """
+    def from_env(cls, env, cfg: MPCConfig | None = None, predictor=None, preview=False):
+        """The MPC for a vector env (its facts and plant nameplate)."""
         from agents.baselines.mpc_model import load_mpc
 
         core = env.unwrapped
         if core.config.machine_action != "rated":
             raise ValueError("the MPC needs machine_action 'rated'")
-        if cfg is None or predictor is None:
-            cfg0, pred0, pred_prev = load_mpc()
-            cfg = cfg or cfg0
-            predictor = predictor or (pred_prev if preview else pred0)
+        cfg0, pred0, pred_prev = load_mpc()
+        cfg = cfg or cfg0
+        predictor = predictor or (pred_prev if preview else pred0)
+        fallback = pred0 if predictor.preview_lags else None
         return cls(cfg, predictor, observation_names=core.observation_names,
-                   facts=core.plant_facts, oracle=oracle)
+                   facts=core.plant_facts, fallback=fallback)
 
     def _value(self, obs, name):
         return obs[:, self.idx[name]] * self.scale[name] + self.ref[name]
@@ -406,6 +484,9 @@ class MPCPolicy:
         n_prev = len(self.cfg.preview) if self.pred.preview_lags else 0
         self._state = {"track": Tracker(n, n_prev, self.pred, self.alpha),
                        "u": np.zeros((n, 2))}
+        if self.fallback is not None:
+            factor = math.exp(-self.dt / self.cfg.blend_time_constant)
+            self._state["blend"] = ForecastBlend(n, self.cfg.horizon, factor)
 
     def measurements(self, obs):
         """(engine torque, shaft torque, SOC, preview) [N m, N m, -, m] of a batch."""
@@ -433,14 +514,11 @@ class MPCPolicy:
         qe, qp, soc, prev = self.measurements(obs)
         tr = st["track"]
         tr.update(qe, qp, prev, starts)
-        if self.oracle is not None:
-            # hindsight: the shaft torque the ships meet over the horizon, known in advance
-            k = min(self._k + 1, self.oracle.shape[0] - 1)
-            idx = np.minimum(np.arange(k, k + self.cfg.horizon), self.oracle.shape[0] - 1)
-            forecast = np.transpose(self.oracle[idx], (1, 2, 0))              # (n, 2, N)
-        else:
-            forecast = tr.qp_mean[:, :, None] + self.pred.predict(tr.features())
-        self._k += 1
+        forecast = tr.qp_mean[:, :, None] + self.pred.predict(tr.features())
+        if self.fallback is not None:
+            hist = np.stack([tr.hist[:, :, -1 - j] for j in range(self.fallback.lags)], -1)
+            history = tr.qp_mean[:, :, None] + self.fallback.predict(hist)
+            forecast = st["blend"].update(qp, history, forecast, starts)
         g, ms = self.cfg.load_gain, self.m_scale
         demand = (g * forecast - self.r * self.m0[None, :, None]) / ms
         actions = np.zeros((n, 2))

@@ -193,7 +193,7 @@ def identify(out: str | Path | None = None, *, seeds=(11, 12), duration: float =
     """Run the identification and write ``mpc.yaml`` and the predictors into ``out``.
 
     ``weights`` set the MPC's weights (``weight_rate``, ``weight_limit``, ``weight_soc``,
-    ``soc_margin``, ``mean_time_constant``; defaults below).
+    ``soc_margin``, ``mean_time_constant``, ``blend_time_constant``; defaults below).
     """
     from physics.atomic import atomic_write_text
 
@@ -210,7 +210,7 @@ def identify(out: str | Path | None = None, *, seeds=(11, 12), duration: float =
         runs.append(rec)
     a, g, ratio, limit, resid = _lag_fit(runs, list(names))
     w = {"weight_rate": 0.002, "weight_limit": 0.2, "weight_soc": 4.0e6, "soc_margin": 0.03,
-         "mean_time_constant": 120.0}
+         "mean_time_constant": 120.0, "blend_time_constant": 60.0}
     w.update(weights)
     alpha = min(1.0, facts.control_interval / w["mean_time_constant"])
     pred, skill = _predictor(runs, list(names), lags, 0, horizon, alpha, tuple(preview))
@@ -243,5 +243,6 @@ def identify(out: str | Path | None = None, *, seeds=(11, 12), duration: float =
         f"weight_soc: {w['weight_soc']:g}\n"
         f"soc_margin: {w['soc_margin']:g}\n"
         f"mean_time_constant: {w['mean_time_constant']:g}   # s\n"
+        f"blend_time_constant: {w['blend_time_constant']:g}   # s\n"
         f"preview: [{', '.join(f'{d:g}' for d in preview)}]   # m ahead of the bow\n")
     return atomic_write_text(out / "mpc.yaml", text)

@@ -17,4 +17,5 @@ weight_limit: 0.2
 weight_soc: 4e+06
 soc_margin: 0.03
 mean_time_constant: 120   # s
+blend_time_constant: 60   # s
 preview: [0, 25, 50, 75, 100, 150, 200, 300]   # m ahead of the bow

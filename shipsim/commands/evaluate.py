@@ -19,7 +19,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("evaluate", help="compare policies on held-out seas (table, figures)",
                        description=__doc__)
     p.add_argument("--policies", nargs="+", default=None,
-                   help="pi, peak_shaving, mpc, mpc_preview, hindsight, hindsight_open_loop, "
+                   help="pi, peak_shaving, mpc, mpc_preview, hindsight, "
                         "policy folders or shipped names (default: pi, "
                         "peak_shaving and every shipped policy)")
     p.add_argument("--scenarios", nargs="+", default=["head_hs6.5"],
