@@ -182,7 +182,8 @@ def _propulsion_substep(model, pw, state, control, t, h, u):
                          state[idx[L.I_P_CHARGE + side]], h, pw.gov_out[side])
         fuel = pw.gov_out[side, GK.G_OUT_RACK] * model.engine[EL.P_MF_FULL]
         e0 = idx[L.I_ENGINE + side]
-        engine_advance(model.engine, state[e0:e0 + n_e], h, omega_e, fuel, pw.eng_out[side])
+        engine_advance(model.engine, model.engine_cycle, state[e0:e0 + n_e], h, omega_e, fuel,
+                       pw.eng_out[side])
         pw.q_engine[side] = pw.eng_out[side, EL.O_TORQUE]
         state[idx[L.I_P_CHARGE + side]] = pw.eng_out[side, EL.O_P_IM]
         pw.fuel_acc[side] += pw.eng_out[side, EL.O_FUEL_RATE] * h

@@ -1,7 +1,8 @@
 """Building the coupled plant's arrays from a scenario config.
 
 :class:`PlantModel` (shared by every ship of a batch) holds the seakeeping model and the
-flat parameter arrays of the propellers, shaft line, hybrid system, engine and governor, with
+flat parameter arrays of the propellers, shaft line, hybrid system, engine and governor (and the
+engine variant's tag ``engine_cycle``, :func:`physics.engine.step_kernels.variant_tag`), with
 the state offsets (``idx``) and the scalar plant parameters (``ctl``). :class:`PlantWork` holds
 one ship's work arrays. :class:`PlantBuilder` builds both, the calm-water operating point, the
 initial state and, for a seed, the sea.
@@ -19,6 +20,7 @@ from physics.config.scenario import ScenarioConfig
 from physics.constants import RPM
 from physics.engine import layout as EL
 from physics.engine.model import Engine
+from physics.engine.step_kernels import variant_tag
 from physics.governor import kernels as GK
 from physics.governor.params import build_governor_params
 from physics.hull.forms import hull_mesh, resolution_applies
@@ -39,7 +41,7 @@ from physics.waves.realisation import WaveComponents, realise
 __all__ = ["PlantModel", "PlantWork", "PlantBuilder", "OperatingPoint"]
 
 PlantModel = namedtuple("PlantModel", [
-    "sk", "prop", "shaft", "hybrid", "engine", "governor", "idx", "ctl", "bow_x"])
+    "sk", "prop", "shaft", "hybrid", "engine", "engine_cycle", "governor", "idx", "ctl", "bow_x"])
 
 PlantWork = namedtuple("PlantWork", [
     "hub", "px", "py", "eta", "c_re", "c_im", "work", "prop_out", "prop_out0", "thrust", "omega",
@@ -174,7 +176,8 @@ class PlantBuilder:
             engine = engine.copy()
             engine[EL.P_MV_SUBSTEP] = fid.engine_substep
         self.model = PlantModel(sk=sk, prop=prop, shaft=shaft, hybrid=hybrid,
-                                engine=engine, governor=gov, idx=idx, ctl=ctl,
+                                engine=engine, engine_cycle=variant_tag(engine), governor=gov,
+                                idx=idx, ctl=ctl,
                                 bow_x=float(0.5 * ship.hull.lpp - ship.mass.lcg))
         self.n_components = n_components or fid.n_components
 
