@@ -215,6 +215,9 @@ class ShipBatch:
         rp[K.R_TERMINATION] = rc.termination
         rp[K.R_LOAD_SCALE] = rc.load_scale * p_mcr
         rp[K.R_ALPHA] = min(1.0, dt / rc.load_time_constant)
+        rp[K.R_LOAD_RELATIVE] = 1.0 if rc.load_relative else 0.0
+        rp[K.R_BETA] = min(1.0, dt / rc.wave_load_time_constant)
+        rp[K.R_LOAD_FLOOR] = (rc.load_floor * p_mcr) ** 2
         rp[K.R_FUEL_REF] = fuel_ref
         rp[K.R_SOC_TARGET] = math.nan if rc.soc_target is None else rc.soc_target
         rp[K.R_SOC_HALF] = 0.5 * (battery.soc_max - battery.soc_min)
@@ -351,6 +354,8 @@ class ShipBatch:
             self.aux[i, K.X_P_MEAN + side] = out0[column("engine_power", side)]
             self.aux[i, K.X_W_MEAN + side] = out0[column("engine_rpm", side)]
             self.aux[i, K.X_Q_MEAN + side] = out0[column("propeller_torque", side)]
+            self.aux[i, K.X_D_VAR + side] = 0.0
+        self.aux[i, K.X_N] = 0.0
         self.clipped[i] = False
         mask = np.zeros(self.n, bool)
         mask[i] = True

@@ -78,6 +78,19 @@ class RewardConfig:
     load_time_constant: float = param(30.0, unit="s", gt=0.0, le=3600.0,
                                       doc="time constant of the moving mean the power "
                                           "fluctuation is measured from")
+    load_relative: bool = param(
+        False, doc="measure the load fluctuation against the wave load instead of load_scale: "
+                   "the squared brake-power fluctuation over the moving mean square of the "
+                   "propeller power's fluctuation (plus load_floor^2), so that every sea "
+                   "counts by its relative reduction, a calm one as much as a rough one")
+    wave_load_time_constant: float = param(
+        120.0, unit="s", gt=0.0, le=3600.0,
+        doc="time constant of the wave load's moving mean square (load_relative; a plain "
+            "mean over the episode's first steps)")
+    load_floor: float = param(
+        0.001, unit="-", gt=0.0, le=1.0,
+        doc="power fluctuation, as a fraction of MCR, added (squared) to the wave load's mean "
+            "square (load_relative): the scale of a calm sea")
     soc_price: float = param(
         0.0, unit="-", ge=0.0, le=1e7,
         doc="weight of the change over each interval of the potential -d^2, d the SOC "

@@ -79,7 +79,13 @@ class ShipPropulsionEnv(gym.Env):
 
     - ``load``: - w_load x mean over plant steps and both engines of
       ((P_b - P_mean) / (load_scale x MCR))^2, where P_mean is a moving mean (time constant
-      ``load_time_constant``, 30 s) of each engine's brake power: the load fluctuation;
+      ``load_time_constant``, 30 s) of each engine's brake power: the load fluctuation. With
+      ``load_relative`` the scale is instead the wave load of that shaft, sqrt(W^2 +
+      (load_floor x MCR)^2), W^2 the moving mean square (time constant
+      ``wave_load_time_constant``, 120 s; a plain mean over an episode's first steps) of the
+      propeller power's fluctuation (Q_prop - its moving mean) x 2 pi n: about 1 per engine
+      for the PI governor in any sea, so that a calm sea's relative reduction counts as much
+      as a rough one's;
     - ``fuel``: - w_fuel x (specific fuel / calm-water specific fuel - 1), the specific fuel
       being (fuel burnt + fuel equivalent of the battery energy) per propeller energy
       (Q_prop x 2 pi n, both shafts) over the interval. Battery energy drawn counts at the

@@ -10,7 +10,9 @@ Layouts (per ship):
 
 - ``rp`` (N_R,) reward parameters ``R_*`` (shared by all ships);
 - ``aux`` (N_AUX,) env-side state ``X_*``: moving means (time constant of the reward's load
-  part) of each engine's brake power [W], engine speed [rad/s] and propeller torque [N m];
+  part) of each engine's brake power [W], engine speed [rad/s] and propeller torque [N m], the
+  episode's SOC target, the wave load's moving mean square per side [W^2] and the plant steps
+  since the reset;
 - ``acc`` (N_ACC,) interval results ``A_*``: the reward parts, the reward, fuel, means, flags.
 
 The ships' sea, seakeeping scratch and plant work come as one triple ``ships`` of stacked
@@ -62,14 +64,21 @@ R_FUEL_EQ = 15      # fuel equivalent of battery energy drawn [kg/J] (calm SFOC 
 R_FUEL_EQ_CHG = 16  # fuel equivalent of battery energy stored [kg/J] (calm SFOC x eta_motor)
 R_PROP_REF = 17     # calm-water propeller energy of both shafts per plant step [J]
 R_W_SOC_PRICE = 18  # weight of the SOC potential's change (the SOC price) [-]
-N_R = 19
+R_LOAD_RELATIVE = 19  # 1: the load part relative to the wave load (X_D_VAR), 0: to R_LOAD_SCALE
+R_BETA = 20         # least gain of the wave load's moving mean square per plant step [-]
+R_LOAD_FLOOR = 21   # added to the wave load's mean square in the relative load part [W^2]
+N_R = 22
 
 # --- env-side state (aux) ---------------------------------------------------------------------
 X_P_MEAN = 0        # + side: moving mean of the brake power [W]
 X_W_MEAN = 2        # + side: moving mean of the engine speed [rad/s]
 X_Q_MEAN = 4        # + side: moving mean of the propeller torque [N m]
 X_SOC_TARGET = 6    # the episode's SOC target of the reward's SOC part [-]
-N_AUX = 7
+X_D_VAR = 7         # + side: moving mean square of the wave load, the propeller power's
+#                     fluctuation (Q_prop - its moving mean) x 2 pi n [W^2]
+X_N = 9             # plant steps since the reset (the wave load's mean square starts as a
+#                     plain mean: gain max(R_BETA, 1 / (n + 1)))
+N_AUX = 10
 
 # --- interval results (acc) --------------------------------------------------------------------
 A_LOAD = 0          # reward part: - w mean over steps and sides of ((P - P_mean) / scale)^2
@@ -162,6 +171,21 @@ def apply_actions(a, mask, cols, scale, controls, clipped):
 
 
 @njit(inline="always")
+def _load_scale(rp, aux, out, o, side):
+    """The load part's scale [W] for ``side`` (output block ``o``), after the wave load's update.
+
+    The wave load is the propeller power's fluctuation about the moving-mean torque; its mean
+    square ``aux[X_D_VAR + side]`` is updated here (a plain mean over the first 1 / R_BETA
+    steps, then a moving one).
+    """
+    w = (out[o + L.S_PROP_TORQUE] - aux[X_Q_MEAN + side]) * (2.0 * math.pi * out[o + L.S_PROP_REV])
+    aux[X_D_VAR + side] += max(rp[R_BETA], 1.0 / (aux[X_N] + 1.0)) * (w * w - aux[X_D_VAR + side])
+    if rp[R_LOAD_RELATIVE] != 0.0:
+        return math.sqrt(aux[X_D_VAR + side] + rp[R_LOAD_FLOOR])
+    return rp[R_LOAD_SCALE]
+
+
+@njit(inline="always")
 def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, out, acc):
     """Advance one ship by ``n_sub`` plant steps with constant ``control`` (N_CONTROLS,).
 
@@ -195,7 +219,7 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
             o = side_column(0, side)          # the start of this side's output block
             e_prop += out[o + L.S_PROP_ENERGY]
             p = out[o + L.S_ENGINE_POWER]
-            d = (p - aux[X_P_MEAN + side]) / rp[R_LOAD_SCALE]
+            d = (p - aux[X_P_MEAN + side]) / _load_scale(rp, aux, out, o, side)
             load += d * d
             aux[X_P_MEAN + side] += rp[R_ALPHA] * (p - aux[X_P_MEAN + side])
             aux[X_W_MEAN + side] += rp[R_ALPHA] * (out[o + L.S_ENGINE_SPEED]
@@ -211,6 +235,7 @@ def ship_interval(model, sea, scr, pw, state, memory, control, n_sub, rp, aux, o
                 p0 += p
             else:
                 p1 += p
+        aux[X_N] += 1.0
     m = 1.0 / max(n_ok, 1)
     acc[A_FUEL_KG] = fuel
     acc[A_BATTERY_FUEL] = fuel_eq

@@ -42,13 +42,22 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
             o = side_column(0, side)
             e_prop += out[o + L.S_PROP_ENERGY]
             p = out[o + L.S_ENGINE_POWER]
-            load += 0.5 * ((p - p_mean[side]) / rp[K.R_LOAD_SCALE]) ** 2
+            # the wave load: propeller torque about its moving mean times 2 pi n, its mean
+            # square a plain mean over the first 1 / beta steps, then a moving one
+            wave = (out[o + L.S_PROP_TORQUE] - p_mean[K.X_Q_MEAN + side]) \
+                * 2 * math.pi * out[o + L.S_PROP_REV]
+            gain = max(rp[K.R_BETA], 1.0 / (p_mean[K.X_N] + 1))
+            p_mean[K.X_D_VAR + side] += gain * (wave ** 2 - p_mean[K.X_D_VAR + side])
+            scale = (math.sqrt(p_mean[K.X_D_VAR + side] + rp[K.R_LOAD_FLOOR])
+                     if rp[K.R_LOAD_RELATIVE] else rp[K.R_LOAD_SCALE])
+            load += 0.5 * ((p - p_mean[side]) / scale) ** 2
             p_mean[side] = p_mean[side] + rp[K.R_ALPHA] * (p - p_mean[side])
             for k, col in ((2, L.S_ENGINE_SPEED), (4, L.S_PROP_TORQUE)):
                 p_mean[k + side] += rp[K.R_ALPHA] * (out[o + col] - p_mean[k + side])
             fuel += out[o + L.S_FUEL_USED]
             over += max(0.0, p / rp[K.R_P_MCR] - 1.0)
             curt += abs(out[o + L.S_MACHINE_CURTAIL]) / rp[K.R_Q_MACHINE]
+        p_mean[K.X_N] += 1
     soc = out[L.B_SOC]
     soc_out = float(not rp[K.R_SOC_MIN] <= soc <= rp[K.R_SOC_MAX])
     return {
@@ -63,9 +72,11 @@ def _reference_interval(batch, sea, scr, pw, state, memory, control, n_sub, p_me
     }
 
 
-@pytest.mark.parametrize("action", [(0.0, 0.0), (1.0, -0.6), (-1.0, -1.0)])
-def test_interval_against_reference(action):
-    env = ship_env.ShipPropulsionEnv(wave_preview=(0.0, 40.0), reward={"soc_price": 50.0},
+@pytest.mark.parametrize("action,relative", [((0.0, 0.0), False), ((1.0, -0.6), False),
+                                             ((-1.0, -1.0), False), ((0.7, 0.2), True)])
+def test_interval_against_reference(action, relative):
+    reward = {"soc_price": 50.0, "load_relative": relative, "wave_load_time_constant": 1.0}
+    env = ship_env.ShipPropulsionEnv(wave_preview=(0.0, 40.0), reward=reward,
                                      domain={"soc": [0.5, 0.7]}, **FAST)
     env.reset(seed=2)
     b = env.unwrapped._batch
@@ -74,7 +85,7 @@ def test_interval_against_reference(action):
     _, scr, pw = b.plant.builder.ship_arrays(b.plant.builder.sea(0))
     ref_sea = sea
     state, memory = b.states[0].copy(), b.memories[0].copy()
-    p_mean = b.aux[0].copy()   # moving means: brake power, engine speed, propeller torque
+    p_mean = b.aux[0].copy()   # moving means, the wave load's mean square, the step count
     control = np.zeros(L.N_CONTROLS)
     control[L.C_MACHINE:L.C_MACHINE + 2] = np.array(action) * b.act_scale[:2]
     for _ in range(3):
