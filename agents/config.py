@@ -94,7 +94,16 @@ class ResidualConfig:
     base: str = param("peak_shaving", choices=("peak_shaving",),
                       doc="the base controller (the tuned peak shaving)")
     scale: float = param(0.5, unit="-", gt=0.0, le=2.0,
-                         doc="action change of a residual action of 1")
+                         doc="action change of a residual action of 1 (the most, with "
+                             "relative_authority)")
+    relative_authority: float | None = param(
+        None, unit="-", gt=0.0, le=100.0,
+        doc="null: the residual's authority is scale everywhere; k: it is min(scale, k x the "
+            "base action's recent rms), so that the correction is no larger than the base's "
+            "own action where the seas are calm")
+    authority_time_constant: float = param(
+        60.0, unit="s", gt=0.0, le=3600.0,
+        doc="time constant of the base action's moving mean square (relative_authority)")
 
 
 _RUN_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}")

@@ -117,7 +117,9 @@ def make_training_env(cfg: TrainConfig, n_envs: int, *, fixed_seed: int | None =
         if cfg.residual is not None:
             from agents.residual import ResidualVecEnv
 
-            env = ResidualVecEnv(env, cfg.residual.scale)
+            env = ResidualVecEnv(env, cfg.residual.scale,
+                                 relative_authority=cfg.residual.relative_authority,
+                                 authority_time_constant=cfg.residual.authority_time_constant)
         envs.append(env)
     return envs[0] if len(envs) == 1 else ConcatVecEnv(envs)
 
@@ -304,7 +306,9 @@ def _policy_meta(cfg: TrainConfig) -> dict[str, Any]:
         from agents.residual import residual_meta
 
         meta["residual"] = residual_meta(cfg.residual.scale,
-                                         dataclasses.asdict(peak_shaving_parameters()))
+                                         dataclasses.asdict(peak_shaving_parameters()),
+                                         cfg.residual.relative_authority,
+                                         cfg.residual.authority_time_constant)
     return meta
 
 

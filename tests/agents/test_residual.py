@@ -53,3 +53,26 @@ def test_residual_training_and_evaluation(tiny_config, tmp_path):
     with pytest.raises(ConfigError, match="residual.*machine_action 'rated'"):
         load_train_config(tiny_config(name="bad.yaml", residual={"scale": 0.5},
                                       env={**TINY_ENV, "machine_action": "tracking"}))
+
+
+def test_relative_authority_follows_the_base_action():
+    from agents.residual import Authority
+
+    fixed = Authority(2, 0.5)
+    assert np.array_equal(fixed(np.ones((2, 2)), np.ones(2, bool)), np.full((2, 1), 0.5))
+    auth = Authority(2, 0.5, relative=1.2, time_constant=10.0, interval=0.5)
+    rng = np.random.default_rng(0)
+    start = np.ones(2, bool)
+    for _ in range(400):
+        # ship 0 in a calm sea (base rms 0.01), ship 1 in a rough one (rms 0.6)
+        base = rng.normal(size=(2, 2)) * np.array([[0.01], [0.6]])
+        a = auth(base, start)
+        start[:] = False
+    assert a[0, 0] == pytest.approx(1.2 * 0.01, rel=0.5)    # k x rms, a moving estimate
+    assert a[1, 0] == 0.5                                   # capped at the scale
+    a = auth(np.array([[0.01, 0.01], [0.6, 0.6]]), np.array([False, True]))
+    assert a[1, 0] == pytest.approx(0.5) and a[0, 0] < 0.05
+    a = auth(np.full((2, 2), 0.01), np.array([False, True]))   # a new episode: a fresh mean
+    assert a[1, 0] == pytest.approx(1.2 * 0.01)
+    with pytest.raises(ValueError, match="relative_authority"):
+        Authority(1, 0.5, relative=0.0)
