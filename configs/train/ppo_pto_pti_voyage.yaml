@@ -2,7 +2,10 @@
 # voyage's charge balance: a residual on the tuned peak shaving (agents/residual.py: the action
 # is the peak shaving's, configs/baselines/peak_shaving.yaml, plus 0.5 x the network's, so the
 # untrained policy is the best simple controller and the network learns what it misses; the
-# machine actions are then torques, machine_action "rated").
+# machine actions are then torques, machine_action "rated"). The correction's authority is
+# relative: at most 1.2 x the peak shaving's own recent action rms (about 0.4 in Hs 6.5 m head
+# seas, below 0.01 in a calm beam sea), capped at 0.5, so that where the peak shaving barely
+# acts the network cannot add a fluctuation of its own.
 #
 # Domain randomisation: every episode draws its sea (Hs 2-7.5 m, Tz 7.5-13 s, heading
 # 80-180 deg to either side, long-crested JONSWAP) and its initial SOC (0.45-0.75); the ships
@@ -43,6 +46,7 @@ env:
 extra_scenarios: [scenarios/head_hs6.5_20kn.yaml, scenarios/head_hs6.5_16kn.yaml]
 residual:
   scale: 0.5
+  relative_authority: 1.2     # the correction at most 1.2 x the base action's rms (60 s)
 episode_steps: 1200           # 600 s episodes
 n_envs: 12                    # 4 ships per speed setting
 total_timesteps: 1200000

@@ -145,12 +145,10 @@ def voyage():
 
 
 def test_voyage_policy_sustains_the_charge_and_smooths_the_load(voyage):
-    """Measured on the shipped policy (trained at the environments' default fidelity):
-    -21.3 % [-21.8, -20.9] against the PI, the tuned peak shaving -20.8 % [-21.3, -20.2];
-    below the peak shaving on 19 of the 20 seeds; at most 0.806 of the PI's std on any seed;
-    SOC -0.017 over the hour; 49.8 kg more fuel than the PI at equal stored energy (the peak
-    shaving 55.5 kg). At this fidelity the learned residual is on a par with the tuned peak
-    shaving, not clearly better (the model card)."""
+    """The shipped policy (trained at the environments' default fidelity, its correction's
+    authority relative to the peak shaving's action) is below the tuned peak shaving on at
+    least 18 of the 20 seeds and sustains the charge (measured figures: the model card); at
+    this fidelity it is on a par with the peak shaving in this sea, not clearly better."""
     pi, ps, rl = voyage["PI governor"], voyage["peak shaving"], voyage[VOYAGE]
     assert np.all(rl["charge_sustained"] == 1.0) and np.all(rl["soc_limit_touched"] == 0.0)
     assert np.all(_std(rl) < 0.85 * _std(pi))

@@ -27,6 +27,9 @@ env:
     termination: 100.0
     load_scale: 0.05
     load_time_constant: 300.0
+    load_relative: false
+    wave_load_time_constant: 120.0
+    load_floor: 0.001
     soc_price: 30000.0
     soc_target: null
   observations:
@@ -92,6 +95,8 @@ parallel: false
 residual:
   base: peak_shaving
   scale: 0.5
+  relative_authority: 1.2
+  authority_time_constant: 60.0
 total_timesteps: 1200000
 seed: 0
 torch_threads: 1
