@@ -485,15 +485,17 @@ def test_inlet_valve_timing_is_adjustable(cfg):
 
 @pytest.mark.parametrize("model", ["cycle", "mean_value"])
 def test_engine_advance_dispatches_like_the_model_kernels(model):
-    from physics.engine.step_kernels import engine_advance
+    from physics.engine.step_kernels import engine_advance, variant_tag
 
     eng = Engine.from_file(model=model)
+    assert (variant_tag(eng.params) is None) == (model == "mean_value")
     s1 = eng.initial_state(0.8)
     s2 = s1.copy()
     o1, o2 = eng.new_outputs(), eng.new_outputs()
     for _ in range(20):
         eng.advance(s1, 0.01, 0.9 * eng.rated_speed, 0.01, o1)
-        engine_advance(eng.params, s2, 0.01, 0.9 * eng.rated_speed, 0.01, o2)
+        engine_advance(eng.params, variant_tag(eng.params), s2, 0.01, 0.9 * eng.rated_speed,
+                       0.01, o2)
     np.testing.assert_array_equal(s1, s2)
     np.testing.assert_array_equal(o1, o2)
 
