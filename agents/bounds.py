@@ -344,7 +344,7 @@ def _std(power, k0: int) -> np.ndarray:
 
 def _next_iterate(f, cfg, ref, trust, soc_extra, k0: int) -> np.ndarray:
     """(T, n, 2) the actions of the next learning iteration (see :func:`hindsight_actions`)."""
-    from agents.baselines.mpc import battery_bounds, machine_bounds
+    from agents.baselines.mpc import battery_bounds, machine_bounds, soc_model
 
     r, m_rated = f.machine_speed_ratio, f.machine_rated_torque
     ms, w0 = r * m_rated, f.setpoint_speed
@@ -352,9 +352,7 @@ def _next_iterate(f, cfg, ref, trust, soc_extra, k0: int) -> np.ndarray:
                    f.settled_outputs["machine_torque_stbd"]])
     p_lo, p_hi = battery_bounds(f, m0)
     u_lo, u_hi = machine_bounds(f, m0)
-    soc_gain = f.control_interval * r * w0 * m_rated / f.battery_capacity
-    lo, hi = f.soc_limits
-    band = (lo + cfg.soc_margin, hi - cfg.soc_margin)
+    soc_gain, band = soc_model(f, cfg)
     h = lag_response(cfg.lag, HINDSIGHT_TAPS)
     T = ref[0][0].shape[0]
     new = np.zeros((T, len(ref), 2), np.float32)

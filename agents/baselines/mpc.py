@@ -51,8 +51,8 @@ import numpy as np
 from physics.config.base import param
 
 __all__ = ["MPCConfig", "LinearPredictor", "ForecastBlend", "MPCPolicy", "MPC_CONFIG",
-           "mpc_observations", "battery_bounds", "machine_bounds", "lag_response",
-           "physical_observations", "Tracker"]
+           "mpc_observations", "battery_bounds", "machine_bounds", "soc_model",
+           "lag_response", "physical_observations", "Tracker"]
 
 SOC_SLACK_WEIGHT = 1.0e8
 """Weight of the SOC band's slack (per SOC^2, the QP's cost units): the band is soft only so
@@ -133,6 +133,19 @@ def machine_bounds(facts, m0) -> tuple[np.ndarray, np.ndarray]:
     m0 = np.asarray(m0, float)
     return (np.maximum((-m_rated - m0) / m_rated, -cmd),
             np.minimum((m_rated - m0) / m_rated, cmd))
+
+
+def soc_model(facts, cfg) -> tuple[float, tuple[float, float]]:
+    """(SOC drawn per scaled torque step, the SOC band) of the control model.
+
+    The first is dt omega_m M_rated / E: one step of both machines at their rated torque (u =
+    1) at the operating machine speed omega_m, over the battery's energy E; the band is the
+    battery's SOC limits less ``cfg.soc_margin`` each side.
+    """
+    gain = (facts.control_interval * facts.machine_speed_ratio * facts.setpoint_speed
+            * facts.machine_rated_torque / facts.battery_capacity)
+    lo, hi = facts.soc_limits
+    return gain, (lo + cfg.soc_margin, hi - cfg.soc_margin)
 
 
 def physical_observations(obs, names, facts) -> np.ndarray:
@@ -423,11 +436,10 @@ class MPCPolicy:
             if not predictor.preview_lags or fallback.preview_lags:
                 raise ValueError("the fallback forecast is the history-only predictor of an MPC "
                                  "with preview")
-            if fallback.horizon != cfg.horizon \
-                    or fallback.lags > max(predictor.lags, predictor.preview_lags):
+            if fallback.horizon != cfg.horizon or fallback.lags > predictor.lags:
                 raise ValueError(f"fallback predictor: horizon {fallback.horizon} and "
                                  f"{fallback.lags} lags; the MPC's: {cfg.horizon} and at most "
-                                 f"{max(predictor.lags, predictor.preview_lags)}")
+                                 f"{predictor.lags}")
         names = list(observation_names)
         need = list(mpc_observations())
         need += [f"wave_preview_{d:g}m" for d in cfg.preview] if predictor.preview_lags else []
@@ -440,7 +452,6 @@ class MPCPolicy:
         self.ref = {o: ref.get(o, 0.0) for o in need}
         self.dt = facts.control_interval
         self.r = facts.machine_speed_ratio
-        self.w_m = facts.machine_speed_ratio * facts.setpoint_speed     # machine speed [rad/s]
         self.m_rated = facts.machine_rated_torque
         self.m_scale = self.r * self.m_rated                           # engine-side [N m]
         self.torque_per_action = facts.torque_per_action
@@ -448,10 +459,7 @@ class MPCPolicy:
             raise ValueError("the MPC needs machine_action 'rated' (a fixed torque per action)")
         self.m0 = np.array([ref["machine_torque_port"], ref["machine_torque_stbd"]])
         self.soc_target = ref["soc"]
-        lo, hi = facts.soc_limits
-        self.soc_band = (lo + cfg.soc_margin, hi - cfg.soc_margin)
-        # SOC drawn per scaled torque step
-        self.soc_gain = self.dt * self.w_m * self.m_rated / facts.battery_capacity
+        self.soc_gain, self.soc_band = soc_model(facts, cfg)
         self.u_lo, self.u_hi = machine_bounds(facts, self.m0)
         self.p_lo, self.p_hi = battery_bounds(facts, self.m0)
         self.limit = np.full(2, cfg.torque_limit / self.m_scale)
@@ -514,10 +522,12 @@ class MPCPolicy:
         qe, qp, soc, prev = self.measurements(obs)
         tr = st["track"]
         tr.update(qe, qp, prev, starts)
-        forecast = tr.qp_mean[:, :, None] + self.pred.predict(tr.features())
+        feats = tr.features()
+        forecast = tr.qp_mean[:, :, None] + self.pred.predict(feats)
         if self.fallback is not None:
-            hist = np.stack([tr.hist[:, :, -1 - j] for j in range(self.fallback.lags)], -1)
-            history = tr.qp_mean[:, :, None] + self.fallback.predict(hist)
+            # the features begin with the shaft torque's last fluctuations, newest first
+            history = tr.qp_mean[:, :, None] + self.fallback.predict(
+                feats[..., :self.fallback.lags])
             forecast = st["blend"].update(qp, history, forecast, starts)
         g, ms = self.cfg.load_gain, self.m_scale
         demand = (g * forecast - self.r * self.m0[None, :, None]) / ms
