@@ -185,11 +185,13 @@ def policy_key(token: str) -> str:
     """What identifies a policy's results in a cell file: its token and a hash of what it is.
 
     ``pi``; ``peak_shaving`` with its parameters; a trained policy with the SHA-256 of its
-    manifest (the checksums of its files): a retrained policy of the same name is run again.
+    manifest (the checksums of its files): a retrained policy of the same name is run again;
+    a residual policy also with its base's parameters, defaults included.
     """
     from agents.evaluate import peak_shaving_parameters
     from agents.policy import resolve_policy_path
-    from agents.policy_format import MANIFEST
+    from agents.policy_format import MANIFEST, META_FILE
+    from physics.config.loader import read_yaml
 
     if token == "pi":
         return "pi"
@@ -211,8 +213,16 @@ def policy_key(token: str) -> str:
                            [policy_key(t) for t in bounds.HINDSIGHT_WARM_STARTS])).encode())
         return f"{token}:{h.hexdigest()[:16]}"
     folder = resolve_policy_path(token)
-    digest = hashlib.sha256((folder / MANIFEST).read_bytes()).hexdigest()[:16]
-    return f"{folder.name}:{digest}"
+    h = hashlib.sha256((folder / MANIFEST).read_bytes())
+    meta = read_yaml(folder / META_FILE)
+    if isinstance(meta, dict) and isinstance(meta.get("residual"), dict):
+        # a residual runs its base with the parameters its folder holds and the defaults of
+        # the ones it does not (the SOC window): a change of those defaults changes its results
+        from agents.residual import base_parameters
+
+        base = base_parameters(meta["residual"].get("params") or {})
+        h.update(json.dumps(base, sort_keys=True).encode())
+    return f"{folder.name}:{h.hexdigest()[:16]}"
 
 
 def _run_cell(cfg_data: dict[str, Any], cell: Cell,

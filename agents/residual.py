@@ -1,6 +1,7 @@
 """Residual policies: a learned correction on top of a rule-based controller.
 
-The action sent to the env is ``clip(base(obs) + a x residual, -1, 1)``: ``base`` is the
+The action sent to the env is ``clip(base(obs) + a x residual, -1, 1)`` within the base's SOC
+window (:meth:`agents.baselines.PeakShavingPolicy.soc_guard`, applied to the sum): ``base`` is the
 tuned peak shaving (:class:`agents.baselines.PeakShavingPolicy` with the parameters of
 ``configs/baselines/peak_shaving.yaml``) and ``residual`` the network's action in [-1, 1]. An
 untrained network (mean zero) acts as the baseline, so training starts from the best simple
@@ -28,16 +29,31 @@ from typing import Any
 import numpy as np
 
 __all__ = ["ResidualVecEnv", "ResidualPolicy", "Authority", "base_controller",
-           "residual_meta"]
+           "base_parameters", "residual_meta"]
+
+
+def base_parameters(params: dict[str, float] | None = None) -> dict[str, float]:
+    """The peak-shaving keyword arguments a residual's base runs with.
+
+    ``params`` (a residual's ``policy.yaml`` entry) or, for None, the tuned ones; parameters a
+    policy written before they existed does not hold (the SOC window) take the defaults of
+    :class:`agents.baselines.tuning.PeakShavingConfig`.
+    """
+    from agents.baselines.tuning import PeakShavingConfig
+    from agents.evaluate import peak_shaving_parameters
+
+    if params is None:
+        return dataclasses.asdict(peak_shaving_parameters())
+    kw = dataclasses.asdict(PeakShavingConfig())
+    kw.update({k: float(v) for k, v in params.items()})
+    return kw
 
 
 def base_controller(native_env, params: dict[str, float] | None = None):
     """The peak-shaving base of a native env (vector or single), with ``params`` or the tuned."""
     from agents.baselines import PeakShavingPolicy
-    from agents.evaluate import peak_shaving_parameters
 
-    kw = dataclasses.asdict(peak_shaving_parameters()) if params is None else dict(params)
-    return PeakShavingPolicy.from_env(native_env, **kw)
+    return PeakShavingPolicy.from_env(native_env, **base_parameters(params))
 
 
 def residual_meta(scale: float, params: dict[str, float], relative_authority=None,
@@ -83,9 +99,11 @@ class Authority:
         return np.minimum(self.scale, self.relative * np.sqrt(self.ms))[:, None]
 
 
-def _combine(base_action: np.ndarray, residual: np.ndarray, authority) -> np.ndarray:
-    return np.clip(base_action + authority * np.asarray(residual, np.float64), -1.0,
-                   1.0).astype(np.float32)
+def _combine(base, obs, base_action: np.ndarray, residual: np.ndarray,
+             authority) -> np.ndarray:
+    """clip(base + authority x residual, -1, 1) within the base's SOC window."""
+    a = np.clip(base_action + authority * np.asarray(residual, np.float64), -1.0, 1.0)
+    return base.soc_guard(a, obs)
 
 
 def _vec_env_wrapper():
@@ -127,10 +145,10 @@ class ResidualVecEnv(_vec_env_wrapper()):
 
     def step_async(self, actions: np.ndarray) -> None:
         """The base action of the last observation plus the scaled residual."""
-        base, _ = self.base.predict(self._obs, episode_start=self._start)
+        base, _ = self.base.predict(self._obs, episode_start=self._start, guard=False)
         a = self.authority(base, self._start)
         self._start[:] = False
-        self.venv.step_async(_combine(base, actions, a))
+        self.venv.step_async(_combine(self.base, self._obs, base, actions, a))
 
     def step_wait(self):
         """(obs, rewards, dones, infos); an ended env's filters restart on its new episode."""
@@ -165,6 +183,6 @@ class ResidualPolicy:
                                        self._interval)
             episode_start = np.ones(n, bool)
         starts = np.zeros(n, bool) if episode_start is None else np.asarray(episode_start, bool)
-        base, _ = self.base.predict(obs, episode_start=episode_start)
+        base, _ = self.base.predict(obs, episode_start=episode_start, guard=False)
         res, _ = self.trained.predict(obs, deterministic=deterministic)
-        return _combine(base, res, self.authority(base, starts)), state
+        return _combine(self.base, obs, base, res, self.authority(base, starts)), state

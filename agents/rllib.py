@@ -217,6 +217,15 @@ class RLlibShipVectorEnv(_vector_env_base()):
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.scale = None if cfg.residual is None else float(cfg.residual.scale)
+        self.authorities = []
+        if cfg.residual is not None:
+            from agents.residual import Authority
+
+            interval = self.groups[0].plant_facts.control_interval
+            self.authorities = [Authority(per, cfg.residual.scale,
+                                          cfg.residual.relative_authority,
+                                          cfg.residual.authority_time_constant, interval)
+                                for _ in self.groups]
         self.rllib_seed_base = rllib_seed_base
         self.normalize_reward = cfg.normalize_reward if normalize_reward is None \
             else bool(normalize_reward)
@@ -272,8 +281,10 @@ class RLlibShipVectorEnv(_vector_env_base()):
             if self.scale is not None:
                 from agents.residual import _combine
 
-                base, _ = self.bases[g].predict(self._raw[sl], episode_start=self._start[sl])
-                a = _combine(base, a, self.scale)
+                base, _ = self.bases[g].predict(self._raw[sl], episode_start=self._start[sl],
+                                                guard=False)
+                auth = self.authorities[g](base, self._start[sl])
+                a = _combine(self.bases[g], self._raw[sl], base, a, auth)
             o, r, te, tr, _ = venv.step(a)
             obs.append(o)
             rew.append(r)

@@ -19,6 +19,17 @@ on brake power alone acts with the governor's lag; the speed term takes the wave
 shaft before the governor reacts. The high-pass has zero mean, so the battery is cycled, not
 drained; the proportional SOC term pulls the SOC back to its start value against the losses.
 
+A SOC window guards the charge balance where the proportional term cannot: within
+``soc_taper`` of the window's edge ``soc_window`` the action's discharging side (PTI, > 0) is
+scaled down linearly to zero at SOC_0 - ``soc_window``, and its charging side (PTO, < 0) to zero
+at SOC_0 + ``soc_window`` (:meth:`PeakShavingPolicy.soc_guard`). Such a drift happens where the
+machines' torque limits clip one side more than the other: the PTOs also generate the hotel
+load, so a PTO command meets the machine's rated torque earlier than a PTI command of the same
+size, and a zero-mean high-pass command whose peaks reach the limit discharges the battery on
+average (in steep seas at 16 kn, where the actions are large and the shaft slow). With a
+zero command the PTOs still carry the hotel load and the battery rests, so the SOC stays
+within the window; the evaluation's charge-sustaining band is +-0.05.
+
 The constructor's default gains (tau 5 s, share 0.5, k_speed 1.5, k_soc 0.5) are the untuned
 starting point; ``shipsim evaluate`` runs ``peak_shaving`` with the gains tuned on training
 seeds under the charge-sustaining rule (``agents/baselines/tuning.py``,
@@ -91,12 +102,18 @@ class PeakShavingPolicy:
     soc_scale : float
         SOC per unit of the SOC observation used: ``soc_deviation`` (the deviation from the
         episode's target) when the env observes it, else ``soc`` (from the settled SOC) [-].
+    soc_window : float
+        Half-width of the SOC window about SOC_0 [-]: no discharge below SOC_0 - soc_window,
+        no charge above SOC_0 + soc_window (:meth:`soc_guard`); 0 turns the guard off.
+    soc_taper : float
+        SOC range inside each edge of the window over which that side is scaled down [-].
     """
 
     def __init__(self, observation_names, action_mode: str, control_interval: float,
                  power_scale: float, torque_of_action: float, machine_speed: float, *,
                  tau: float = 5.0, share: float = 0.5, speed_gain: float = 1.5,
-                 soc_gain: float = 0.5, soc_scale: float = 0.35):
+                 soc_gain: float = 0.5, soc_scale: float = 0.35, soc_window: float = 0.04,
+                 soc_taper: float = 0.01):
         names = list(observation_names)
         need = ("brake_power_port", "brake_power_stbd", "soc")
         if speed_gain != 0.0:
@@ -125,6 +142,15 @@ class PeakShavingPolicy:
         if not soc_scale > 0:
             raise ValueError(f"soc_scale = {soc_scale!r} is outside the allowed range > 0")
         self.soc_gain = float(soc_gain) * float(soc_scale) / 0.35
+        if not 0.0 <= soc_window <= 0.5:
+            raise ValueError(f"soc_window = {soc_window!r} [-] is outside the allowed range "
+                             "[0, 0.5]")
+        if soc_window > 0.0 and not 0.0 < soc_taper <= soc_window:
+            raise ValueError(f"soc_taper = {soc_taper!r} [-] is outside the allowed range "
+                             f"(0, soc_window = {soc_window}]")
+        self.soc_scale = float(soc_scale)
+        self.soc_window = float(soc_window)
+        self.soc_taper = float(soc_taper)
         self._state = None
 
     @classmethod
@@ -154,13 +180,36 @@ class PeakShavingPolicy:
                    scales.get("brake_power_port", math.nan), facts.torque_per_action,
                    facts.machine_speed_ratio * facts.setpoint_speed, **kwargs)
 
-    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+    def soc_guard(self, action, observation) -> np.ndarray:
+        """``action`` (n_env, n_act) with the SOC window applied to its machine columns.
+
+        With d the SOC deviation [-] from the observation, the discharging side (> 0) is
+        multiplied by clip((d + w) / t, 0, 1) and the charging side (< 0) by
+        clip((w - d) / t, 0, 1), w = ``soc_window``, t = ``soc_taper``: both are untouched
+        while |d| <= w - t. Returns a new float32 array; ``action`` is not modified.
+        """
+        act = np.array(action, np.float32, ndmin=2)
+        if self.soc_window == 0.0:
+            return act
+        obs = np.asarray(observation, float).reshape(act.shape[0], -1)
+        d = obs[:, [self.i_soc]] * self.soc_scale
+        w, t = self.soc_window, self.soc_taper
+        f_dis = np.clip((d + w) / t, 0.0, 1.0)
+        f_ch = np.clip((w - d) / t, 0.0, 1.0)
+        m = act[:, :2]
+        act[:, :2] = np.where(m > 0.0, m * f_dis, m * f_ch)
+        return act
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True, *,
+                guard: bool = True):
         """(action, state) for one observation (n_obs,) or a batch (n_env, n_obs).
 
         ``state`` (n_env, 4, 2): filter states [previous input, previous output] of the
         brake power (port, stbd) and the engine speed (port, stbd); None uses (and updates)
         the policy's own. ``episode_start`` (n_env,) bool
         restarts the filters of those envs (a new episode: the first input is the reference).
+        ``guard`` False returns the action without the SOC window (for a policy that adds its
+        own correction and applies :meth:`soc_guard` to the sum).
         """
         obs = np.asarray(observation, float)
         single = obs.ndim == 1
@@ -185,6 +234,8 @@ class PeakShavingPolicy:
         u = (self.gain * y[:, :2] - self.speed_gain * y[:, 2:]
              + self.soc_gain * obs2[:, [self.i_soc]])
         act[:, :2] = np.clip(u, -1.0, 1.0)
+        if guard:
+            act = self.soc_guard(act, obs2)
         if own:
             self._state = st
         return (act[0] if single else act), st

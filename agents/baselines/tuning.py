@@ -41,6 +41,12 @@ class PeakShavingConfig:
                               doc="action per observation unit of high-passed engine speed")
     soc_gain: float = param(0.5, unit="-", ge=0.0, le=100.0,
                             doc="action per observation unit of SOC deviation")
+    soc_window: float = param(0.04, unit="-", ge=0.0, le=0.5,
+                              doc="half-width of the SOC window about the target: no discharge "
+                                  "below it, no charge above it (0: no window)")
+    soc_taper: float = param(0.01, unit="-", gt=0.0, le=0.5,
+                             doc="SOC range inside each edge of the window over which that "
+                                 "side of the action is scaled down to zero")
 
 
 @dataclass(frozen=True)

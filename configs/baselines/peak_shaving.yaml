@@ -6,3 +6,7 @@ tau: 8.0
 share: 2.0
 speed_gain: 1.5
 soc_gain: 4.0
+# The SOC window (not searched): no discharge below the target - 0.04, no charge above the
+# target + 0.04, each side tapered over the last 0.01 (agents/baselines/peak_shaving.py).
+soc_window: 0.04
+soc_taper: 0.01

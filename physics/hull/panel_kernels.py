@@ -31,6 +31,7 @@ from physics._jit import njit
 
 __all__ = [
     "rotation_matrix",
+    "rotation_of_pose",
     "transform_vertices",
     "clip_panels",
     "clip_panels_shared",
@@ -77,6 +78,19 @@ def rotation_matrix(roll, pitch, yaw, out):
     out[2, 2] = cp * cr
 
 
+@njit(inline="always")
+def rotation_of_pose(pose):
+    """The body-to-earth rotation R = Rz(yaw) Ry(pitch) Rx(roll) of ``pose`` (6,), row by row:
+    ``(r00, r01, r02, r10, r11, r12, r20, r21, r22)``.
+    """
+    cr, sr = np.cos(pose[3]), np.sin(pose[3])
+    cp, sp = np.cos(pose[4]), np.sin(pose[4])
+    cy, sy = np.cos(pose[5]), np.sin(pose[5])
+    return (cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+            sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+            -sp, cp * sr, cp * cr)
+
+
 @njit
 def transform_vertices(vertices_body, pose, out):
     """Earth-frame positions of body-frame vertices for a pose.
@@ -90,15 +104,7 @@ def transform_vertices(vertices_body, pose, out):
     out : ndarray (n, 3)
         Receives the earth-frame positions [m].
     """
-    r00 = np.cos(pose[5]) * np.cos(pose[4])
-    r01 = np.cos(pose[5]) * np.sin(pose[4]) * np.sin(pose[3]) - np.sin(pose[5]) * np.cos(pose[3])
-    r02 = np.cos(pose[5]) * np.sin(pose[4]) * np.cos(pose[3]) + np.sin(pose[5]) * np.sin(pose[3])
-    r10 = np.sin(pose[5]) * np.cos(pose[4])
-    r11 = np.sin(pose[5]) * np.sin(pose[4]) * np.sin(pose[3]) + np.cos(pose[5]) * np.cos(pose[3])
-    r12 = np.sin(pose[5]) * np.sin(pose[4]) * np.cos(pose[3]) - np.cos(pose[5]) * np.sin(pose[3])
-    r20 = -np.sin(pose[4])
-    r21 = np.cos(pose[4]) * np.sin(pose[3])
-    r22 = np.cos(pose[4]) * np.cos(pose[3])
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_of_pose(pose)
     for i in range(vertices_body.shape[0]):
         bx = vertices_body[i, 0]
         by = vertices_body[i, 1]

@@ -115,7 +115,7 @@ def _hull_pressure_forces(model, sea, scr, t, s, tau, forces):
     m3 = scr.m3
     if p[L.P_QUADRATURE] == L.VERTEX:
         n_wet = froude_krylov_force_vertex(
-            model.verts, model.faces, model.edges, model.face_edges, pose, t, sea.amp,
+            model.verts, model.faces, model.vert_w, pose, t, sea.amp,
             sea.omega, sea.k, sea.phase, sea.j0, sea.dk, sea.cmu, sea.smu, p[L.P_RHO],
             p[L.P_G], scr.fk, f3, m3)
     else:

@@ -69,12 +69,14 @@ from physics.hull.panel_kernels import (
     clip_panels_shared,
     cut_face,
     integrate_pressure,
+    rotation_of_pose,
     transform_vertices,
 )
 from physics.series_kernels import cis_array, exp_array
 from physics.waves.grid_kernels import component_phasors_about, factor_power, grid_sum_factors
 
-__all__ = ["FKWork", "fk_work", "froude_krylov_force", "froude_krylov_force_vertex"]
+__all__ = ["FKWork", "fk_work", "froude_krylov_force", "froude_krylov_force_vertex",
+           "vertex_weights"]
 
 FKWork = namedtuple("FKWork", [
     "verts_e", "vert_f", "eta_v", "points", "weights", "eta_p", "p_dyn", "c_re", "c_im",
@@ -251,8 +253,33 @@ def _add_cut_face(verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, p_dyn, wet, re
         _add_linear_triangle(bx, by, bz, pcx, pcy, pcz, pbx, pby, pbz, pb_, 0.0, 0.0, ref, fx)
 
 
+def vertex_weights(verts_body: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Body-frame weights (n_v, 6) of the vertex rule on a fully wet hull.
+
+    With a pressure p_v at every vertex, linear over each triangle, the force and the moment
+    about the CG (body axes, ``verts_body`` measured from the CG) of all triangles are
+
+        F = - sum_v p_v W[v, :3],    M = - sum_v p_v W[v, 3:]
+
+    where a triangle a, b, c with area vector n A = (b - a) x (c - a) / 2 adds n A / 3 to each
+    of its vertices' W[:3] and (r_v + r_a + r_b + r_c) / 12 x n A to W[v, 3:] (the exact
+    integrals of :func:`_add_linear_triangle`, split by vertex). Precomputed once per mesh in
+    float64 (NumPy).
+    """
+    v = np.asarray(verts_body, np.float64)
+    f = np.asarray(faces, np.int64)
+    a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
+    na = 0.5 * np.cross(b - a, c - a)
+    s = a + b + c
+    w = np.zeros((v.shape[0], 6))
+    for col, r in enumerate((a, b, c)):
+        np.add.at(w[:, :3], f[:, col], na / 3.0)
+        np.add.at(w[:, 3:], f[:, col], np.cross((r + s) / 12.0, na))
+    return w
+
+
 @njit
-def froude_krylov_force_vertex(verts_body, faces, edges, face_edges, pose, t, amp, omega, k,
+def froude_krylov_force_vertex(verts_body, faces, vert_w, pose, t, amp, omega, k,
                                phase, j0, dk, cmu, smu, rho, g, w, force_out, moment_out):
     """:func:`froude_krylov_force` with the pressure evaluated at the mesh vertices only.
 
@@ -269,7 +296,13 @@ def froude_krylov_force_vertex(verts_body, faces, edges, face_edges, pose, t, am
     the midpoint rule. It needs the wave sums at the vertices only (the elevation at every
     vertex, the pressure at the wet ones) instead of at every wet edge midpoint and every
     point of the cut triangles: about a third of the sums on the training mesh.
-    ``edges``, ``face_edges`` are not used (the same signature as the midpoint kernel).
+
+    Evaluation: the integral over the hull is summed as if every triangle were wet, with the
+    pressure zero at the dry vertices, from the precomputed body-frame weights ``vert_w``
+    (:func:`vertex_weights`: six products per wet vertex instead of the geometry of every
+    triangle), then rotated to earth axes; only the triangles cut by the surface (wet and dry
+    vertices) are visited: their as-if-wet part is taken off and their wet part added, in earth
+    axes. Dry triangles add zero either way. The result is the per-triangle sum to round-off.
 
     Returns
     -------
@@ -316,23 +349,45 @@ def froude_krylov_force_vertex(verts_body, faces, edges, face_edges, pose, t, am
     rho_g = rho * g
     for q in range(n):
         p_dyn[q] = rho_g * (p_dyn[q] - w.points[q, 2])
+    # every triangle as if wet (p = 0 at the dry vertices): body-frame weights
+    fb0 = fb1 = fb2 = fb3 = fb4 = fb5 = 0.0
+    for i in range(n_v):
+        q = int(wet[i])
+        if q < 0:
+            continue
+        pv = p_dyn[q]
+        fb0 -= pv * vert_w[i, 0]
+        fb1 -= pv * vert_w[i, 1]
+        fb2 -= pv * vert_w[i, 2]
+        fb3 -= pv * vert_w[i, 3]
+        fb4 -= pv * vert_w[i, 4]
+        fb5 -= pv * vert_w[i, 5]
+    # the cut triangles, earth axes: off their as-if-wet part, on their wet part
     fx = arg[0, :6]             # force and moment accumulators (arg row 0 is free now)
     for m in range(6):
         fx[m] = 0.0
     ref = pose
     for f in range(faces.shape[0]):
+        i0 = faces[f, 0]
+        i1 = faces[f, 1]
+        i2 = faces[f, 2]
+        nw = int(wet[i0] >= 0.0) + int(wet[i1] >= 0.0) + int(wet[i2] >= 0.0)
+        if nw == 0 or nw == 3:
+            continue
         i0, i1, i2, d0, d1, d2, w0, w1, n_wet = classify_face(verts_e, faces, eta_v, f)
-        if n_wet == 0:
-            continue
-        if n_wet == 3:
-            _add_linear_triangle(
-                verts_e[i0, 0], verts_e[i0, 1], verts_e[i0, 2],
-                verts_e[i1, 0], verts_e[i1, 1], verts_e[i1, 2],
-                verts_e[i2, 0], verts_e[i2, 1], verts_e[i2, 2],
-                p_dyn[int(wet[i0])], p_dyn[int(wet[i1])], p_dyn[int(wet[i2])], ref, fx)
-            continue
+        pa = -p_dyn[int(wet[i0])] if wet[i0] >= 0.0 else 0.0
+        pb = -p_dyn[int(wet[i1])] if wet[i1] >= 0.0 else 0.0
+        pc = -p_dyn[int(wet[i2])] if wet[i2] >= 0.0 else 0.0
+        _add_linear_triangle(
+            verts_e[i0, 0], verts_e[i0, 1], verts_e[i0, 2],
+            verts_e[i1, 0], verts_e[i1, 1], verts_e[i1, 2],
+            verts_e[i2, 0], verts_e[i2, 1], verts_e[i2, 2], pa, pb, pc, ref, fx)
         _add_cut_face(verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, p_dyn, wet, ref, fx)
-    for m in range(3):
-        force_out[m] = fx[m]
-        moment_out[m] = fx[3 + m]
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_of_pose(pose)
+    force_out[0] = fx[0] + r00 * fb0 + r01 * fb1 + r02 * fb2
+    force_out[1] = fx[1] + r10 * fb0 + r11 * fb1 + r12 * fb2
+    force_out[2] = fx[2] + r20 * fb0 + r21 * fb1 + r22 * fb2
+    moment_out[0] = fx[3] + r00 * fb3 + r01 * fb4 + r02 * fb5
+    moment_out[1] = fx[4] + r10 * fb3 + r11 * fb4 + r12 * fb5
+    moment_out[2] = fx[5] + r20 * fb3 + r21 * fb4 + r22 * fb5
     return n

@@ -24,15 +24,16 @@ from physics.config.seakeeping import SeakeepingConfig
 from physics.constants import RHO_SEAWATER, G
 from physics.hull.panel_kernels import mesh_edges
 from physics.seakeeping import layout as L
-from physics.seakeeping.froude_krylov_kernels import fk_work
+from physics.seakeeping.froude_krylov_kernels import fk_work, vertex_weights
 from physics.waves.realisation import WaveComponents
 
 __all__ = ["SeakeepingModel", "SeaArrays", "Scratch", "HydroCoefficients", "build_model",
            "build_sea", "build_scratch", "clarke_damping", "autopilot_gains"]
 
 SeakeepingModel = namedtuple("SeakeepingModel", [
-    "params", "verts", "faces", "edges", "face_edges", "inertia", "m_rb", "free", "a_inf",
-    "ret_kernel", "ret_pairs", "ss_a", "ss_b", "ss_c", "ss_order", "ss_pairs", "res_u", "res_r"])
+    "params", "verts", "faces", "edges", "face_edges", "vert_w", "inertia", "m_rb", "free",
+    "a_inf", "ret_kernel", "ret_pairs", "ss_a", "ss_b", "ss_c", "ss_order", "ss_pairs", "res_u",
+    "res_r"])
 
 SeaArrays = namedtuple("SeaArrays", [
     "amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_cos", "dif_sin", "kx", "ky"])
@@ -231,6 +232,7 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
     return SeakeepingModel(
         params=p, verts=np.ascontiguousarray(verts_body, dtype=np.float64),
         faces=np.ascontiguousarray(faces, dtype=np.int64), edges=edges, face_edges=face_edges,
+        vert_w=vertex_weights(verts_body, faces),
         inertia=np.ascontiguousarray(inertia, dtype=np.float64), m_rb=m_rb,
         free=free.astype(np.float64),
         a_inf=np.ascontiguousarray(hydro.added_mass_inf, dtype=np.float64),

@@ -99,6 +99,62 @@ def test_peak_shaving_validation():
         PeakShavingPolicy(NAMES, "pto_pti", 0.5, 1.0, 1.0, 1.0, tau=0.0, speed_gain=0.0)
 
 
+def _guarded(d, a, window=0.04, taper=0.01):
+    """Action ``a`` (n, 2) through the SOC window at SOC deviations ``d`` (n,) [-]."""
+    names = ("brake_power_port", "brake_power_stbd", "soc", "soc_deviation")
+    pol = PeakShavingPolicy(names, "pto_pti", 0.5, 2.4e6, 11500.0, 156.0, speed_gain=0.0,
+                            soc_scale=0.1, soc_window=window, soc_taper=taper)
+    obs = np.zeros((len(d), 4))
+    obs[:, 2] = 5.0                       # the SOC itself: not what the window reads
+    obs[:, 3] = np.asarray(d) / 0.1       # the deviation in units of soc_scale
+    return pol.soc_guard(np.asarray(a, np.float32), obs)
+
+
+def test_soc_guard_leaves_the_action_inside_the_window():
+    d = [-0.03, 0.0, 0.0299, 0.03]
+    a = np.array([[0.8, -0.6], [1.0, -1.0], [0.3, -0.2], [-0.5, 0.5]], np.float32)
+    np.testing.assert_array_equal(_guarded(d, a), a)
+
+
+def test_soc_guard_stops_discharge_below_and_charge_above_the_window():
+    """Below SOC_0 - w the PTI side (> 0) is 0 and the PTO side (charging) untouched; above
+    SOC_0 + w the reverse; within the taper both scale linearly: at d = -0.035 (half-way
+    through the taper of 0.01) a discharge of 0.8 becomes 0.4."""
+    a = np.array([[0.8, -0.6]] * 5, np.float32)
+    d = [-0.05, -0.04, -0.035, 0.035, 0.06]
+    g = _guarded(d, a)
+    np.testing.assert_allclose(g[0], [0.0, -0.6])
+    np.testing.assert_allclose(g[1], [0.0, -0.6], atol=1e-6)
+    np.testing.assert_allclose(g[2], [0.4, -0.6], rtol=1e-5)
+    np.testing.assert_allclose(g[3], [0.8, -0.3], rtol=1e-5)
+    np.testing.assert_allclose(g[4], [0.8, 0.0])
+    # the setpoint columns of mode "both" are never touched, and window 0 is no guard
+    names = ("brake_power_port", "brake_power_stbd", "soc")
+    pol = PeakShavingPolicy(names, "both", 0.5, 2.4e6, 11500.0, 156.0, speed_gain=0.0)
+    act = np.array([[0.5, 0.5, 0.2, -0.2]], np.float32)
+    out = pol.soc_guard(act, np.array([[0.0, 0.0, -1.0]]))     # d = -0.35
+    np.testing.assert_allclose(out, [[0.0, 0.0, 0.2, -0.2]])
+    np.testing.assert_array_equal(_guarded([-0.3], [[0.8, -0.6]], window=0.0),
+                                  np.float32([[0.8, -0.6]]))
+
+
+def test_soc_guard_in_predict_and_its_validation():
+    names = ("brake_power_port", "brake_power_stbd", "soc")
+    pol = PeakShavingPolicy(names, "pto_pti", 0.5, 2.4e6, 11500.0, 156.0, speed_gain=0.0,
+                            soc_gain=0.5)
+    obs = np.array([[0.7, 0.7, 0.2]])       # SOC 0.07 above: the SOC term motors at 0.1
+    for _ in range(2):
+        a, _ = pol.predict(obs)
+    raw, _ = pol.predict(obs, guard=False)
+    np.testing.assert_allclose(raw, [[0.1, 0.1]], rtol=1e-6)
+    a, _ = pol.predict(obs)
+    np.testing.assert_allclose(a, [[0.1, 0.1]], rtol=1e-6)   # discharging above: allowed
+    with pytest.raises(ValueError, match="soc_window"):
+        PeakShavingPolicy(names, "pto_pti", 0.5, 1.0, 1.0, 1.0, speed_gain=0.0, soc_window=0.6)
+    with pytest.raises(ValueError, match="soc_taper"):
+        PeakShavingPolicy(names, "pto_pti", 0.5, 1.0, 1.0, 1.0, speed_gain=0.0, soc_taper=0.05)
+
+
 def test_from_env_gain_matches_plant():
     import ship_env
 

@@ -76,3 +76,22 @@ def test_relative_authority_follows_the_base_action():
     assert a[1, 0] == pytest.approx(1.2 * 0.01)
     with pytest.raises(ValueError, match="relative_authority"):
         Authority(1, 0.5, relative=0.0)
+
+
+def test_the_combined_action_keeps_the_soc_window():
+    """The base's SOC window acts on base + residual: a residual cannot discharge the battery
+    below SOC_0 - soc_window (nor charge it above SOC_0 + soc_window), and inside the window
+    the sum passes unchanged."""
+    from agents.residual import _combine, base_parameters
+
+    venv = ShipPropulsionVectorEnv(3, observations=OBS, machine_action="rated",
+                                   **{k: v for k, v in TINY_ENV.items() if k != "observations"})
+    base = base_controller(venv)
+    assert base_parameters({"tau": 8.0})["soc_window"] == base.soc_window == 0.04
+    obs = np.zeros((3, len(OBS)))
+    scale = venv.plant_facts.observation_scales["soc_deviation"]
+    obs[:, OBS.index("soc_deviation")] = np.array([-0.06, 0.0, 0.06]) / scale
+    b = np.full((3, 2), 0.2)
+    res = np.array([[1.0, -1.0]] * 3)
+    out = _combine(base, obs, b, res, np.full((3, 1), 0.5))
+    np.testing.assert_allclose(out, [[0.0, -0.3], [0.7, -0.3], [0.7, 0.0]], rtol=1e-6)

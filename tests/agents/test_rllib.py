@@ -39,7 +39,7 @@ RESIDUAL = {
     # a residual on the peak shaving over two scenarios: every path of the env wrapper
     "episode_steps": 20, "n_envs": 4, "total_timesteps": 128,
     "extra_scenarios": ["scenarios/head_hs6.5_20kn.yaml"],
-    "residual": {"scale": 0.5},
+    "residual": {"scale": 0.5, "relative_authority": 1.2},
     "ppo": {"n_steps": 16, "batch_size": 32, "n_epochs": 2, "net_arch": [16, 8]},
     "eval": {"freq": 100_000, "n_episodes": 2}, "checkpoint_freq": 100_000,
 }

@@ -13,6 +13,7 @@ from physics.seakeeping.froude_krylov_kernels import (
     fk_work,
     froude_krylov_force,
     froude_krylov_force_vertex,
+    vertex_weights,
 )
 from physics.waves import realise
 
@@ -35,8 +36,10 @@ def call_kernel(mesh, cg, pose, comps, t, sum_dtype=np.float64, kernel=froude_kr
     mu = comps.direction[0]
     f, m = np.zeros(3), np.zeros(3)
     edges, face_edges = mesh_edges(mesh.faces)
+    mesh_args = ((vb, mesh.faces, vertex_weights(vb, mesh.faces))
+                 if kernel is froude_krylov_force_vertex else (vb, mesh.faces, edges, face_edges))
     npts = kernel(
-        vb, mesh.faces, edges, face_edges, np.asarray(pose, float), t, comps.amplitude,
+        *mesh_args, np.asarray(pose, float), t, comps.amplitude,
         comps.omega, comps.wavenumber, comps.phase, j0, dk, math.cos(mu), math.sin(mu), RHO, G,
         fk_work(nv, nf, len(edges), n, sum_dtype), f, m)
     return f, m, npts
@@ -296,3 +299,26 @@ def test_vertex_rule_converges_to_the_midpoint_rule():
         f2, _, _ = call_vertex(box, CG, pose, comps, 5.0)
         diffs.append(np.abs(f2 - f1).max())
     assert diffs[1] < 0.4 * diffs[0]
+
+
+@pytest.mark.parametrize("roll", [0.05, 0.35])
+def test_vertex_rule_on_the_ropax_training_mesh_matches_its_numpy_reference(roll):
+    """The kernel sums the wet triangles from precomputed per-vertex weights and visits only
+    the cut ones; on the ro-pax's curved hull (training mesh), heeled until the deck edge is
+    cut at roll 0.35 rad, in a steep sea, it equals the NumPy per-triangle sum to round-off."""
+    from physics.config.hull import ShipConfig
+    from physics.config.loader import load
+    from physics.hull.ropax import ropax_hull
+    from ship_env.config import TRAINING_MESH
+
+    ship = load(ShipConfig, "ships/ropax.yaml")
+    mesh = ropax_hull(ship.hull, TRAINING_MESH)
+    cg = (0.0, 0.0, ship.mass.vcg)
+    comps = grid_sea(6.5, tz=8.0)
+    pose = [2.0, -1.0, ship.mass.vcg - ship.hull.draft + 0.4, roll, 0.02, 0.03]
+    f, m, n = call_vertex(mesh, cg, pose, comps, 11.0)
+    fr, mr = vertex_reference(mesh, cg, pose, comps, 11.0)
+    scale = RHO * G * ship.mass.mass_t       # about the displacement's weight [N] / 1000
+    np.testing.assert_allclose(f, fr, atol=1e-9 * scale)
+    np.testing.assert_allclose(m, mr, atol=1e-9 * scale * ship.hull.lpp)
+    assert 0 < n < len(mesh.vertices)
