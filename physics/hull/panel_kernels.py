@@ -80,8 +80,9 @@ def rotation_matrix(roll, pitch, yaw, out):
 
 @njit(inline="always")
 def rotation_of_pose(pose):
-    """The body-to-earth rotation R = Rz(yaw) Ry(pitch) Rx(roll) of ``pose`` (6,), row by row:
-    ``(r00, r01, r02, r10, r11, r12, r20, r21, r22)``.
+    """The body-to-earth rotation R = Rz(yaw) Ry(pitch) Rx(roll) of ``pose`` (6,).
+
+    Returns its entries row by row: ``(r00, r01, r02, r10, r11, r12, r20, r21, r22)``.
     """
     cr, sr = np.cos(pose[3]), np.sin(pose[3])
     cp, sp = np.cos(pose[4]), np.sin(pose[4])
