@@ -96,7 +96,12 @@ METRICS = {  # name: (unit, description)
     "soc_max": ("-", "highest SOC"),
     "soc_range": ("-", "SOC range"),
     "soc_limit_touched": ("-", "1: the SOC came within 0.005 of a battery limit"),
-    "charge_sustained": ("-", "1: the end SOC within +-0.05 of the start, no limit touched"),
+    "charge_sustained": ("-", "1: the end SOC within +-0.05 of the start, no limit touched, "
+                              "the episode not ended early"),
+    "ended_early": ("-", "1: the episode ended before its duration (see end_status)"),
+    "end_status": ("-", "the plant's status code where it ended early (1 capsize, ...: "
+                        "physics.plant.layout.STATUS_NAMES; 0 an env termination, or no "
+                        "early end)"),
     "above_mcr": ("%", "share of time with an engine above MCR"),
     "violations": ("-", "control instants with a limit violated (whole episode)"),
     "over_limit": ("-", "of which an engine above 110 % MCR"),
@@ -293,8 +298,9 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     Returns arrays (n_steps, n_seeds[, 2]) at the control instants: ``time`` [s], ``power``
     [W], ``speed`` (engine) [rad/s], ``soc``, ``ship_speed`` [m/s], ``roll`` [rad], ``fuel``
     [kg per interval], ``fuel_eq`` [kg per interval], ``above_mcr`` and ``violation`` (bool),
-    ``alive`` (bool), and ``terminated`` (n_seeds,) bool: the episode ended early (plant
-    failure, or the SOC limits with ``terminate_on_soc``). Once a ship's episode has ended
+    ``alive`` (bool), ``terminated`` (n_seeds,) bool: the episode ended early (plant
+    failure, or the SOC limits with ``terminate_on_soc``), and ``end_status`` (n_seeds,): the
+    plant's status code at that end (``physics.plant.layout.STATUS_NAMES``; 0 otherwise). Once a ship's episode has ended
     (``alive`` False: the rows after its terminating step) nothing more is recorded for it:
     ``time``, ``power``, ``speed``, ``soc``, ``ship_speed`` and ``roll`` are NaN there, the
     fuel 0 and the flags False (the vector env resets the ship and runs a new episode, which
@@ -343,6 +349,7 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
         h[key] = np.zeros((n_steps, n), bool)
     h["alive"] = np.zeros((n_steps, n), bool)
     ended = np.zeros(n, bool)
+    end_status = np.zeros(n)
     start = np.ones(n, bool)
     for k in range(n_steps):
         action, _ = policy.predict(obs, episode_start=start) if start.any() \
@@ -366,11 +373,15 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
         h["soc_out"][k] = alive & info["soc_out_of_range"]
         h["violation"][k] = h["over_limit"][k] | h["curtailed"][k] | h["soc_out"][k] \
             | (alive & term)
+        stops = alive & term
+        if stops.any():
+            end_status[stops] = np.asarray(info["status"], float)[stops]
         ended |= term
         if progress is not None:
             progress(1)
     venv.close()
     h["terminated"] = ended
+    h["end_status"] = end_status
     h["soc_start"] = np.asarray(info0["soc"], float).copy()
     h["soc_limits"] = np.array(venv.plant_facts.soc_limits)
     return h
@@ -418,6 +429,8 @@ def episode_metrics(h: dict[str, np.ndarray], warmup: float) -> dict[str, np.nda
     m["over_limit"] = h["over_limit"].sum(axis=0).astype(float)
     m["curtailed"] = h["curtailed"].sum(axis=0).astype(float)
     m["soc_out"] = h["soc_out"].sum(axis=0).astype(float)
+    m["ended_early"] = np.asarray(h["terminated"], float)
+    m["end_status"] = np.asarray(h.get("end_status", np.zeros(n)), float)
     return {name: m[name] for name in METRICS if name in m}
 
 

@@ -345,6 +345,23 @@ def run_matrix(cfg: MatrixConfig, out: str | Path, *, workers: int | None = None
     return result
 
 
+def _early_ends(metrics: dict[str, Any]) -> np.ndarray:
+    """Per seed, 1 where the episode ended before its duration.
+
+    Cell files written before ``ended_early`` was recorded hold the charge metrics only: there
+    an unsustained charge whose end SOC is within the tolerance and whose SOC touched no limit
+    can only be an early end (:func:`agents.evaluate._charge`).
+    """
+    if "ended_early" in metrics:
+        return np.asarray(metrics["ended_early"], float)
+    from agents.evaluate import CHARGE_TOLERANCE
+
+    sus = np.asarray(metrics["charge_sustained"], float)
+    within = np.abs(np.asarray(metrics["soc_change"], float)) <= CHARGE_TOLERANCE
+    touched = np.asarray(metrics["soc_limit_touched"], float) == 1.0
+    return ((sus == 0.0) & within & ~touched).astype(float)
+
+
 def summary(cfg: MatrixConfig, records: list[dict[str, Any]],
             left_out: list[tuple[Cell, str]]) -> dict[str, Any]:
     """The tidy rows and the per-cell and overall statistics of the finished cells."""
@@ -355,12 +372,16 @@ def summary(cfg: MatrixConfig, records: list[dict[str, Any]],
         cell = Cell(**rec["cell"])
         m = rec["metrics"]
         base = 0.5 * (np.array(m[ref]["power_std_port"]) + np.array(m[ref]["power_std_stbd"]))
-        entry = {"cell": cell, "change": {}, "sustained": {}}
+        entry = {"cell": cell, "change": {}, "sustained": {}, "early": {}}
         for lab in labels:
             std = 0.5 * (np.array(m[lab]["power_std_port"]) + np.array(m[lab]["power_std_stbd"]))
             change = 100.0 * (std / base - 1.0)
             entry["change"][lab] = float(np.mean(change))
             entry["sustained"][lab] = bool(np.all(np.array(m[lab]["charge_sustained"]) == 1.0))
+            early = _early_ends(m[lab])
+            status = np.asarray(m[lab].get("end_status", early * 0.0 - 1.0), float)
+            entry["early"][lab] = [(seed, int(code)) for seed, e, code in
+                                   zip(cfg.seeds, early, status, strict=True) if e]
             for i, seed in enumerate(cfg.seeds):
                 row = {"cell": cell.name, "hs": cell.hs, "tz": cell.tz,
                        "heading_deg": cell.heading_deg, "speed_kn": cell.speed_kn,
@@ -370,6 +391,9 @@ def summary(cfg: MatrixConfig, records: list[dict[str, Any]],
                                          "hindsight_share")})
                 row["fuel_equivalent_change"] = (m[lab]["fuel_equivalent"][i]
                                                  - m[ref]["fuel_equivalent"][i])
+                # cell files written before these were recorded: inferred, status -1
+                row["ended_early"] = float(early[i])
+                row["end_status"] = float(status[i])
                 rows.append(row)
         per_cell.append(entry)
     overall = {}
@@ -383,6 +407,7 @@ def summary(cfg: MatrixConfig, records: list[dict[str, Any]],
             "median_change": float(np.median(ch)),
             "cells_worse_than_reference": int(np.sum(ch > 0.0)),
             "cells_not_sustained": int(sum(not e["sustained"][lab] for e in per_cell)),
+            "cells_ended_early": int(sum(bool(e["early"][lab]) for e in per_cell)),
             "better_than": {other: int(sum(e["change"][lab] < e["change"][other]
                                            for e in per_cell))
                             for other in labels[1:] if other != lab},
@@ -432,18 +457,20 @@ def markdown(result: dict[str, Any]) -> str:
              f"{cfg.duration:g} s (statistics after {cfg.warmup:g} s)", "",
              f"Brake-power standard deviation, mean over seeds of the paired change against "
              f"{ref} [%]; * charge not sustained on some seed (end SOC beyond +-0.05 of the "
-             "start, a SOC limit touched, or an early end).", "",
+             "start, a SOC limit touched, or an early end); + an episode ended early (listed "
+             "under the summary).", "",
              "| Hs [m] | Tz [s] | heading [deg] | speed [kn] | " + " | ".join(others) + " |",
              "|---|---|---|---|" + "---|" * len(others)]
     for e in result["per_cell"]:
         c = e["cell"]
         cells = [f"{e['change'][lab]:+.1f}{'' if e['sustained'][lab] else ' *'}"
-                 for lab in others]
+                 f"{' +' if e['early'][lab] else ''}" for lab in others]
         lines.append(f"| {c.hs:g} | {c.tz:g} | {c.heading_deg:g} | {c.speed_kn:g} | "
                      + " | ".join(cells) + " |")
     lines += ["", "## Summary", "", "| policy | median change [%] | median share of the "
               f"hindsight reduction [%] | cells worse than {ref} | cells charge not sustained "
-              "| cells better than |", "|---|---|---|---|---|---|"]
+              "(of which an episode ended early) | cells better than |",
+              "|---|---|---|---|---|---|"]
     n = result["n_cells"]
     for lab, o in result["overall"].items():
         better = ", ".join(f"{k}: {v}/{n}" for k, v in o["better_than"].items()) or "-"
@@ -451,7 +478,14 @@ def markdown(result: dict[str, Any]) -> str:
         share = "-" if share is None else f"{share:.0f}"
         lines.append(f"| {lab} | {o['median_change']:+.1f} | {share} | "
                      f"{o['cells_worse_than_reference']}/{n} | {o['cells_not_sustained']}/{n} "
-                     f"| {better} |")
+                     f"({o['cells_ended_early']}) | {better} |")
+    from physics.plant.layout import STATUS_NAMES
+
+    ends = [f"- {e['cell'].name}, {lab}, seed {seed}: "
+            + (STATUS_NAMES[code] if 0 < code < len(STATUS_NAMES) else
+               "ended by the env" if code == 0 else "why not recorded (an older cell file)")
+            for e in result["per_cell"] for lab in labels for seed, code in e["early"][lab]]
+    lines += ["", "## Episodes that ended early", ""] + (ends or ["- none"])
     lines += ["", "## Left out", ""]
     lines += [f"- {c.name}: {why}" for c, why in result["left_out"]] or ["- none"]
     return "\n".join(lines) + "\n"

@@ -116,6 +116,7 @@ def _matrix(args: argparse.Namespace) -> int:
     for lab, o in result["overall"].items():
         print(f"{lab}: median change {o['median_change']:+.1f} % over {result['n_cells']} "
               f"cells; worse than {result['labels'][0]} in {o['cells_worse_than_reference']}, "
-              f"charge not sustained in {o['cells_not_sustained']}")
+              f"charge not sustained in {o['cells_not_sustained']} (an episode ended early in "
+              f"{o['cells_ended_early']})")
     print(f"wrote {out}/matrix.csv, matrix.nc, matrix.md and the heat maps")
     return 0

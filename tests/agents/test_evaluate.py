@@ -161,6 +161,8 @@ def test_an_ended_episode_is_not_recorded_after_its_end():
         assert np.all(np.isfinite(h[key][:, 1])), key
     assert np.all(np.diff(h["time"][:n_alive[0], 0]) > 0.0)
     m = episode_metrics(h, 5.0)
+    # the env ended it (its SOC limit), not the plant: status 0
+    assert m["ended_early"].tolist() == [1.0, 0.0] and m["end_status"].tolist() == [0.0, 0.0]
     single = ShipPropulsionEnv(fidelity=FID, settle=10.0, **env)
     single.reset(seed=3)
     t, p, soc, speed, fuel = [], [], [], [], 0.0

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 
 import pytest
 
@@ -33,6 +34,19 @@ def test_shipped_matrix_and_its_cells():
     # Hs 12 m at Tz 4 s (Tp 5.2 s) is beyond breaking (Hs/Lp 0.29): left out, and listed
     assert [c.name for c, _ in left_out] == ["hs12_tz4_h180_v20"]
     assert "breaking" in left_out[0][1] and len(cells) == 3
+
+
+def test_screening_matrix_is_off_the_held_out_seeds_and_grid():
+    """The screening a policy is chosen by shares neither seeds nor operating points with the
+    held-out weather matrix (seeds 50000 on), nor seeds with evaluate's (10000 on, 20)."""
+    from agents.matrix import load_matrix_config
+
+    scr = load_matrix_config("evaluation/screening.yaml")
+    held = load_matrix_config("evaluation/weather_matrix.yaml")
+    s_seeds, h_seeds = set(scr.seeds), set(held.seeds)
+    assert not s_seeds & h_seeds and not s_seeds & set(range(10_000, 10_020))
+    s_cells = {c.name for c in matrix_cells(scr)[0]}
+    assert len(s_cells) == 16 and not s_cells & {c.name for c in matrix_cells(held)[0]}
 
 
 def test_bad_matrix_configs_name_the_key():
@@ -94,3 +108,41 @@ def test_full_fidelity_subset_is_the_full_fidelity():
 
     cfg = load_matrix_config("evaluation/full_fidelity_subset.yaml")
     assert cfg.fidelity == FULL_FIDELITY
+
+
+def _metrics(std, sus, soc_change=0.0, touched=0.0, early=None, status=None):
+    m = {"power_std_port": list(std), "power_std_stbd": list(std),
+         "charge_sustained": list(sus), "soc_change": [soc_change] * len(std),
+         "soc_limit_touched": [touched] * len(std), "fuel_equivalent": [1.0] * len(std)}
+    if early is not None:
+        m["ended_early"], m["end_status"] = list(early), list(status)
+    return m
+
+
+def test_early_ends_are_counted_and_listed_apart_from_the_charge():
+    """An episode that ends early (a capsize) is not charge-sustaining, and the summary says
+    which seed ended and why; a cell file without ``ended_early`` (written before it was
+    recorded) is read by the charge metrics: unsustained within the tolerance and no limit
+    touched is an early end, a drift beyond it is not."""
+    from agents.matrix import Cell, markdown, summary
+
+    cfg = _cfg(hs=[2.5], tz=[10.0], policies=["pi", "peak_shaving", "ppo_pto_pti_voyage"])
+    cell = Cell(2.5, 10.0, 180.0, 20.0)
+    metrics = {"pi": _metrics([1.0, 1.0], [1.0, 0.0], early=[0.0, 1.0], status=[0.0, 1.0]),
+               "peak shaving": _metrics([0.5, 0.6], [1.0, 1.0], early=[0.0, 0.0],
+                                        status=[0.0, 0.0]),
+               "old file": _metrics([0.5, 0.6], [0.0, 0.0], soc_change=0.01)}
+    rec = [{"cell": dataclasses.asdict(cell), "labels": list(metrics), "metrics": metrics}]
+    res = summary(cfg, rec, [])
+    e = res["per_cell"][0]
+    assert e["early"] == {"pi": [(cfg.seeds[1], 1)], "peak shaving": [],
+                          "old file": [(cfg.seeds[0], -1), (cfg.seeds[1], -1)]}
+    assert res["overall"]["old file"]["cells_ended_early"] == 1
+    assert res["overall"]["peak shaving"]["cells_ended_early"] == 0
+    text = markdown(res)
+    assert f"- {cell.name}, pi, seed {cfg.seeds[1]}: capsize" in text
+    assert "-45.0 * +" in text and "| 1/1 (1) |" in text
+    assert "old file, seed 50000: why not recorded" in text
+    drift = _metrics([0.5, 0.6], [0.0, 0.0], soc_change=0.08)
+    rec[0]["metrics"]["old file"] = drift
+    assert summary(cfg, rec, [])["per_cell"][0]["early"]["old file"] == []
