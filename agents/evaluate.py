@@ -301,8 +301,9 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     ``alive`` (bool), ``terminated`` (n_seeds,) bool: the episode ended early (plant
     failure, or the SOC limits with ``terminate_on_soc``), and ``end_status`` (n_seeds,): the
     plant's status code at that end (``physics.plant.layout.STATUS_NAMES``; 0 otherwise).
-    Once a ship's episode has ended (``alive`` False: the rows after its terminating step) nothing more is recorded for it:
-    ``time``, ``power``, ``speed``, ``soc``, ``ship_speed`` and ``roll`` are NaN there, the
+    Once a ship's episode has ended (``alive`` False: the rows after its terminating step)
+    nothing more is recorded for it: ``time``, ``power``, ``speed``, ``soc``, ``ship_speed``
+    and ``roll`` are NaN there, the
     fuel 0 and the flags False (the vector env resets the ship and runs a new episode, which
     is not part of the evaluation). ``fidelity`` and ``settle`` set the plant (None: the env
     defaults), the same for every policy; the policy's own env settings do not change them.
