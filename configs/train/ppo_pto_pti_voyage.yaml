@@ -15,6 +15,10 @@
 # so that charging away from the target costs within the 0.5 s step (a short discount horizon
 # would not see the slow drift); the policy observes the deviation (soc_deviation).
 #
+# The base's SOC window (configs/baselines/peak_shaving.yaml: no discharge below the target -
+# 0.04, no charge above + 0.04) also bounds the combined action; the shipped policy was trained
+# before it existed (it acts only where the SOC leaves +-0.03 of the target).
+#
 # Run: shipsim train train/ppo_pto_pti_voyage.yaml   (writes runs/ppo_pto_pti_voyage/)
 name: ppo_pto_pti_voyage
 algorithm: ppo
