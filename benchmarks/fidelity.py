@@ -3,7 +3,8 @@
     .venv/bin/python benchmarks/fidelity.py [--seeds 4] [--write docs/fidelity.md]
 
 Rows: the full model at the single-rate 0.1 s step (the reference), the full model with the
-multi-rate step (``ship_env.FULL_FIDELITY``), the environments' default
+multi-rate step (``ship_env.FULL_FIDELITY``), the same with the vertex pressure rule, the
+environments' default
 (``ship_env.TRAINING_FIDELITY``), the previous training fidelity (half mesh, 40 components), and
 the full model with the cycle engine. Columns, each from :class:`physics.plant.Simulator` runs
 at zero control:
@@ -42,6 +43,8 @@ ROWS = (
     ("full model, single-rate 0.1 s (reference)",
      dataclasses.replace(FULL_FIDELITY, motion_dt=0.1, propulsion_substeps=1)),
     ("full model, multi-rate (`FULL_FIDELITY`)", FULL_FIDELITY),
+    ("full model, multi-rate, vertex rule",
+     dataclasses.replace(FULL_FIDELITY, pressure_quadrature="vertex")),
     ("training, the envs' default (`TRAINING_FIDELITY`)", TRAINING_FIDELITY),
     ("previous training: half mesh, 40 components",
      FidelityConfig(mesh_scale=0.5, n_components=40, engine_model="mean_value", motion_dt=0.5,
