@@ -141,9 +141,11 @@ def test_mpc_actions_within_bounds_and_deterministic():
     assert np.abs(runs[0]).max() > 0.2               # it acts
 
 
+@pytest.mark.slow
 def test_mpc_and_hindsight_against_peak_shaving():
     """Two held-out seeds, 600 s of heavy head seas: the MPC with preview below the tuned peak
-    shaving, and the hindsight bound at least as good as the MPCs; all charge-sustaining."""
+    shaving, and the hindsight bound at least as good as the MPCs; all charge-sustaining (about
+    a minute: behind the slow marker)."""
     seeds = [10_001, 10_002]
     std = {}
     for tok in ("pi", "peak_shaving", "mpc", "mpc_preview", "hindsight"):
