@@ -116,6 +116,11 @@ METRICS = {  # name: (unit, description)
 }
 """The table's metrics (see the module docstring)."""
 
+PAIRED_METRICS = ("power_std_change", "fuel_equivalent_change", "hindsight_share")
+"""The metrics of a policy against the others of its run (the rest are of its own episodes)."""
+EPISODE_METRICS = tuple(name for name in METRICS if name not in PAIRED_METRICS)
+"""What :func:`episode_metrics` returns for a policy's episodes alone."""
+
 OVERLOAD_LIMIT = 1.1
 """Engine overload limit of the violation count, a share of MCR (110 %, ISO 3046-1)."""
 CHARGE_TOLERANCE = 0.05
@@ -303,10 +308,10 @@ def run_episodes(spec: PolicySpec, scenario: str, seeds: Sequence[int], duration
     plant's status code at that end (``physics.plant.layout.STATUS_NAMES``; 0 otherwise).
     Once a ship's episode has ended (``alive`` False: the rows after its terminating step)
     nothing more is recorded for it: ``time``, ``power``, ``speed``, ``soc``, ``ship_speed``
-    and ``roll`` are NaN there, the
-    fuel 0 and the flags False (the vector env resets the ship and runs a new episode, which
-    is not part of the evaluation). ``fidelity`` and ``settle`` set the plant (None: the env
-    defaults), the same for every policy; the policy's own env settings do not change them.
+    and ``roll`` are NaN there, the fuel 0 and the flags False (the vector env resets the ship
+    and runs a new episode, which is not part of the evaluation). ``fidelity`` and ``settle``
+    set the plant (None: the env defaults), the same for every policy; the policy's own env
+    settings do not change them.
     """
     import sys
 
@@ -431,8 +436,8 @@ def episode_metrics(h: dict[str, np.ndarray], warmup: float) -> dict[str, np.nda
     m["curtailed"] = h["curtailed"].sum(axis=0).astype(float)
     m["soc_out"] = h["soc_out"].sum(axis=0).astype(float)
     m["ended_early"] = np.asarray(h["terminated"], float)
-    m["end_status"] = np.asarray(h.get("end_status", np.zeros(n)), float)
-    return {name: m[name] for name in METRICS if name in m}
+    m["end_status"] = np.asarray(h["end_status"], float)
+    return {name: m[name] for name in EPISODE_METRICS}
 
 
 def _charge(h: dict[str, np.ndarray], alive: np.ndarray,

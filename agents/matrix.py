@@ -40,6 +40,7 @@ from typing import Any
 
 import numpy as np
 
+from agents.evaluate import EPISODE_METRICS, PAIRED_METRICS
 from physics.atomic import atomic_write_text, save_figure
 from physics.config.base import param, to_mapping
 from physics.config.scenario import FidelityConfig
@@ -290,7 +291,8 @@ def run_matrix(cfg: MatrixConfig, out: str | Path, *, workers: int | None = None
     """Run (or resume) the matrix into ``out``; returns :func:`summary`'s result.
 
     A cell file keeps each policy's results under :func:`policy_key`: a resumed run, or one
-    with a policy added, runs only the (cell, policy) pairs not in the files. ``workers``:
+    with a policy added, runs only the (cell, policy) pairs not in the files (or held there
+    without every metric of :data:`agents.evaluate.EPISODE_METRICS`). ``workers``:
     processes (default: the cores, at most the cells with work left; 1 runs in this process).
     ``on_cell(cell, tokens)`` is called before a cell's missing policies are run (tests count
     them).
@@ -314,8 +316,9 @@ def run_matrix(cfg: MatrixConfig, out: str | Path, *, workers: int | None = None
     todo = []
     for c in cells:
         have = records[c.name]["policies"]
+        # a result missing a metric (a file written before it was recorded) is run again
         work = [(t, k, lab) for t, k, lab in zip(cfg.policies, keys, labels, strict=True)
-                if k not in have]
+                if k not in have or not set(EPISODE_METRICS) <= set(have[k]["metrics"])]
         if work:
             todo.append((c, work))
     data = to_mapping(cfg)
@@ -345,23 +348,6 @@ def run_matrix(cfg: MatrixConfig, out: str | Path, *, workers: int | None = None
     return result
 
 
-def _early_ends(metrics: dict[str, Any]) -> np.ndarray:
-    """Per seed, 1 where the episode ended before its duration.
-
-    Cell files written before ``ended_early`` was recorded hold the charge metrics only: there
-    an unsustained charge whose end SOC is within the tolerance and whose SOC touched no limit
-    can only be an early end (:func:`agents.evaluate._charge`).
-    """
-    if "ended_early" in metrics:
-        return np.asarray(metrics["ended_early"], float)
-    from agents.evaluate import CHARGE_TOLERANCE
-
-    sus = np.asarray(metrics["charge_sustained"], float)
-    within = np.abs(np.asarray(metrics["soc_change"], float)) <= CHARGE_TOLERANCE
-    touched = np.asarray(metrics["soc_limit_touched"], float) == 1.0
-    return ((sus == 0.0) & within & ~touched).astype(float)
-
-
 def summary(cfg: MatrixConfig, records: list[dict[str, Any]],
             left_out: list[tuple[Cell, str]]) -> dict[str, Any]:
     """The tidy rows and the per-cell and overall statistics of the finished cells."""
@@ -378,22 +364,16 @@ def summary(cfg: MatrixConfig, records: list[dict[str, Any]],
             change = 100.0 * (std / base - 1.0)
             entry["change"][lab] = float(np.mean(change))
             entry["sustained"][lab] = bool(np.all(np.array(m[lab]["charge_sustained"]) == 1.0))
-            early = _early_ends(m[lab])
-            status = np.asarray(m[lab].get("end_status", early * 0.0 - 1.0), float)
-            entry["early"][lab] = [(seed, int(code)) for seed, e, code in
-                                   zip(cfg.seeds, early, status, strict=True) if e]
+            entry["early"][lab] = [
+                (seed, int(code)) for seed, e, code in
+                zip(cfg.seeds, m[lab]["ended_early"], m[lab]["end_status"], strict=True) if e]
             for i, seed in enumerate(cfg.seeds):
                 row = {"cell": cell.name, "hs": cell.hs, "tz": cell.tz,
                        "heading_deg": cell.heading_deg, "speed_kn": cell.speed_kn,
                        "policy": lab, "seed": seed, "power_std_change": float(change[i])}
-                row.update({k: v[i] for k, v in m[lab].items()
-                            if k not in ("power_std_change", "fuel_equivalent_change",
-                                         "hindsight_share")})
+                row.update({k: v[i] for k, v in m[lab].items() if k not in PAIRED_METRICS})
                 row["fuel_equivalent_change"] = (m[lab]["fuel_equivalent"][i]
                                                  - m[ref]["fuel_equivalent"][i])
-                # cell files written before these were recorded: inferred, status -1
-                row["ended_early"] = float(early[i])
-                row["end_status"] = float(status[i])
                 rows.append(row)
         per_cell.append(entry)
     overall = {}
@@ -482,8 +462,7 @@ def markdown(result: dict[str, Any]) -> str:
     from physics.plant.layout import STATUS_NAMES
 
     ends = [f"- {e['cell'].name}, {lab}, seed {seed}: "
-            + (STATUS_NAMES[code] if 0 < code < len(STATUS_NAMES) else
-               "ended by the env" if code == 0 else "why not recorded (an older cell file)")
+            + (STATUS_NAMES[code] if 0 < code < len(STATUS_NAMES) else "ended by the env")
             for e in result["per_cell"] for lab in labels for seed, code in e["early"][lab]]
     lines += ["", "## Episodes that ended early", ""] + (ends or ["- none"])
     lines += ["", "## Left out", ""]

@@ -30,8 +30,8 @@ import numpy as np
 from physics._jit import njit
 
 __all__ = [
+    "rotation_entries",
     "rotation_matrix",
-    "rotation_of_pose",
     "transform_vertices",
     "clip_panels",
     "clip_panels_shared",
@@ -52,44 +52,29 @@ def max_points(n_faces: int) -> int:
     return 6 * int(n_faces)
 
 
-@njit
-def rotation_matrix(roll, pitch, yaw, out):
-    """Write the body-to-earth rotation R = Rz(yaw) Ry(pitch) Rx(roll) into ``out`` (3, 3).
+@njit(inline="always")
+def rotation_entries(roll, pitch, yaw):
+    """The body-to-earth rotation R = Rz(yaw) Ry(pitch) Rx(roll), row by row.
 
-    Parameters
-    ----------
-    roll, pitch, yaw : float
-        Euler angles [rad], z-y-x order (positive roll: starboard down; positive pitch: bow
-        down; positive yaw: bow to port).
-    out : ndarray (3, 3)
-        Receives R, so that ``r_earth = R @ r_body + position``.
+    Euler angles [rad], z-y-x order (positive roll: starboard down; positive pitch: bow down;
+    positive yaw: bow to port). Returns ``(r00, r01, r02, r10, r11, r12, r20, r21, r22)``, so
+    that ``r_earth = R @ r_body + position``.
     """
     cr, sr = np.cos(roll), np.sin(roll)
     cp, sp = np.cos(pitch), np.sin(pitch)
     cy, sy = np.cos(yaw), np.sin(yaw)
-    out[0, 0] = cy * cp
-    out[0, 1] = cy * sp * sr - sy * cr
-    out[0, 2] = cy * sp * cr + sy * sr
-    out[1, 0] = sy * cp
-    out[1, 1] = sy * sp * sr + cy * cr
-    out[1, 2] = sy * sp * cr - cy * sr
-    out[2, 0] = -sp
-    out[2, 1] = cp * sr
-    out[2, 2] = cp * cr
-
-
-@njit(inline="always")
-def rotation_of_pose(pose):
-    """The body-to-earth rotation R = Rz(yaw) Ry(pitch) Rx(roll) of ``pose`` (6,).
-
-    Returns its entries row by row: ``(r00, r01, r02, r10, r11, r12, r20, r21, r22)``.
-    """
-    cr, sr = np.cos(pose[3]), np.sin(pose[3])
-    cp, sp = np.cos(pose[4]), np.sin(pose[4])
-    cy, sy = np.cos(pose[5]), np.sin(pose[5])
     return (cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
             sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
             -sp, cp * sr, cp * cr)
+
+
+@njit
+def rotation_matrix(roll, pitch, yaw, out):
+    """Write the rotation of :func:`rotation_entries` into ``out`` (3, 3)."""
+    r = rotation_entries(roll, pitch, yaw)
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = r[3 * i + j]
 
 
 @njit
@@ -105,7 +90,7 @@ def transform_vertices(vertices_body, pose, out):
     out : ndarray (n, 3)
         Receives the earth-frame positions [m].
     """
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_of_pose(pose)
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(pose[3], pose[4], pose[5])
     for i in range(vertices_body.shape[0]):
         bx = vertices_body[i, 0]
         by = vertices_body[i, 1]

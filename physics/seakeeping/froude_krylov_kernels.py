@@ -69,7 +69,7 @@ from physics.hull.panel_kernels import (
     clip_panels_shared,
     cut_face,
     integrate_pressure,
-    rotation_of_pose,
+    rotation_entries,
     transform_vertices,
 )
 from physics.series_kernels import cis_array, exp_array
@@ -383,7 +383,7 @@ def froude_krylov_force_vertex(verts_body, faces, vert_w, pose, t, amp, omega, k
             verts_e[i1, 0], verts_e[i1, 1], verts_e[i1, 2],
             verts_e[i2, 0], verts_e[i2, 1], verts_e[i2, 2], pa, pb, pc, ref, fx)
         _add_cut_face(verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, p_dyn, wet, ref, fx)
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_of_pose(pose)
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(pose[3], pose[4], pose[5])
     force_out[0] = fx[0] + r00 * fb0 + r01 * fb1 + r02 * fb2
     force_out[1] = fx[1] + r10 * fb0 + r11 * fb1 + r12 * fb2
     force_out[2] = fx[2] + r20 * fb0 + r21 * fb1 + r22 * fb2

@@ -116,12 +116,10 @@ SIMULATE_STATISTICS: dict[str, tuple[str, str, Callable[[Any], float]]] = {
 
 def evaluate_statistics() -> dict[str, tuple[str, str]]:
     """name: (unit, description) of evaluate campaigns."""
-    from agents.evaluate import METRICS
+    from agents.evaluate import EPISODE_METRICS, METRICS
 
     out = {"power_std": ("MW", "brake-power std, mean of the engines")}
-    out.update({k: v for k, v in METRICS.items()
-                if k not in ("power_std_change", "fuel_equivalent_change",
-                             "hindsight_share")})
+    out.update({k: METRICS[k] for k in EPISODE_METRICS})
     return out
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import json
 
 import pytest
 
@@ -89,6 +90,16 @@ def test_matrix_runs_writes_and_resumes_without_redoing_cells(tmp_path):
     assert ran == [("hs2p5_tz10_h180_v20", ["pi", "peak_shaving"])]
     with open(out / "matrix.csv") as f:
         assert list(csv.DictReader(f)) == rows                 # same seeds, same numbers
+    # a result held without a metric (a file written before it was recorded) is run again
+    ran.clear()
+    path = out / "cells" / "hs2p5_tz4_h180_v20.json"
+    rec = json.loads(path.read_text())
+    del rec["policies"]["pi"]["metrics"]["ended_early"]
+    path.write_text(json.dumps(rec))
+    run_matrix(cfg, out, workers=1, progress=False, on_cell=log)
+    assert ran == [("hs2p5_tz4_h180_v20", ["pi"])]
+    with open(out / "matrix.csv") as f:
+        assert list(csv.DictReader(f)) == rows
     # a policy added later runs alone, in every cell; the others are kept
     ran.clear()
     r = run_matrix(_cfg(policies=["pi", "peak_shaving", "ppo_pto_pti_head_hs6.5"]), out,
@@ -110,39 +121,31 @@ def test_full_fidelity_subset_is_the_full_fidelity():
     assert cfg.fidelity == FULL_FIDELITY
 
 
-def _metrics(std, sus, soc_change=0.0, touched=0.0, early=None, status=None):
-    m = {"power_std_port": list(std), "power_std_stbd": list(std),
-         "charge_sustained": list(sus), "soc_change": [soc_change] * len(std),
-         "soc_limit_touched": [touched] * len(std), "fuel_equivalent": [1.0] * len(std)}
-    if early is not None:
-        m["ended_early"], m["end_status"] = list(early), list(status)
-    return m
+def _metrics(std, sus, early, status, soc_change=0.0, touched=0.0):
+    return {"power_std_port": list(std), "power_std_stbd": list(std),
+            "charge_sustained": list(sus), "soc_change": [soc_change] * len(std),
+            "soc_limit_touched": [touched] * len(std), "fuel_equivalent": [1.0] * len(std),
+            "ended_early": list(early), "end_status": list(status)}
 
 
 def test_early_ends_are_counted_and_listed_apart_from_the_charge():
     """An episode that ends early (a capsize) is not charge-sustaining, and the summary says
-    which seed ended and why; a cell file without ``ended_early`` (written before it was
-    recorded) is read by the charge metrics: unsustained within the tolerance and no limit
-    touched is an early end, a drift beyond it is not."""
+    which seed ended and why."""
     from agents.matrix import Cell, markdown, summary
 
     cfg = _cfg(hs=[2.5], tz=[10.0], policies=["pi", "peak_shaving", "ppo_pto_pti_voyage"])
     cell = Cell(2.5, 10.0, 180.0, 20.0)
-    metrics = {"pi": _metrics([1.0, 1.0], [1.0, 0.0], early=[0.0, 1.0], status=[0.0, 1.0]),
-               "peak shaving": _metrics([0.5, 0.6], [1.0, 1.0], early=[0.0, 0.0],
-                                        status=[0.0, 0.0]),
-               "old file": _metrics([0.5, 0.6], [0.0, 0.0], soc_change=0.01)}
+    metrics = {"pi": _metrics([1.0, 1.0], [1.0, 0.0], [0.0, 1.0], [0.0, 1.0]),
+               "peak shaving": _metrics([0.5, 0.6], [1.0, 1.0], [0.0, 0.0], [0.0, 0.0]),
+               "ended": _metrics([0.5, 0.6], [0.0, 0.0], [1.0, 1.0], [0.0, 1.0])}
     rec = [{"cell": dataclasses.asdict(cell), "labels": list(metrics), "metrics": metrics}]
     res = summary(cfg, rec, [])
     e = res["per_cell"][0]
     assert e["early"] == {"pi": [(cfg.seeds[1], 1)], "peak shaving": [],
-                          "old file": [(cfg.seeds[0], -1), (cfg.seeds[1], -1)]}
-    assert res["overall"]["old file"]["cells_ended_early"] == 1
+                          "ended": [(cfg.seeds[0], 0), (cfg.seeds[1], 1)]}
+    assert res["overall"]["ended"]["cells_ended_early"] == 1
     assert res["overall"]["peak shaving"]["cells_ended_early"] == 0
     text = markdown(res)
     assert f"- {cell.name}, pi, seed {cfg.seeds[1]}: capsize" in text
-    assert "-45.0 * +" in text and "| 1/1 (1) |" in text
-    assert "old file, seed 50000: why not recorded" in text
-    drift = _metrics([0.5, 0.6], [0.0, 0.0], soc_change=0.08)
-    rec[0]["metrics"]["old file"] = drift
-    assert summary(cfg, rec, [])["per_cell"][0]["early"]["old file"] == []
+    assert f"- {cell.name}, ended, seed {cfg.seeds[0]}: ended by the env" in text
+    assert "-45.0 * +" in text and "| 1/1 (1) |" in text and "| 0/1 (0) |" in text
