@@ -51,7 +51,7 @@ def main() -> None:
     rtf_mv = measure("mean_value", 600.0)
     print("engine real-time factor (one core, outer step 0.01 s, rated point)")
     print(f"  cycle model (12 cylinders, 1 deg steps): {rtf_cycle:10.0f} x   (target >= 20 x)")
-    print(f"  mean-value model (4 ms sub-steps):       {rtf_mv:10.0f} x   (target >= 2,000 x)")
+    print(f"  mean-value model (one Heun sub-step):    {rtf_mv:10.0f} x   (target >= 2,000 x)")
 
 
 if __name__ == "__main__":

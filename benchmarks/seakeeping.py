@@ -53,8 +53,8 @@ def bench_mesh(label, mesh, ship, sk, sea, u, duration):
         m.verts, m.faces, m.edges, m.face_edges, pose, 10.0, s_.amp, s_.omega, s_.k, s_.phase,
         s_.j0, s_.dk, s_.cmu, s_.smu, RHO_SEAWATER, G, scr.fk, scr.f3, scr.m3))
     out6 = np.zeros(6)
-    t_dif = per_call(lambda: diffraction_force(s_.dif_cos, s_.dif_sin, s_.omega, s_.kx,
-                                               s_.ky, 10.0, 0.0, 0.0, out6))
+    wph = scr.wave_ph
+    t_dif = per_call(lambda: diffraction_force(s_.dif_re, s_.dif_im, wph[4], wph[5], out6))
     n_hist = (sm.memory.shape[0] - 2) // 6
     hist = sm.memory[:n_hist * 6].reshape(n_hist, 6)
     t_rad = per_call(lambda: convolution_history(m.ret_kernel, m.ret_pairs, hist, 0, n_hist,

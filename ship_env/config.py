@@ -29,8 +29,9 @@ panel across the half deck (never wet in the shipped sea states). The measuremen
 choice are in ``docs/fidelity.md``."""
 
 TRAINING_FIDELITY = FidelityConfig(mesh=TRAINING_MESH, mesh_scale=1.0, n_components=100,
+                                   shared_midpoint_pressure=True,
                                    engine_model="mean_value", motion_dt=0.5,
-                                   pressure_quadrature="vertex", engine_substep=0.01,
+                                   pressure_quadrature="vertex", engine_substep=0.05,
                                    propulsion_substeps=5)
 """Default fidelity of the environments: the hull mesh :data:`TRAINING_MESH` for the pressure
 integration of the Froude-Krylov and hydrostatic loads, with the pressure evaluated at the
@@ -39,8 +40,8 @@ the hydrostatics are exact either way:
 :func:`physics.seakeeping.froude_krylov_kernels.froude_krylov_force_vertex`), the full model's
 100 wave components on the wavenumber grid (fewer components move the grid's lines away from
 twice the roll frequency, and parametric roll disappears: ``docs/fidelity.md``), the
-mean-value engine with explicit sub-steps of 0.01 s instead of 0.004 s (checked against the
-0.004 s step: ``tests/physics/test_engine_substep.py``), and the
+mean-value engine in Heun sub-steps of 0.05 s instead of the engine model's 0.02 s (checked
+against converged 1 ms sub-steps: ``tests/physics/test_engine_substep.py``), and the
 multi-rate step: the ship's motions in RK4 steps of 0.5 s, the propulsion chain in 5
 sub-steps of 0.1 s within each (:mod:`physics.plant.kernels`). The fidelity table of
 ``docs/fidelity.md`` (``benchmarks/fidelity.py``) compares it with :data:`FULL_FIDELITY` and

@@ -76,10 +76,15 @@ class FidelityConfig:
         None, choices=("edge_midpoint", "vertex"),
         doc="pressure integration on the hull panels (null: the seakeeping config's "
             "``pressure_quadrature``)")
+    shared_midpoint_pressure: bool | None = param(
+        None, doc="RK4's second midpoint stage reuses the first's pressure load, corrected by "
+                  "the hydrostatic stiffness (null: the seakeeping config's "
+                  "``integrator.shared_midpoint_pressure``)")
     engine_substep: float | None = param(
         None, unit="s", ge=0.001, le=0.05,
-        doc="longest explicit sub-step of the mean-value engine's receivers and turbocharger "
-            "(null: the engine model's 0.004 s; the cycle engine steps by crank angle)")
+        doc="longest sub-step of the mean-value engine's receivers and turbocharger "
+            "(Heun's method; null: the engine model's 0.02 s; the cycle engine steps by crank "
+            "angle)")
     propulsion_substeps: int = param(1, unit="-", ge=1, le=50,
                                      doc="sub-steps of the propulsion chain (propellers, "
                                          "governors, engines, shafts, battery) per motion step")

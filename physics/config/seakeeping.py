@@ -29,6 +29,12 @@ class IntegratorConfig:
     dt: float = param(0.1, unit="s", gt=0.0, le=0.5, doc="time step of the motion integrator")
     radiation: str = param("convolution", choices=("convolution", "state_space"),
                            doc="radiation memory by convolution or by fitted state-space models")
+    shared_midpoint_pressure: bool = param(
+        False, doc="rk4: the second midpoint stage takes the first's Froude-Krylov and "
+                   "hydrostatic load (the same time, a pose that differs by order dt^2), "
+                   "corrected by the calm-water hydrostatic stiffness for the pose difference: "
+                   "three pressure integrations per step instead of four "
+                   "(physics.seakeeping.dynamics_kernels)")
 
 
 @dataclass(frozen=True)

@@ -21,11 +21,21 @@ valves per cycle (``eta_v``, scavenging air included) over ``m_f AFR_st``; the c
 reports the air *trapped* at inlet closing (fresh air plus the unburnt air of the residual gas,
 the scavenging air that blows through to the exhaust not counted). The two agree to about 1 % on
 the default engine (2.62 against 2.65 at MCR), but they are not the same quantity.
+
+Integration: the receivers, the turbocharger and the accumulators advance by Heun's method
+(second order) in equal sub-steps of at most ``P_MV_SUBSTEP`` (0.02 s by default) with the
+crank speed and the fuel command held over the outer step; the fuel lag is integrated exactly
+for the held command. Against the converged solution (1 ms sub-steps), the brake-power standard
+deviation in head seas Hs 6.5 m is within 0.03 % at 0.02 s and 0.15 % at 0.05 s, where explicit
+Euler steps were 0.4 % (0.01 s) and 2 % (0.05 s) below it
+(``tests/physics/test_engine_substep.py``).
 """
 
 from __future__ import annotations
 
 import math
+
+import numpy as np
 
 from physics._jit import njit
 from physics.engine.cycle_kernels import (
@@ -46,6 +56,7 @@ from physics.engine.layout import (
     A_TIME,
     A_UNBURNT,
     A_WALL_HEAT,
+    N_ACC,
     N_MV_F,
     N_MV_N,
     N_MV_P,
@@ -85,6 +96,7 @@ from physics.engine.layout import (
     S_IM_U,
     S_LAMBDA,
     S_MV_FUEL,
+    S_TC_OMEGA,
     S_TEXH_FILT,
     S_TORQUE_LAST,
     T_MV_ETAV,
@@ -182,6 +194,22 @@ def _mv_substep(params, state, h, omega, fuel):
     return imep, texh
 
 
+# the states Heun's method averages: the receivers and the turbocharger (S_IM_M .. S_TC_OMEGA),
+# the excess air ratio the sub-steps write, and the accumulators
+_N_DYN = S_TC_OMEGA + 1
+_N_HEUN = _N_DYN + 1 + N_ACC
+
+
+@njit(inline="always")
+def _heun_index(i):
+    """State index of entry ``i`` of the states Heun's method averages."""
+    if i < _N_DYN:
+        return i
+    if i == _N_DYN:
+        return S_LAMBDA
+    return S_ACC + i - _N_DYN - 1
+
+
 @njit
 def engine_mv_advance(params, state, dt, omega, fuel, out):
     """Advance the mean-value engine over one outer step (same interface as the cycle model).
@@ -210,13 +238,26 @@ def engine_mv_advance(params, state, dt, omega, fuel, out):
     h = dt / nsub
     imep_sum = 0.0
     texh_sum = 0.0
-    # first-order lag with the time constant of the mean fuel delay
-    tau_f = params[P_MV_FUEL_DELAY] * math.pi / 180.0 / omega
+    # first-order lag with the time constant of the mean fuel delay, exact for the command
+    # held over the step
+    decay = math.exp(-h * omega / (params[P_MV_FUEL_DELAY] * math.pi / 180.0))
+    start = np.empty(_N_HEUN)
     for _ in range(nsub):
-        state[S_MV_FUEL] += (fuel - state[S_MV_FUEL]) * min(h / tau_f, 1.0)
-        imep_k, texh_k = _mv_substep(params, state, h, omega, state[S_MV_FUEL])
-        imep_sum += imep_k
-        texh_sum += texh_k
+        # Heun: s1 = s0 + h f(s0), s2 = s1 + h f(s1) by two Euler sub-steps, then
+        # s0 + h (f(s0) + f(s1)) / 2 = (s0 + s2) / 2 for the integrated states and the
+        # accumulators; the fuel lag of the sub-step's start, then of its end
+        f0 = state[S_MV_FUEL]
+        f1 = fuel + (f0 - fuel) * decay
+        for i in range(_N_HEUN):
+            start[i] = state[_heun_index(i)]
+        imep0, texh0 = _mv_substep(params, state, h, omega, f0)
+        imep1, texh1 = _mv_substep(params, state, h, omega, f1)
+        for i in range(_N_HEUN):
+            j = _heun_index(i)
+            state[j] = 0.5 * (start[i] + state[j])
+        state[S_MV_FUEL] = f1
+        imep_sum += 0.5 * (imep0 + imep1)
+        texh_sum += 0.5 * (texh0 + texh1)
     # means over the step: the brake torque is the indicated work of the sub-steps (as the
     # accumulators count it) over omega dt; the outlet temperature the sub-steps' mean (their
     # mass flows differ by far less than the temperatures' spread within a step)

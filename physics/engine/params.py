@@ -231,7 +231,9 @@ def build_engine_params(cfg: EngineConfig, *, mv_maps=None, base_dir=None,
     p[L.P_FIXED] = 1.0 if fixed_boundary else 0.0
     p[L.P_MODEL] = 1.0 if (model or cfg.model) == "mean_value" else 0.0
     p[L.P_CM_FACTOR] = g.stroke / math.pi
-    p[L.P_MV_SUBSTEP] = 0.004
+    # Heun's method: within 0.03 % of the converged (1 ms) brake-power fluctuation in head
+    # seas (tests/physics/test_engine_substep.py)
+    p[L.P_MV_SUBSTEP] = 0.02
     p[L.P_EXH_FILTER_TAU] = 0.5
     # a rack change waits on average half a firing interval for the next inlet closing, then
     # burns about 40 deg after TDC: the mean-value model delays the fuel by that angle

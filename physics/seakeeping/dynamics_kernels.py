@@ -50,6 +50,17 @@ lags from t and mu_1 with the lags from t + dt (where dnu(t) is at lag dt); a st
 t + c dt uses (1 - c) mu_0 + c mu_1 (mu_0 at the first stage, their mean at the midpoint
 stages, mu_1 at the last), and the current velocity's own tau = 0 term is added at every
 stage.
+
+Shared midpoint pressure (``integrator.shared_midpoint_pressure``, RK4 only): the two midpoint
+stages are at the same time t + dt/2, at poses that differ by (dt/2)^2 times the first stage's
+accelerations (centimetres and milliradians at dt = 0.5 s in heavy seas). The second takes the
+first's Froude-Krylov and hydrostatic load F_2 and moves it to its own pose by the calm-water
+restoring matrix C (earth axes, turned with the ship's yaw): F_3 = F_2 - C (x_3 - x_2). What
+is left out is the change of the pressure load's derivative in waves and at large angles
+against calm water, times that small pose difference; the pressure integration, most of a
+stage's cost, runs three times per step instead of four. Its effect on the results (the
+parametric roll, the power fluctuation, the RAOs) is measured in ``docs/fidelity.md`` and held
+by ``tests/physics/test_shared_midpoint.py``.
 """
 
 from __future__ import annotations
@@ -61,7 +72,10 @@ import numpy as np
 from physics._jit import njit
 from physics.hull.panel_kernels import rotation_matrix
 from physics.seakeeping import layout as L
-from physics.seakeeping.froude_krylov_kernels import froude_krylov_force, froude_krylov_force_vertex
+from physics.seakeeping.froude_krylov_kernels import (
+    froude_krylov_phased,
+    froude_krylov_vertex_phased,
+)
 from physics.seakeeping.radiation_kernels import (
     add_current_sample,
     convolution_history,
@@ -69,6 +83,14 @@ from physics.seakeeping.radiation_kernels import (
     state_space_memory,
 )
 from physics.seakeeping.rigid_body_kernels import coriolis_centripetal, euler_rates
+from physics.waves.grid_kernels import phasors_about, rotate_phasors, time_phasors
+
+PRESSURE_NEW = 0
+"""The stage integrates the pressure at its own pose."""
+PRESSURE_KEEP = 1
+"""... and keeps its load for the next stage (the first midpoint stage)."""
+PRESSURE_SHARED = 2
+"""The stage takes the kept load, moved by the hydrostatic stiffness (the second midpoint)."""
 
 
 @njit
@@ -85,26 +107,59 @@ def resistance(res_u, res_r, u):
 
 
 @njit
-def diffraction_force(dif_cos, dif_sin, omega, kx, ky, t, x, y, out):
+def diffraction_force(dif_re, dif_im, c_re, c_im, out):
     """Diffraction force [N, N m] (6,): Re sum_j a_j X_j exp(i (omega_j t - k_j.x_ship - phi_j)).
 
-    ``dif_cos``, ``dif_sin`` (N, 6) are the real and imaginary parts of the phased amplitudes
-    a_j X_j exp(-i phi_j) (:func:`physics.seakeeping.model.build_sea`), so each component
-    costs one cos and one sin of its phase, whatever the number of DOFs.
+    ``dif_re``, ``dif_im`` (N, 6) are the real and imaginary parts of the transfer functions
+    X_j per unit amplitude (:func:`physics.seakeeping.model.build_sea`); ``c_re``, ``c_im``
+    (N,) the phasors c_j = a_j exp(i (phi_j - omega_j t + k_j x'_ship)) at the ship's position
+    (:func:`physics.waves.grid_kernels.phasors_about`), whose conjugate is the factor above:
+    F = sum_j Re(X_j) Re(c_j) + Im(X_j) Im(c_j), no cos or sin per component.
     """
     for i in range(6):
         out[i] = 0.0
-    for j in range(omega.shape[0]):
-        th = omega[j] * t - kx[j] * x - ky[j] * y
-        c = math.cos(th)
-        sn = math.sin(th)
+    for j in range(c_re.shape[0]):
+        a = c_re[j]
+        b = c_im[j]
         for i in range(6):
-            out[i] += dif_cos[j, i] * c - dif_sin[j, i] * sn
+            out[i] += dif_re[j, i] * a + dif_im[j, i] * b
 
 
 @njit(inline="always")
-def _hull_pressure_forces(model, sea, scr, t, s, tau, forces):
-    """Froude-Krylov, hydrostatic and gravity force into ``tau`` (body axes); wet point count."""
+def _shared_pressure_load(model, scr, pose, f3, m3):
+    """The pressure load of the stage kept in ``scr.fk_mid``, moved to ``pose`` by the stiffness.
+
+    F(pose) = F(pose_kept) - C (pose - pose_kept), C the calm-water restoring matrix
+    (``model.c_hs``, earth axes at the equilibrium heading, moments about the CG), its force
+    and moment turned to the stage's yaw; returns the kept stage's wet point count.
+    """
+    keep = scr.fk_mid
+    c_hs = model.c_hs
+    cy, sy = math.cos(pose[5]), math.sin(pose[5])
+    for r in range(2):
+        ax = 0.0
+        ay = 0.0
+        az = 0.0
+        for j in range(6):
+            d = pose[j] - keep[j]
+            ax -= c_hs[3 * r, j] * d
+            ay -= c_hs[3 * r + 1, j] * d
+            az -= c_hs[3 * r + 2, j] * d
+        out = f3 if r == 0 else m3
+        out[0] = keep[6 + 3 * r] + cy * ax - sy * ay
+        out[1] = keep[7 + 3 * r] + sy * ax + cy * ay
+        out[2] = keep[8 + 3 * r] + az
+    return int(keep[12])
+
+
+@njit(inline="always")
+def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure):
+    """Froude-Krylov, hydrostatic and gravity force into ``tau`` (body axes); wet point count.
+
+    ``pressure``: :data:`PRESSURE_NEW` integrates the pressure at this stage's pose,
+    :data:`PRESSURE_KEEP` does and keeps the load in ``scr.fk_mid``, :data:`PRESSURE_SHARED`
+    takes the kept load moved by the stiffness (:func:`_shared_pressure_load`).
+    """
     p = model.params
     rot = scr.rot
     rotation_matrix(s[L.S_ROLL], s[L.S_PITCH], s[L.S_YAW], rot)
@@ -113,16 +168,32 @@ def _hull_pressure_forces(model, sea, scr, t, s, tau, forces):
         pose[i] = s[i]
     f3 = scr.f3
     m3 = scr.m3
-    if p[L.P_QUADRATURE] == L.VERTEX:
-        n_wet = froude_krylov_force_vertex(
-            model.verts, model.faces, model.vert_w, pose, t, sea.amp,
-            sea.omega, sea.k, sea.phase, sea.j0, sea.dk, sea.cmu, sea.smu, p[L.P_RHO],
-            p[L.P_G], scr.fk, f3, m3)
+    if pressure == PRESSURE_SHARED:
+        n_wet = _shared_pressure_load(model, scr, pose, f3, m3)
     else:
-        n_wet = froude_krylov_force(
-            model.verts, model.faces, model.edges, model.face_edges, pose, t, sea.amp,
-            sea.omega, sea.k, sea.phase, sea.j0, sea.dk, sea.cmu, sea.smu, p[L.P_RHO],
-            p[L.P_G], scr.fk, f3, m3)
+        # the stage's phasors about the CG (rows 4, 5 of scr.wave_ph), in the wave sums'
+        # precision
+        fk = scr.fk
+        wph = scr.wave_ph
+        for j in range(fk.c_re.shape[0]):
+            fk.c_re[j] = wph[4, j]
+            fk.c_im[j] = wph[5, j]
+        if p[L.P_QUADRATURE] == L.VERTEX:
+            n_wet = froude_krylov_vertex_phased(
+                model.verts, model.faces, model.vert_w, pose, sea.j0, sea.dk, sea.cmu,
+                sea.smu, p[L.P_RHO], p[L.P_G], fk, f3, m3)
+        else:
+            n_wet = froude_krylov_phased(
+                model.verts, model.faces, model.edges, model.face_edges, pose, sea.j0,
+                sea.dk, sea.cmu, sea.smu, p[L.P_RHO], p[L.P_G], fk, f3, m3)
+    if pressure == PRESSURE_KEEP:
+        keep = scr.fk_mid
+        for i in range(6):
+            keep[i] = pose[i]
+        for i in range(3):
+            keep[6 + i] = f3[i]
+            keep[9 + i] = m3[i]
+        keep[12] = n_wet
     f3[2] -= p[L.P_MASS] * p[L.P_G]  # gravity, earth frame
     for i in range(3):
         tau[i] = rot[0, i] * f3[0] + rot[1, i] * f3[1] + rot[2, i] * f3[2]
@@ -273,19 +344,25 @@ def solve_accelerations(m_rb, a_b, free, tau, aug, acc):  # noqa: C901 (one numb
 
 
 @njit
-def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds):
+def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds, pressure=0):
     """Time derivative ``ds`` of the seakeeping state ``s``; force breakdown into ``forces``.
 
     ``thrust`` (2,) is the effective thrust (1 - t) T of the port and starboard propellers [N];
-    ``mu_hist`` (6,) the convolution's history part (zero for the state-space option).
+    ``mu_hist`` (6,) the convolution's history part (zero for the state-space option);
+    ``pressure`` how the pressure load is had (``PRESSURE_*``, :func:`_hull_pressure_forces`).
+    ``scr.wave_ph`` rows 0, 1 hold the waves' time phasors at ``t``
+    (:func:`physics.waves.grid_kernels.time_phasors`, kept by :func:`step`).
     Returns the number of wet integration points.
     """
     p = model.params
     tau = scr.tau
-    n_wet = _hull_pressure_forces(model, sea, scr, t, s, tau, forces)
+    # the phasors about the CG's x' at this stage, for the pressure and the diffraction
+    wph = scr.wave_ph
+    phasors_about(wph[0], wph[1], sea.j0, sea.dk, s[L.S_X] * sea.cmu + s[L.S_Y] * sea.smu,
+                  wph[4], wph[5])
+    n_wet = _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure)
     tmp = scr.tmp6
-    diffraction_force(sea.dif_cos, sea.dif_sin, sea.omega, sea.kx, sea.ky, t, s[L.S_X],
-                      s[L.S_Y], tmp)
+    diffraction_force(sea.dif_re, sea.dif_im, wph[4], wph[5], tmp)
     # the diffraction force is body-fixed (linear pressure on the turning hull), like the
     # radiation force below: see "Rotation of the linear forces" in the module docstring
     rot = scr.rot
@@ -386,16 +463,29 @@ def step(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one numba k
         mu_c[i] = 0.5 * (mu0[i] + mu1[i])
     k1, k2, k3, k4, st = scr.k1, scr.k2, scr.k3, scr.k4, scr.stage
     forces = out
+    # the waves' time phasors at t (rows 0, 1), and exp(-i omega_j dt / 2) (rows 2, 3) that
+    # moves them to the later stages' times
+    wph = scr.wave_ph
+    time_phasors(sea.amp, sea.omega, sea.phase, t, wph[0], wph[1])
+    half = (0.5 if p[L.P_METHOD] == L.RK4 else 1.0) * dt
+    for j in range(sea.omega.shape[0]):
+        wph[2, j] = math.cos(sea.omega[j] * half)
+        wph[3, j] = -math.sin(sea.omega[j] * half)
     if p[L.P_METHOD] == L.RK4:
+        shared = p[L.P_SHARED_MIDPOINT] != 0.0
         nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k1[i]
-        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k2)
+        rotate_phasors(wph[0], wph[1], wph[2], wph[3])
+        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k2,
+                 PRESSURE_KEEP if shared else PRESSURE_NEW)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k2[i]
-        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k3)
+        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k3,
+                 PRESSURE_SHARED if shared else PRESSURE_NEW)
         for i in range(n):
             st[i] = s[i] + dt * k3[i]
+        rotate_phasors(wph[0], wph[1], wph[2], wph[3])
         nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k4)
         for i in range(n):
             s[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
@@ -403,6 +493,7 @@ def step(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one numba k
         nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1)
         for i in range(n):
             st[i] = s[i] + dt * k1[i]
+        rotate_phasors(wph[0], wph[1], wph[2], wph[3])
         nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k2)
         for i in range(n):
             s[i] += 0.5 * dt * (k1[i] + k2[i])

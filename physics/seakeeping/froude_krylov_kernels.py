@@ -76,6 +76,7 @@ from physics.series_kernels import cis_array, exp_array
 from physics.waves.grid_kernels import component_phasors_about, factor_power, grid_sum_factors
 
 __all__ = ["FKWork", "fk_work", "froude_krylov_force", "froude_krylov_force_vertex",
+           "froude_krylov_phased", "froude_krylov_vertex_phased",
            "vertex_weights"]
 
 FKWork = namedtuple("FKWork", [
@@ -143,13 +144,27 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
     int
         Number of integration points (wet edge midpoints and points of cut triangles).
     """
+    # x' from the CG's: the point factors have arguments of at most k x' ~ 1 rad
+    x_o = pose[0] * cmu + pose[1] * smu
+    component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
+    return froude_krylov_phased(verts_body, faces, edges, face_edges, pose, j0, dk, cmu, smu,
+                                rho, g, w, force_out, moment_out)
+
+
+@njit(inline="always")
+def froude_krylov_phased(verts_body, faces, edges, face_edges, pose, j0, dk, cmu, smu, rho, g,
+                         w, force_out, moment_out):
+    """:func:`froude_krylov_force` with the phasors already in ``w.c_re``, ``w.c_im``.
+
+    They are c_j = a_j exp(i (phi_j - omega_j t + k_j x'_CG)), x'_CG = x cos(mu) + y sin(mu)
+    of the CG at ``pose`` (:func:`physics.waves.grid_kernels.component_phasors_about`, or
+    :func:`physics.waves.grid_kernels.phasors_about`).
+    """
     verts_e, vf, eta_v = w.verts_e, w.vert_f, w.eta_v
     points, weights, eta_p, p_dyn = w.points, w.weights, w.eta_p, w.p_dyn
     wv, wp = w.work_v, w.work_p
     transform_vertices(verts_body, pose, verts_e)
-    # x' from the CG's: the point factors have arguments of at most k x' ~ 1 rad
     x_o = pose[0] * cmu + pose[1] * smu
-    component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
     n_v = verts_e.shape[0]
     # vertices: half-angle factors, and the full ones (z = 0) for the surface elevation
     arg = w.arg
@@ -309,11 +324,20 @@ def froude_krylov_force_vertex(verts_body, faces, vert_w, pose, t, amp, omega, k
     int
         Number of wet vertices (where the pressure was evaluated).
     """
+    x_o = pose[0] * cmu + pose[1] * smu
+    component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
+    return froude_krylov_vertex_phased(verts_body, faces, vert_w, pose, j0, dk, cmu, smu, rho,
+                                       g, w, force_out, moment_out)
+
+
+@njit
+def froude_krylov_vertex_phased(verts_body, faces, vert_w, pose, j0, dk, cmu, smu, rho, g, w,
+                                force_out, moment_out):
+    """:func:`froude_krylov_force_vertex` with the phasors in ``w`` (see the phased rule above)."""
     verts_e, vf, eta_v = w.verts_e, w.vert_f, w.eta_v
     wv = w.work_v
     transform_vertices(verts_body, pose, verts_e)
     x_o = pose[0] * cmu + pose[1] * smu
-    component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
     n_v = verts_e.shape[0]
     arg = w.arg
     # the elevation above every vertex: factors exp(i dk x')

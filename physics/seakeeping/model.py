@@ -8,7 +8,7 @@ Three namedtuples of arrays feed :func:`physics.seakeeping.dynamics_kernels.step
   M_RB + A_inf T at the instantaneous pose and solve it at every stage; no inverse is held),
   retardation functions or state-space radiation models, resistance table;
 - :class:`SeaArrays` (one per ship): wave components on the wavenumber grid, and the
-  diffraction transfer functions already multiplied by each component's amplitude and phase;
+  diffraction transfer functions per unit amplitude at each component's frequency and heading;
 - :class:`Scratch` (one per ship): work arrays, so the kernels never allocate.
 """
 
@@ -33,14 +33,14 @@ __all__ = ["SeakeepingModel", "SeaArrays", "Scratch", "HydroCoefficients", "buil
 SeakeepingModel = namedtuple("SeakeepingModel", [
     "params", "verts", "faces", "edges", "face_edges", "vert_w", "inertia", "m_rb", "free",
     "a_inf", "ret_kernel", "ret_pairs", "ss_a", "ss_b", "ss_c", "ss_order", "ss_pairs", "res_u",
-    "res_r"])
+    "res_r", "c_hs"])
 
 SeaArrays = namedtuple("SeaArrays", [
-    "amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_cos", "dif_sin", "kx", "ky"])
+    "amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_re", "dif_im"])
 
 Scratch = namedtuple("Scratch", [
     "fk", "f3", "m3", "rot", "pose", "tau", "tmp6", "nu", "dnu", "mu", "mu_hist", "mu_hist1",
-    "mu_stage", "k1", "k2", "k3", "k4", "stage", "a_pose", "m_pose"])
+    "mu_stage", "k1", "k2", "k3", "k4", "stage", "a_pose", "m_pose", "fk_mid", "wave_ph"])
 
 
 @dataclass(frozen=True)
@@ -133,7 +133,8 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
                 c44: float, hydro: HydroCoefficients, cfg: SeakeepingConfig, lpp: float,
                 beam: float, draft: float, cb: float, u_ref: float, heading: float = 0.0,
                 prop_position=(-80.0, 6.5, -2.5), cm: float = 0.975, kg: float | None = None,
-                rho: float = RHO_SEAWATER, g: float = G, free_dofs=(True,) * 6) -> SeakeepingModel:
+                rho: float = RHO_SEAWATER, g: float = G, free_dofs=(True,) * 6,
+                stiffness: np.ndarray | None = None) -> SeakeepingModel:
     """Assemble the model arrays.
 
     Parameters
@@ -166,6 +167,10 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
         Which of surge, sway, heave, roll, pitch, yaw move; the others are held (their
         accelerations are zero and the free ones obey the reduced mass matrix), as in a
         restrained model test (default: all free).
+    stiffness : ndarray (6, 6), optional
+        Calm-water hydrostatic restoring matrix C at the equilibrium, earth axes, moments about
+        the CG [N/m, N, N m/rad] (:func:`physics.seakeeping.ship.hydrostatic_stiffness` on the
+        same mesh); needed by ``integrator.shared_midpoint_pressure``.
     """
     dt = cfg.integrator.dt
     if abs(hydro.retardation_dt - dt) > 1e-12:
@@ -215,6 +220,17 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
                          else L.EDGE_MIDPOINT)
     p[L.P_DT] = dt
     p[L.P_METHOD] = L.RK4 if cfg.integrator.method == "rk4" else L.HEUN
+    if cfg.integrator.shared_midpoint_pressure:
+        if cfg.integrator.method != "rk4":
+            raise ValueError("integrator.shared_midpoint_pressure = true needs integrator.method "
+                             f"= 'rk4' (the midpoint stages); got {cfg.integrator.method!r}")
+        if stiffness is None:
+            raise ValueError("integrator.shared_midpoint_pressure = true needs the hydrostatic "
+                             "stiffness matrix (build_model(stiffness=...))")
+    p[L.P_SHARED_MIDPOINT] = 1.0 if cfg.integrator.shared_midpoint_pressure else 0.0
+    c_hs = np.zeros((6, 6)) if stiffness is None else np.array(stiffness, dtype=np.float64)
+    if c_hs.shape != (6, 6) or not np.all(np.isfinite(c_hs)):
+        raise ValueError(f"stiffness must be a finite (6, 6) matrix; got shape {c_hs.shape}")
     p[L.P_RADIATION] = (L.CONVOLUTION if cfg.integrator.radiation == "convolution"
                         else L.STATE_SPACE)
     p[L.P_PROP_X], p[L.P_PROP_Y], p[L.P_PROP_Z] = prop_position
@@ -240,7 +256,8 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
         ss_b=np.ascontiguousarray(ss_b), ss_c=np.ascontiguousarray(ss_c),
         ss_order=np.ascontiguousarray(ss_order, dtype=np.int64),
         ss_pairs=np.ascontiguousarray(ss_pairs, dtype=np.int64),
-        res_u=np.ascontiguousarray(res.speeds), res_r=np.ascontiguousarray(res.resistance))
+        res_u=np.ascontiguousarray(res.speeds), res_r=np.ascontiguousarray(res.resistance),
+        c_hs=np.ascontiguousarray(c_hs))
 
 
 def n_states(model: SeakeepingModel) -> int:
@@ -282,18 +299,14 @@ def build_sea(components: WaveComponents, hydro: HydroCoefficients) -> SeaArrays
     # frequencies beyond the table (the realised sea's short-wave tail) take its end values
     x = interpolate_transfer(hydro.omega, hydro.headings, hydro.diffraction, components.omega,
                              mu, clamp=True)
-    # phased amplitudes a_j X_j exp(-i phi_j), as real and imaginary parts (N, 6)
-    ax = components.amplitude[:, None] * x * np.exp(-1j * components.phase[:, None])
     # writable copies: the components' arrays are read-only, and numba compiles a kernel
-    # apart for read-only arrays (the batches' stacked arrays are writable)
+    # apart for read-only arrays (the batches' stacked arrays are writable); the transfer
+    # functions per unit amplitude (N, 6), as real and imaginary parts
     return SeaArrays(
         amp=components.amplitude.copy(), omega=components.omega.copy(),
         k=components.wavenumber.copy(), phase=components.phase.copy(), j0=int(j0),
         dk=float(dk), cmu=float(np.cos(mu[0])), smu=float(np.sin(mu[0])),
-        dif_cos=np.ascontiguousarray(ax.real),
-        dif_sin=np.ascontiguousarray(ax.imag),
-        kx=np.ascontiguousarray(components.wavenumber * np.cos(mu)),
-        ky=np.ascontiguousarray(components.wavenumber * np.sin(mu)))
+        dif_re=np.ascontiguousarray(x.real), dif_im=np.ascontiguousarray(x.imag))
 
 
 def build_scratch(model: SeakeepingModel, n_components: int) -> Scratch:
@@ -306,4 +319,4 @@ def build_scratch(model: SeakeepingModel, n_components: int) -> Scratch:
         f3=e(3), m3=e(3), rot=e((3, 3)), pose=e(6), tau=e(6), tmp6=e(6), nu=e(6), dnu=e(6),
         mu=e(6), mu_hist=e(6), mu_hist1=e(6), mu_stage=e(6), k1=e(ns), k2=e(ns), k3=e(ns),
         k4=e(ns), stage=e(ns),
-        a_pose=e((6, 6)), m_pose=e((6, 7)))
+        a_pose=e((6, 6)), m_pose=e((6, 7)), fk_mid=e(13), wave_ph=e((6, n_components)))

@@ -293,7 +293,7 @@ def build_ship_motions(ship: ShipConfig, sk: SeakeepingConfig, *, speed: float,
         verts_body=mesh.body_vertices(cg), faces=mesh.faces, mass=mass, inertia=inertia,
         c44=c44, hydro=hydro, cfg=sk, lpp=h.lpp, beam=h.beam, draft=eq.draft, cb=cb,
         u_ref=speed, heading=heading, prop_position=prop_pos, cm=h.midship_coefficient,
-        kg=m.vcg, rho=rho, g=g, free_dofs=free_dofs)
+        kg=m.vcg, rho=rho, g=g, free_dofs=free_dofs, stiffness=stiffness)
     uncoupled = {
         name: uncoupled_natural_frequency(db.omega.values, db.added_mass.values[:, i, i],
                                           float(db.added_mass_inf.values[i, i]), inertia_i,

@@ -1,4 +1,4 @@
-"""The training fidelity's longer mean-value engine sub-step against the engine's own 4 ms one."""
+"""The mean-value engine's Heun sub-steps against converged (1 ms) ones, in the coupled plant."""
 
 from __future__ import annotations
 
@@ -18,8 +18,8 @@ from ship_env.config import TRAINING_FIDELITY
 def test_substep_reaches_the_engine_parameters_without_touching_the_shared_ones():
     sc = load(ScenarioConfig, "scenarios/head_hs6.5.yaml")
     b = PlantBuilder(dataclasses.replace(sc, fidelity=TRAINING_FIDELITY))
-    assert b.model.engine[EL.P_MV_SUBSTEP] == 0.01
-    assert b.engine.params[EL.P_MV_SUBSTEP] == 0.004
+    assert b.model.engine[EL.P_MV_SUBSTEP] == 0.05
+    assert b.engine.params[EL.P_MV_SUBSTEP] == 0.02
 
 
 def test_substep_range_is_checked():
@@ -27,17 +27,25 @@ def test_substep_range_is_checked():
         from_mapping(FidelityConfig, {"engine_substep": 0.5})
 
 
-def test_head_sea_fluctuation_within_half_a_percent_of_the_4_ms_step():
-    """Head seas Hs 6.5 m, 24 kn, two seeds of 600 s: the brake-power standard deviation with
-    0.01 s sub-steps is within 0.5 % of the 0.004 s one (measured 0.27 % over 1,200 s), the
-    fuel within 0.1 %."""
+def test_head_sea_fluctuation_of_the_longer_substeps_against_converged_ones():
+    """Head seas Hs 6.5 m, 24 kn, two seeds of 600 s at the training fidelity: the brake-power
+    standard deviation with the engine model's 0.02 s sub-steps is within 0.1 % of that with
+    1 ms sub-steps (measured +0.02 %), with the training fidelity's 0.05 s within 0.5 %
+    (measured +0.13 %), the fuel within 0.02 % (measured 0.004 %). Second order: halving the
+    sub-step from 0.05 s quarters the difference within a factor of two (explicit Euler steps
+    were -0.4 % at 0.01 s and -2 % at 0.05 s)."""
     sc = load(ScenarioConfig, "scenarios/head_hs6.5.yaml")
     out = {}
-    for h in (None, 0.01):
+    for h in (0.001, 0.025, 0.02, 0.05):
         fid = dataclasses.replace(TRAINING_FIDELITY, engine_substep=h)
         runs = [Simulator(dataclasses.replace(sc, seed=s, fidelity=fid)).run(600.0)
                 for s in (0, 1)]
         out[h] = (np.array([r["engine_power"].values.std(axis=0).mean() for r in runs]),
                   np.array([r["fuel_used"].values.sum() for r in runs]))
-    np.testing.assert_allclose(out[0.01][0], out[None][0], rtol=5e-3)
-    np.testing.assert_allclose(out[0.01][1], out[None][1], rtol=1e-3)
+    ref_std, ref_fuel = out[0.001]
+    np.testing.assert_allclose(out[0.02][0], ref_std, rtol=1e-3)
+    np.testing.assert_allclose(out[0.05][0], ref_std, rtol=5e-3)
+    for h in (0.02, 0.05):
+        np.testing.assert_allclose(out[h][1], ref_fuel, rtol=2e-4)
+    ratio = (out[0.05][0] - ref_std) / (out[0.025][0] - ref_std)
+    assert np.all((ratio > 2.0) & (ratio < 8.0)), ratio

@@ -8,9 +8,13 @@ from physics.constants import RHO_SEAWATER, G
 from physics.waves import dynamic_pressure, elevation, realise
 from physics.waves.grid_kernels import (
     component_phasors,
+    component_phasors_about,
     factor_power,
     grid_elevation_pressure,
     grid_sum_factors,
+    phasors_about,
+    rotate_phasors,
+    time_phasors,
 )
 
 
@@ -74,3 +78,26 @@ def test_horner_sum_is_the_direct_sum():
         grid_sum_factors(40, c.real.copy(), c.imag.copy(), acc, work)
         direct = (w * sum(c[j] * e ** j for j in range(n))).real
         np.testing.assert_allclose(acc, direct, rtol=0, atol=1e-14 * np.abs(c).sum())
+
+
+@pytest.mark.parametrize("x_o", [0.0, -37.5, 4.3e4])
+def test_phasors_by_rotation_and_grid_products_are_the_direct_ones(x_o):
+    """The time phasors moved by exp(-i omega h) twice, then taken about x_o by the grid's
+    products, against a cos and a sin per component (:func:`component_phasors_about`), to
+    1e-12 of the largest amplitude over a ship's 43 km of travel."""
+    comps = realise(grid_sea(100), np.random.default_rng(4))
+    j0, dk = comps.wavenumber_grid()
+    np.testing.assert_allclose(comps.wavenumber, (j0 + np.arange(comps.n)) * dk, rtol=1e-12)
+    t0, h = 1234.5, 0.25
+    t_re, t_im = np.empty(comps.n), np.empty(comps.n)
+    time_phasors(comps.amplitude, comps.omega, comps.phase, t0, t_re, t_im)
+    r_re, r_im = np.cos(comps.omega * h), -np.sin(comps.omega * h)
+    rotate_phasors(t_re, t_im, r_re, r_im)
+    rotate_phasors(t_re, t_im, r_re, r_im)
+    c_re, c_im, d_re, d_im = (np.empty(comps.n) for _ in range(4))
+    phasors_about(t_re, t_im, j0, dk, x_o, c_re, c_im)
+    component_phasors_about(comps.amplitude, comps.omega, comps.wavenumber, comps.phase,
+                            t0 + 2 * h, x_o, d_re, d_im)
+    tol = 1e-12 * comps.amplitude.max()
+    np.testing.assert_allclose(c_re, d_re, rtol=0, atol=tol)
+    np.testing.assert_allclose(c_im, d_im, rtol=0, atol=tol)
