@@ -29,7 +29,7 @@ panel across the half deck (never wet in the shipped sea states). The measuremen
 choice are in ``docs/fidelity.md``."""
 
 TRAINING_FIDELITY = FidelityConfig(mesh=TRAINING_MESH, mesh_scale=1.0, n_components=100,
-                                   shared_midpoint_pressure=True,
+                                   pressure_integrations=2,
                                    engine_model="mean_value", motion_dt=0.5,
                                    pressure_quadrature="vertex", engine_substep=0.05,
                                    propulsion_substeps=5)

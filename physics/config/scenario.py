@@ -76,10 +76,11 @@ class FidelityConfig:
         None, choices=("edge_midpoint", "vertex"),
         doc="pressure integration on the hull panels (null: the seakeeping config's "
             "``pressure_quadrature``)")
-    shared_midpoint_pressure: bool | None = param(
-        None, doc="RK4's second midpoint stage reuses the first's pressure load, corrected by "
-                  "the hydrostatic stiffness (null: the seakeeping config's "
-                  "``integrator.shared_midpoint_pressure``)")
+    pressure_integrations: int | None = param(
+        None, choices=(2, 3, 4),
+        doc="RK4's pressure integrations per motion step; the stages between take a kept load "
+            "moved by the hydrostatic stiffness (null: the seakeeping config's "
+            "``integrator.pressure_integrations``)")
     engine_substep: float | None = param(
         None, unit="s", ge=0.001, le=0.05,
         doc="longest sub-step of the mean-value engine's receivers and turbocharger "

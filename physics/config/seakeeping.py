@@ -29,12 +29,13 @@ class IntegratorConfig:
     dt: float = param(0.1, unit="s", gt=0.0, le=0.5, doc="time step of the motion integrator")
     radiation: str = param("convolution", choices=("convolution", "state_space"),
                            doc="radiation memory by convolution or by fitted state-space models")
-    shared_midpoint_pressure: bool = param(
-        False, doc="rk4: the second midpoint stage takes the first's Froude-Krylov and "
-                   "hydrostatic load (the same time, a pose that differs by order dt^2), "
-                   "corrected by the calm-water hydrostatic stiffness for the pose difference: "
-                   "three pressure integrations per step instead of four "
-                   "(physics.seakeeping.dynamics_kernels)")
+    pressure_integrations: int = param(
+        4, choices=(2, 3, 4),
+        doc="rk4: Froude-Krylov and hydrostatic pressure integrations per step; 3: the second "
+            "midpoint stage takes the first's load (the same time, a pose that differs by "
+            "order dt^2) moved by the calm-water hydrostatic stiffness; 2: also each step's "
+            "first stage takes the previous step's last (the same time, a pose that differs by "
+            "order dt^3) (physics.seakeeping.dynamics_kernels)")
 
 
 @dataclass(frozen=True)

@@ -194,9 +194,9 @@ def _mv_substep(params, state, h, omega, fuel):
     return imep, texh
 
 
-# the states Heun's method averages: the receivers and the turbocharger (S_IM_M .. S_TC_OMEGA),
-# the excess air ratio the sub-steps write, and the accumulators
-_N_DYN = S_TC_OMEGA + 1
+# the states Heun's method averages: the receivers (S_IM_M .. S_EM_F), the excess air ratio the
+# sub-steps write, and the accumulators (the turbocharger's speed apart)
+_N_DYN = S_TC_OMEGA
 _N_HEUN = _N_DYN + 1 + N_ACC
 
 
@@ -245,16 +245,22 @@ def engine_mv_advance(params, state, dt, omega, fuel, out):
     for _ in range(nsub):
         # Heun: s1 = s0 + h f(s0), s2 = s1 + h f(s1) by two Euler sub-steps, then
         # s0 + h (f(s0) + f(s1)) / 2 = (s0 + s2) / 2 for the integrated states and the
-        # accumulators; the fuel lag of the sub-step's start, then of its end
+        # accumulators (for the turbocharger of its speed squared); the fuel lag of the
+        # sub-step's start, then of its end
         f0 = state[S_MV_FUEL]
         f1 = fuel + (f0 - fuel) * decay
         for i in range(_N_HEUN):
             start[i] = state[_heun_index(i)]
+        w0 = state[S_TC_OMEGA]
         imep0, texh0 = _mv_substep(params, state, h, omega, f0)
         imep1, texh1 = _mv_substep(params, state, h, omega, f1)
         for i in range(_N_HEUN):
             j = _heun_index(i)
             state[j] = 0.5 * (start[i] + state[j])
+        # the turbocharger step advances the rotor's kinetic energy J omega^2 / 2 (exact
+        # energy bookkeeping): Heun's mean is that of omega^2
+        w2 = state[S_TC_OMEGA]
+        state[S_TC_OMEGA] = math.sqrt(0.5 * (w0 * w0 + w2 * w2))
         state[S_MV_FUEL] = f1
         imep_sum += 0.5 * (imep0 + imep1)
         texh_sum += 0.5 * (texh0 + texh1)

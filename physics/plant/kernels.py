@@ -54,7 +54,7 @@ from physics.plant.signals import column, side_column
 from physics.propeller import propeller_kernels as PK
 from physics.seakeeping import layout as SL
 from physics.seakeeping.dynamics_kernels import perturbation_velocity
-from physics.seakeeping.dynamics_kernels import step as seakeeping_step
+from physics.seakeeping.dynamics_kernels import step_phased as seakeeping_step_phased
 from physics.shaft import shaft_kernels as SK
 from physics.waves.grid_kernels import component_phasors, grid_elevation
 
@@ -117,13 +117,19 @@ def _wave_points(model, sea, pw, pose):
 
 
 @njit
-def _shaft_rates(model, omega, batt, u, pw, control, q_engine, q_prop, d_omega, d_batt):
-    """Shaft accelerations and battery rates at shaft speeds ``omega`` (2,) and battery ``batt``."""
+def _shaft_rates(model, omega, batt, u, pw, control, q_engine, q_prop, d_omega, d_batt,
+                 props_known):
+    """Shaft accelerations and battery rates at shaft speeds ``omega`` (2,) and battery ``batt``.
+
+    With ``props_known`` the propellers' loads at ``omega`` and ``u`` are those already in
+    ``pw.prop_out`` (:func:`_propeller_loads` at the sub-step's start), else evaluated here.
+    """
     sp = model.shaft
     for side in range(2):
-        n = omega[side] / (2.0 * math.pi)
-        PK.propeller_forces(model.prop[side], u, n, pw.eta[side], pw.hub[side, 2],
-                            pw.prop_out[side])
+        if not props_known:
+            n = omega[side] / (2.0 * math.pi)
+            PK.propeller_forces(model.prop[side], u, n, pw.eta[side], pw.hub[side, 2],
+                                pw.prop_out[side])
         q_prop[side] = pw.prop_out[side, PK.O_TORQUE]
         pw.machine_speed[side] = sp[SK.P_MACHINE_RATIO] * sp[SK.P_GEAR_RATIO] * omega[side]
         pw.machine_cmd[side] = control[L.C_MACHINE + side]
@@ -164,7 +170,9 @@ def _propulsion_substep(model, pw, state, control, t, h, u):
     """Governors, engines, shafts and battery over one sub-step ``h`` [s] from time ``t``.
 
     The propellers see the surge speed ``u`` and the waves and hub positions in ``pw`` (of the
-    sub-step's start); the fuel burnt is added to ``pw.fuel_acc``.
+    sub-step's start), and their loads at the shaft speeds of the start are those of
+    :func:`_propeller_loads` there (``pw.prop_out``); the fuel burnt is added to
+    ``pw.fuel_acc``.
     """
     idx = model.idx
     ctl = model.ctl
@@ -191,7 +199,7 @@ def _propulsion_substep(model, pw, state, control, t, h, u):
     b0 = idx[L.I_BATTERY]
     batt = state[b0:b0 + N_BATTERY_STATES]
     _shaft_rates(model, omega, batt, u, pw, control, pw.q_engine, pw.q_prop, pw.d_omega,
-                 pw.d_batt)
+                 pw.d_batt, True)
     for side in range(2):
         pw.omega_pred[side] = omega[side] + h * pw.d_omega[side]
         pw.m_torque0[side] = pw.machine_q[side]
@@ -200,7 +208,7 @@ def _propulsion_substep(model, pw, state, control, t, h, u):
     for k in range(HK.N_OUTPUTS):
         pw.hyb_out0[k] = pw.hyb_out[k]
     _shaft_rates(model, pw.omega_pred, pw.batt_pred, u, pw, control, pw.q_engine, pw.q_prop2,
-                 pw.d_omega2, pw.d_batt2)
+                 pw.d_omega2, pw.d_batt2, False)
     for side in range(2):
         # propeller energy over the sub-step by the trapezoidal rule of the two Heun stages
         pw.energy_acc[side] += 0.5 * h * (pw.q_prop[side] * omega[side]
@@ -269,7 +277,20 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
     _rotate_phasors(pw, ph[0], ph[1], 4)
     _wave_points(model, sea, pw, pw.pose_sub)
     _propeller_loads(model, pw, u0)
-    seakeeping_step(model.sk, sea, scr, memory, t, sk, pw.thrust, pw.sk_out)
+    # the motion step's phasors: those at t (rows 0, 1 of pw.ph) and the rotation to the next
+    # stage time (RK4: t + dt/2, rows 4, 5; Heun: t + dt)
+    wph = scr.wave_ph
+    rk4 = model.sk.params[SL.P_METHOD] == SL.RK4
+    for k in range(ph.shape[1]):
+        wph[0, k] = ph[0, k]
+        wph[1, k] = ph[1, k]
+        if rk4:
+            wph[2, k] = ph[4, k]
+            wph[3, k] = ph[5, k]
+        else:
+            wph[2, k] = math.cos(sea.omega[k] * dt)
+            wph[3, k] = -math.sin(sea.omega[k] * dt)
+    seakeeping_step_phased(model.sk, sea, scr, memory, t, sk, pw.thrust, pw.sk_out)
     u1 = sk[SL.S_U]
     if m > 1:
         _pose_rates(sk, pw.rot, pw.rate1)

@@ -109,11 +109,11 @@ class PlantBuilder:
 
             sk_cfg = dataclasses.replace(sk_cfg, integrator=dataclasses.replace(
                 sk_cfg.integrator, dt=fid.motion_dt))
-        if fid.shared_midpoint_pressure is not None:
+        if fid.pressure_integrations is not None:
             import dataclasses
 
             sk_cfg = dataclasses.replace(sk_cfg, integrator=dataclasses.replace(
-                sk_cfg.integrator, shared_midpoint_pressure=fid.shared_midpoint_pressure))
+                sk_cfg.integrator, pressure_integrations=fid.pressure_integrations))
         if fid.pressure_quadrature is not None:
             import dataclasses
 

@@ -94,7 +94,7 @@ def _scratch_view(c, i):
     return Scratch(_fk_view(c.fk, i), c.f3[i], c.m3[i], c.rot[i], c.pose[i], c.tau[i],
                    c.tmp6[i], c.nu[i], c.dnu[i], c.mu[i], c.mu_hist[i], c.mu_hist1[i],
                    c.mu_stage[i], c.k1[i], c.k2[i], c.k3[i], c.k4[i], c.stage[i], c.a_pose[i],
-                   c.m_pose[i], c.fk_mid[i], c.wave_ph[i])
+                   c.m_pose[i], c.fk_keep[i], c.wave_ph[i])
 
 
 @njit(inline="always")

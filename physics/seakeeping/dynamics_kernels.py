@@ -51,16 +51,20 @@ t + c dt uses (1 - c) mu_0 + c mu_1 (mu_0 at the first stage, their mean at the 
 stages, mu_1 at the last), and the current velocity's own tau = 0 term is added at every
 stage.
 
-Shared midpoint pressure (``integrator.shared_midpoint_pressure``, RK4 only): the two midpoint
-stages are at the same time t + dt/2, at poses that differ by (dt/2)^2 times the first stage's
-accelerations (centimetres and milliradians at dt = 0.5 s in heavy seas). The second takes the
-first's Froude-Krylov and hydrostatic load F_2 and moves it to its own pose by the calm-water
-restoring matrix C (earth axes, turned with the ship's yaw): F_3 = F_2 - C (x_3 - x_2). What
-is left out is the change of the pressure load's derivative in waves and at large angles
-against calm water, times that small pose difference; the pressure integration, most of a
-stage's cost, runs three times per step instead of four. Its effect on the results (the
-parametric roll, the power fluctuation, the RAOs) is measured in ``docs/fidelity.md`` and held
-by ``tests/physics/test_shared_midpoint.py``.
+Shared pressure loads (``integrator.pressure_integrations`` 3 or 2, RK4 only): the two
+midpoint stages are at the same time t + dt/2, at poses that differ by (dt/2)^2 times the
+first stage's accelerations (centimetres and milliradians at dt = 0.5 s in heavy seas). With 3
+integrations per step the second takes the first's Froude-Krylov and hydrostatic load F_2 and
+moves it to its own pose by the calm-water restoring matrix C (earth axes, turned with the
+ship's yaw): F_3 = F_2 - C (x_3 - x_2). With 2, also a step's first stage takes the previous
+step's last, at the same time t and a pose that differs from it by (x_n + dt k_3) - x_{n+1} =
+dt^2 (2 a_2 - a_1 - a_3) / 6, of order dt^3 (millimetres); a step whose time, or whose sea,
+is not the kept one's (the first of a run, a new episode) integrates its first stage. What is
+left out is the change of the pressure load's derivative in waves and at large angles against
+calm water, times those small pose differences; the pressure integration, most of a stage's
+cost, runs two or three times per step instead of four. Its effect on the results (the
+parametric roll, the power fluctuation) is measured in ``docs/fidelity.md`` and held by
+``tests/physics/test_shared_midpoint.py``.
 """
 
 from __future__ import annotations
@@ -126,14 +130,13 @@ def diffraction_force(dif_re, dif_im, c_re, c_im, out):
 
 
 @njit(inline="always")
-def _shared_pressure_load(model, scr, pose, f3, m3):
-    """The pressure load of the stage kept in ``scr.fk_mid``, moved to ``pose`` by the stiffness.
+def _shared_pressure_load(model, keep, pose, f3, m3):
+    """The pressure load kept in ``keep`` (a row of ``scr.fk_keep``), moved to ``pose``.
 
     F(pose) = F(pose_kept) - C (pose - pose_kept), C the calm-water restoring matrix
     (``model.c_hs``, earth axes at the equilibrium heading, moments about the CG), its force
     and moment turned to the stage's yaw; returns the kept stage's wet point count.
     """
-    keep = scr.fk_mid
     c_hs = model.c_hs
     cy, sy = math.cos(pose[5]), math.sin(pose[5])
     for r in range(2):
@@ -153,12 +156,13 @@ def _shared_pressure_load(model, scr, pose, f3, m3):
 
 
 @njit(inline="always")
-def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure):
+def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure, slot):
     """Froude-Krylov, hydrostatic and gravity force into ``tau`` (body axes); wet point count.
 
     ``pressure``: :data:`PRESSURE_NEW` integrates the pressure at this stage's pose,
-    :data:`PRESSURE_KEEP` does and keeps the load in ``scr.fk_mid``, :data:`PRESSURE_SHARED`
-    takes the kept load moved by the stiffness (:func:`_shared_pressure_load`).
+    :data:`PRESSURE_KEEP` does and keeps the load, its pose, the time ``t`` and the sea's
+    first amplitude and phase in row ``slot`` of ``scr.fk_keep``, :data:`PRESSURE_SHARED`
+    takes the load kept there moved by the stiffness (:func:`_shared_pressure_load`).
     """
     p = model.params
     rot = scr.rot
@@ -169,7 +173,7 @@ def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure):
     f3 = scr.f3
     m3 = scr.m3
     if pressure == PRESSURE_SHARED:
-        n_wet = _shared_pressure_load(model, scr, pose, f3, m3)
+        n_wet = _shared_pressure_load(model, scr.fk_keep[slot], pose, f3, m3)
     else:
         # the stage's phasors about the CG (rows 4, 5 of scr.wave_ph), in the wave sums'
         # precision
@@ -187,13 +191,16 @@ def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure):
                 model.verts, model.faces, model.edges, model.face_edges, pose, sea.j0,
                 sea.dk, sea.cmu, sea.smu, p[L.P_RHO], p[L.P_G], fk, f3, m3)
     if pressure == PRESSURE_KEEP:
-        keep = scr.fk_mid
+        keep = scr.fk_keep[slot]
         for i in range(6):
             keep[i] = pose[i]
         for i in range(3):
             keep[6 + i] = f3[i]
             keep[9 + i] = m3[i]
         keep[12] = n_wet
+        keep[13] = t
+        keep[14] = sea.amp[0]
+        keep[15] = sea.phase[0]
     f3[2] -= p[L.P_MASS] * p[L.P_G]  # gravity, earth frame
     for i in range(3):
         tau[i] = rot[0, i] * f3[0] + rot[1, i] * f3[1] + rot[2, i] * f3[2]
@@ -344,12 +351,13 @@ def solve_accelerations(m_rb, a_b, free, tau, aug, acc):  # noqa: C901 (one numb
 
 
 @njit
-def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds, pressure=0):
+def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds, pressure=0, slot=0):
     """Time derivative ``ds`` of the seakeeping state ``s``; force breakdown into ``forces``.
 
     ``thrust`` (2,) is the effective thrust (1 - t) T of the port and starboard propellers [N];
     ``mu_hist`` (6,) the convolution's history part (zero for the state-space option);
-    ``pressure`` how the pressure load is had (``PRESSURE_*``, :func:`_hull_pressure_forces`).
+    ``pressure`` how the pressure load is had, and ``slot`` where it is kept (``PRESSURE_*``,
+    :func:`_hull_pressure_forces`).
     ``scr.wave_ph`` rows 0, 1 hold the waves' time phasors at ``t``
     (:func:`physics.waves.grid_kernels.time_phasors`, kept by :func:`step`).
     Returns the number of wet integration points.
@@ -360,7 +368,7 @@ def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds, pressure=0):
     wph = scr.wave_ph
     phasors_about(wph[0], wph[1], sea.j0, sea.dk, s[L.S_X] * sea.cmu + s[L.S_Y] * sea.smu,
                   wph[4], wph[5])
-    n_wet = _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure)
+    n_wet = _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure, slot)
     tmp = scr.tmp6
     diffraction_force(sea.dif_re, sea.dif_im, wph[4], wph[5], tmp)
     # the diffraction force is body-fixed (linear pressure on the turning hull), like the
@@ -438,6 +446,24 @@ def step(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one numba k
         Forces of the last stage, wet point count and status.
     """
     p = model.params
+    # the waves' time phasors at t (rows 0, 1 of scr.wave_ph), and exp(-i omega_j c dt) (rows
+    # 2, 3) that moves them to the later stages' times (c = 1/2 for RK4, 1 for Heun)
+    wph = scr.wave_ph
+    time_phasors(sea.amp, sea.omega, sea.phase, t, wph[0], wph[1])
+    half = (0.5 if p[L.P_METHOD] == L.RK4 else 1.0) * p[L.P_DT]
+    for j in range(sea.omega.shape[0]):
+        wph[2, j] = math.cos(sea.omega[j] * half)
+        wph[3, j] = -math.sin(sea.omega[j] * half)
+    step_phased(model, sea, scr, memory, t, s, thrust, out)
+
+
+@njit(inline="always")
+def step_phased(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one numba kernel)
+    """:func:`step` with the waves' phasors already in ``scr.wave_ph`` rows 0-3 (see there).
+
+    For a caller that has them (the coupled plant keeps the same phasors for its propellers).
+    """
+    p = model.params
     dt = p[L.P_DT]
     n = s.shape[0]
     n_hist = (memory.shape[0] - 2) // 6
@@ -463,30 +489,31 @@ def step(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one numba k
         mu_c[i] = 0.5 * (mu0[i] + mu1[i])
     k1, k2, k3, k4, st = scr.k1, scr.k2, scr.k3, scr.k4, scr.stage
     forces = out
-    # the waves' time phasors at t (rows 0, 1), and exp(-i omega_j dt / 2) (rows 2, 3) that
-    # moves them to the later stages' times
     wph = scr.wave_ph
-    time_phasors(sea.amp, sea.omega, sea.phase, t, wph[0], wph[1])
-    half = (0.5 if p[L.P_METHOD] == L.RK4 else 1.0) * dt
-    for j in range(sea.omega.shape[0]):
-        wph[2, j] = math.cos(sea.omega[j] * half)
-        wph[3, j] = -math.sin(sea.omega[j] * half)
     if p[L.P_METHOD] == L.RK4:
-        shared = p[L.P_SHARED_MIDPOINT] != 0.0
-        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1)
+        n_int = int(p[L.P_PRESSURE_INTEGRATIONS])
+        mid = PRESSURE_KEEP if n_int < 4 else PRESSURE_NEW
+        first = PRESSURE_NEW
+        last = PRESSURE_NEW
+        if n_int == 2:
+            last = PRESSURE_KEEP
+            keep = scr.fk_keep[1]
+            # the previous step's last stage, if it was this ship's at this time in this sea
+            if keep[13] == t and keep[14] == sea.amp[0] and keep[15] == sea.phase[0]:
+                first = PRESSURE_SHARED
+        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1, first, 1)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k1[i]
         rotate_phasors(wph[0], wph[1], wph[2], wph[3])
-        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k2,
-                 PRESSURE_KEEP if shared else PRESSURE_NEW)
+        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k2, mid, 0)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k2[i]
         nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k3,
-                 PRESSURE_SHARED if shared else PRESSURE_NEW)
+                 PRESSURE_SHARED if n_int < 4 else PRESSURE_NEW, 0)
         for i in range(n):
             st[i] = s[i] + dt * k3[i]
         rotate_phasors(wph[0], wph[1], wph[2], wph[3])
-        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k4)
+        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k4, last, 1)
         for i in range(n):
             s[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
     else:

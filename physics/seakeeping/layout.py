@@ -63,7 +63,7 @@ P_PROP_X = 20       # propeller x, y, z relative to the CG (port: y > 0; starboa
 P_PROP_Y = 21
 P_PROP_Z = 22
 P_QUADRATURE = 23   # pressure quadrature: 0 = edge midpoints, 1 = vertices
-P_SHARED_MIDPOINT = 24  # 1: RK4's second midpoint stage reuses the first's pressure load
+P_PRESSURE_INTEGRATIONS = 24  # RK4: pressure integrations per step (4, 3, 2)
 N_PARAMS = 25
 
 EDGE_MIDPOINT = 0

@@ -40,7 +40,7 @@ SeaArrays = namedtuple("SeaArrays", [
 
 Scratch = namedtuple("Scratch", [
     "fk", "f3", "m3", "rot", "pose", "tau", "tmp6", "nu", "dnu", "mu", "mu_hist", "mu_hist1",
-    "mu_stage", "k1", "k2", "k3", "k4", "stage", "a_pose", "m_pose", "fk_mid", "wave_ph"])
+    "mu_stage", "k1", "k2", "k3", "k4", "stage", "a_pose", "m_pose", "fk_keep", "wave_ph"])
 
 
 @dataclass(frozen=True)
@@ -170,7 +170,7 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
     stiffness : ndarray (6, 6), optional
         Calm-water hydrostatic restoring matrix C at the equilibrium, earth axes, moments about
         the CG [N/m, N, N m/rad] (:func:`physics.seakeeping.ship.hydrostatic_stiffness` on the
-        same mesh); needed by ``integrator.shared_midpoint_pressure``.
+        same mesh); needed by ``integrator.pressure_integrations`` below 4.
     """
     dt = cfg.integrator.dt
     if abs(hydro.retardation_dt - dt) > 1e-12:
@@ -220,14 +220,16 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
                          else L.EDGE_MIDPOINT)
     p[L.P_DT] = dt
     p[L.P_METHOD] = L.RK4 if cfg.integrator.method == "rk4" else L.HEUN
-    if cfg.integrator.shared_midpoint_pressure:
+    n_int = cfg.integrator.pressure_integrations
+    if n_int < 4:
         if cfg.integrator.method != "rk4":
-            raise ValueError("integrator.shared_midpoint_pressure = true needs integrator.method "
-                             f"= 'rk4' (the midpoint stages); got {cfg.integrator.method!r}")
+            raise ValueError(f"integrator.pressure_integrations = {n_int} needs integrator.method "
+                             f"= 'rk4' (its stages); got {cfg.integrator.method!r}; allowed with "
+                             "heun: 4 (every stage)")
         if stiffness is None:
-            raise ValueError("integrator.shared_midpoint_pressure = true needs the hydrostatic "
+            raise ValueError(f"integrator.pressure_integrations = {n_int} needs the hydrostatic "
                              "stiffness matrix (build_model(stiffness=...))")
-    p[L.P_SHARED_MIDPOINT] = 1.0 if cfg.integrator.shared_midpoint_pressure else 0.0
+    p[L.P_PRESSURE_INTEGRATIONS] = n_int
     c_hs = np.zeros((6, 6)) if stiffness is None else np.array(stiffness, dtype=np.float64)
     if c_hs.shape != (6, 6) or not np.all(np.isfinite(c_hs)):
         raise ValueError(f"stiffness must be a finite (6, 6) matrix; got shape {c_hs.shape}")
@@ -319,4 +321,6 @@ def build_scratch(model: SeakeepingModel, n_components: int) -> Scratch:
         f3=e(3), m3=e(3), rot=e((3, 3)), pose=e(6), tau=e(6), tmp6=e(6), nu=e(6), dnu=e(6),
         mu=e(6), mu_hist=e(6), mu_hist1=e(6), mu_stage=e(6), k1=e(ns), k2=e(ns), k3=e(ns),
         k4=e(ns), stage=e(ns),
-        a_pose=e((6, 6)), m_pose=e((6, 7)), fk_mid=e(13), wave_ph=e((6, n_components)))
+        a_pose=e((6, 6)), m_pose=e((6, 7)),
+        # kept pressure loads (dynamics_kernels): NaN keys, so a new scratch keeps none
+        fk_keep=np.full((2, 16), np.nan), wave_ph=e((6, n_components)))
