@@ -2,11 +2,12 @@
 
     .venv/bin/python benchmarks/fidelity.py [--seeds 4] [--write docs/fidelity.md]
 
-Rows: the full model at the single-rate 0.1 s step (the reference), the full model with the
-multi-rate step (``ship_env.FULL_FIDELITY``), the same with the vertex pressure rule, the
-environments' default
-(``ship_env.TRAINING_FIDELITY``), the previous training fidelity (half mesh, 40 components), and
-the full model with the cycle engine. Columns, each from :class:`physics.plant.Simulator` runs
+Rows: the full model at the single-rate 0.1 s step with a pressure integration at every RK4
+stage (the reference), the full model with the multi-rate step (``ship_env.FULL_FIDELITY``),
+the same with a pressure integration at every stage, and with the vertex pressure rule, the
+environments' default (``ship_env.TRAINING_FIDELITY``) and the same with every stage
+integrated, the previous training fidelity (half mesh, 40 components), and the full model with
+the cycle engine. Columns, each from :class:`physics.plant.Simulator` runs
 at zero control:
 
 - real-time factor per CPU-second (simulated time over this process's CPU time), head seas
@@ -40,12 +41,17 @@ from physics.plant.simulator import Simulator
 from ship_env.config import FULL_FIDELITY, TRAINING_FIDELITY
 
 ROWS = (
-    ("full model, single-rate 0.1 s (reference)",
-     dataclasses.replace(FULL_FIDELITY, motion_dt=0.1, propulsion_substeps=1)),
+    ("full model, single-rate 0.1 s, every RK4 stage integrated (reference)",
+     dataclasses.replace(FULL_FIDELITY, motion_dt=0.1, propulsion_substeps=1,
+                         pressure_integrations=4)),
     ("full model, multi-rate (`FULL_FIDELITY`)", FULL_FIDELITY),
+    ("full model, multi-rate, every RK4 stage integrated",
+     dataclasses.replace(FULL_FIDELITY, pressure_integrations=4)),
     ("full model, multi-rate, vertex rule",
      dataclasses.replace(FULL_FIDELITY, pressure_quadrature="vertex")),
     ("training, the envs' default (`TRAINING_FIDELITY`)", TRAINING_FIDELITY),
+    ("training, every RK4 stage integrated",
+     dataclasses.replace(TRAINING_FIDELITY, pressure_integrations=4)),
     ("previous training: half mesh, 40 components",
      FidelityConfig(mesh_scale=0.5, n_components=40, engine_model="mean_value", motion_dt=0.5,
                     propulsion_substeps=5)),

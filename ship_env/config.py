@@ -29,10 +29,9 @@ panel across the half deck (never wet in the shipped sea states). The measuremen
 choice are in ``docs/fidelity.md``."""
 
 TRAINING_FIDELITY = FidelityConfig(mesh=TRAINING_MESH, mesh_scale=1.0, n_components=100,
-                                   pressure_integrations=2,
                                    engine_model="mean_value", motion_dt=0.5,
-                                   pressure_quadrature="vertex", engine_substep=0.05,
-                                   propulsion_substeps=5)
+                                   pressure_quadrature="vertex", pressure_integrations=2,
+                                   engine_substep=0.05, propulsion_substeps=5)
 """Default fidelity of the environments: the hull mesh :data:`TRAINING_MESH` for the pressure
 integration of the Froude-Krylov and hydrostatic loads, with the pressure evaluated at the
 vertices and taken linear over each panel (a third of the wave sums of the edge-midpoint rule;
@@ -42,18 +41,24 @@ the hydrostatics are exact either way:
 twice the roll frequency, and parametric roll disappears: ``docs/fidelity.md``), the
 mean-value engine in Heun sub-steps of 0.05 s instead of the engine model's 0.02 s (checked
 against converged 1 ms sub-steps: ``tests/physics/test_engine_substep.py``), and the
-multi-rate step: the ship's motions in RK4 steps of 0.5 s, the propulsion chain in 5
-sub-steps of 0.1 s within each (:mod:`physics.plant.kernels`). The fidelity table of
+multi-rate step: the ship's motions in RK4 steps of 0.5 s with two pressure integrations per
+step (the other two stages take kept loads moved by the hydrostatic stiffness:
+:mod:`physics.seakeeping.dynamics_kernels`), the propulsion chain in 5 sub-steps of 0.1 s
+within each (:mod:`physics.plant.kernels`). The fidelity table of
 ``docs/fidelity.md`` (``benchmarks/fidelity.py``) compares it with :data:`FULL_FIDELITY` and
 the single-rate step: speed, parametric roll, power fluctuation and speed loss."""
 
 
 FULL_FIDELITY = FidelityConfig(mesh=None, mesh_scale=1.0, n_components=100,
                                engine_model="mean_value", motion_dt=0.5,
-                               pressure_quadrature="edge_midpoint", propulsion_substeps=5)
+                               pressure_quadrature="edge_midpoint", pressure_integrations=2,
+                               propulsion_substeps=5)
 """The full-fidelity plant a policy trained at :data:`TRAINING_FIDELITY` is proven on: the
 default hull mesh with the edge-midpoint pressure rule (the one validated against the BEM) and
-100 wave components, the same multi-rate step and engine variant."""
+100 wave components, the same multi-rate step (two pressure integrations per motion step) and
+engine variant, the engine in its own 0.02 s sub-steps. The fidelity table of
+``docs/fidelity.md`` has the same model with a pressure integration at every RK4 stage and
+with everything at 0.1 s beside it."""
 
 
 @dataclass(frozen=True)

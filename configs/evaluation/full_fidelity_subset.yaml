@@ -25,5 +25,6 @@ fidelity:                       # ship_env.FULL_FIDELITY, every field named (a m
   engine_model: mean_value
   motion_dt: 0.5
   pressure_quadrature: edge_midpoint
+  pressure_integrations: 2      # RK4: two integrations per step, two stages moved
   engine_substep: null          # the engine model's 0.02 s
   propulsion_substeps: 5

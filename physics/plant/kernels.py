@@ -221,6 +221,26 @@ def _propulsion_substep(model, pw, state, control, t, h, u):
         batt[k] += 0.5 * h * (pw.d_batt[k] + pw.d_batt2[k])
 
 
+@njit(inline="always")
+def _motion_phasors(model, sea, scr, ph, dt):
+    """The motion step's phasors into ``scr.wave_ph`` rows 0-3, from the plant's ``ph``.
+
+    Those at t (rows 0, 1 of ``ph``) and the rotation to the next stage's time (RK4: t + dt/2,
+    rows 4, 5; Heun: t + dt, computed here).
+    """
+    wph = scr.wave_ph
+    rk4 = model.sk.params[SL.P_METHOD] == SL.RK4
+    for k in range(ph.shape[1]):
+        wph[0, k] = ph[0, k]
+        wph[1, k] = ph[1, k]
+        if rk4:
+            wph[2, k] = ph[4, k]
+            wph[3, k] = ph[5, k]
+        else:
+            wph[2, k] = math.cos(sea.omega[k] * dt)
+            wph[3, k] = -math.sin(sea.omega[k] * dt)
+
+
 @njit
 def plant_step(model, sea, scr, pw, state, memory, control, out):
     """Advance one ship's plant state over one outer step (see the module docstring).
@@ -277,19 +297,7 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
     _rotate_phasors(pw, ph[0], ph[1], 4)
     _wave_points(model, sea, pw, pw.pose_sub)
     _propeller_loads(model, pw, u0)
-    # the motion step's phasors: those at t (rows 0, 1 of pw.ph) and the rotation to the next
-    # stage time (RK4: t + dt/2, rows 4, 5; Heun: t + dt)
-    wph = scr.wave_ph
-    rk4 = model.sk.params[SL.P_METHOD] == SL.RK4
-    for k in range(ph.shape[1]):
-        wph[0, k] = ph[0, k]
-        wph[1, k] = ph[1, k]
-        if rk4:
-            wph[2, k] = ph[4, k]
-            wph[3, k] = ph[5, k]
-        else:
-            wph[2, k] = math.cos(sea.omega[k] * dt)
-            wph[3, k] = -math.sin(sea.omega[k] * dt)
+    _motion_phasors(model, sea, scr, ph, dt)
     seakeeping_step_phased(model.sk, sea, scr, memory, t, sk, pw.thrust, pw.sk_out)
     u1 = sk[SL.S_U]
     if m > 1:
