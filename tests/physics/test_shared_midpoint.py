@@ -115,7 +115,7 @@ def test_first_stage_reuses_only_this_seas_last_stage_at_this_time(head_sea):
     np.testing.assert_allclose(kept[:6], one_step(sea_b, fresh, 100.0)[:6], rtol=0, atol=5e-3)
 
 
-@pytest.mark.parametrize("n_int", [3, 2])
+@pytest.mark.parametrize("n_int", [pytest.param(3, marks=pytest.mark.slow), 2])
 def test_head_sea_motions_and_power_with_shared_loads(head_sea, n_int):
     """Head seas Hs 6.5 m, 24 kn, two seeds of 600 s at the training fidelity: the brake-power
     standard deviation within 1 % of four pressure integrations per step (measured +0.5 and
