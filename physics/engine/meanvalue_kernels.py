@@ -252,8 +252,12 @@ def engine_mv_advance(params, state, dt, omega, fuel, out):
         for i in range(_N_HEUN):
             start[i] = state[_heun_index(i)]
         w0 = state[S_TC_OMEGA]
-        imep0, texh0 = _mv_substep(params, state, h, omega, f0)
-        imep1, texh1 = _mv_substep(params, state, h, omega, f1)
+        # the two Euler sub-steps at one call site (the sub-step is inlined: one copy of it
+        # to compile)
+        for e in range(2):
+            imep_e, texh_e = _mv_substep(params, state, h, omega, f0 if e == 0 else f1)
+            imep_sum += 0.5 * imep_e
+            texh_sum += 0.5 * texh_e
         for i in range(_N_HEUN):
             j = _heun_index(i)
             state[j] = 0.5 * (start[i] + state[j])
@@ -262,8 +266,6 @@ def engine_mv_advance(params, state, dt, omega, fuel, out):
         w2 = state[S_TC_OMEGA]
         state[S_TC_OMEGA] = math.sqrt(0.5 * (w0 * w0 + w2 * w2))
         state[S_MV_FUEL] = f1
-        imep_sum += 0.5 * (imep0 + imep1)
-        texh_sum += 0.5 * (texh0 + texh1)
     # means over the step: the brake torque is the indicated work of the sub-steps (as the
     # accumulators count it) over omega dt; the outlet temperature the sub-steps' mean (their
     # mass flows differ by far less than the temperatures' spread within a step)

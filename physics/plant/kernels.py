@@ -117,19 +117,23 @@ def _wave_points(model, sea, pw, pose):
 
 
 @njit
-def _shaft_rates(model, omega, batt, u, pw, control, q_engine, q_prop, d_omega, d_batt,
-                 props_known):
+def _propellers_at(model, omega, u, pw):
+    """Each propeller's loads into ``pw.prop_out`` at shaft speeds ``omega`` (2,) [rad/s]."""
+    for side in range(2):
+        n = omega[side] / (2.0 * math.pi)
+        PK.propeller_forces(model.prop[side], u, n, pw.eta[side], pw.hub[side, 2],
+                            pw.prop_out[side])
+
+
+@njit
+def _shaft_rates(model, omega, batt, pw, control, q_engine, q_prop, d_omega, d_batt):
     """Shaft accelerations and battery rates at shaft speeds ``omega`` (2,) and battery ``batt``.
 
-    With ``props_known`` the propellers' loads at ``omega`` and ``u`` are those already in
-    ``pw.prop_out`` (:func:`_propeller_loads` at the sub-step's start), else evaluated here.
+    The propellers' loads at ``omega`` are those in ``pw.prop_out`` (:func:`_propeller_loads`
+    at the sub-step's start, or :func:`_propellers_at`).
     """
     sp = model.shaft
     for side in range(2):
-        if not props_known:
-            n = omega[side] / (2.0 * math.pi)
-            PK.propeller_forces(model.prop[side], u, n, pw.eta[side], pw.hub[side, 2],
-                                pw.prop_out[side])
         q_prop[side] = pw.prop_out[side, PK.O_TORQUE]
         pw.machine_speed[side] = sp[SK.P_MACHINE_RATIO] * sp[SK.P_GEAR_RATIO] * omega[side]
         pw.machine_cmd[side] = control[L.C_MACHINE + side]
@@ -198,8 +202,8 @@ def _propulsion_substep(model, pw, state, control, t, h, u):
     # shafts and battery by Heun
     b0 = idx[L.I_BATTERY]
     batt = state[b0:b0 + N_BATTERY_STATES]
-    _shaft_rates(model, omega, batt, u, pw, control, pw.q_engine, pw.q_prop, pw.d_omega,
-                 pw.d_batt, True)
+    _shaft_rates(model, omega, batt, pw, control, pw.q_engine, pw.q_prop, pw.d_omega,
+                 pw.d_batt)
     for side in range(2):
         pw.omega_pred[side] = omega[side] + h * pw.d_omega[side]
         pw.m_torque0[side] = pw.machine_q[side]
@@ -207,8 +211,9 @@ def _propulsion_substep(model, pw, state, control, t, h, u):
         pw.batt_pred[k] = batt[k] + h * pw.d_batt[k]
     for k in range(HK.N_OUTPUTS):
         pw.hyb_out0[k] = pw.hyb_out[k]
-    _shaft_rates(model, pw.omega_pred, pw.batt_pred, u, pw, control, pw.q_engine, pw.q_prop2,
-                 pw.d_omega2, pw.d_batt2, False)
+    _propellers_at(model, pw.omega_pred, u, pw)
+    _shaft_rates(model, pw.omega_pred, pw.batt_pred, pw, control, pw.q_engine, pw.q_prop2,
+                 pw.d_omega2, pw.d_batt2)
     for side in range(2):
         # propeller energy over the sub-step by the trapezoidal rule of the two Heun stages
         pw.energy_acc[side] += 0.5 * h * (pw.q_prop[side] * omega[side]

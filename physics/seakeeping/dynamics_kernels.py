@@ -351,13 +351,14 @@ def solve_accelerations(m_rb, a_b, free, tau, aug, acc):  # noqa: C901 (one numb
 
 
 @njit
-def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds, pressure=0, slot=0):
+def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds, pressure, slot):
     """Time derivative ``ds`` of the seakeeping state ``s``; force breakdown into ``forces``.
 
     ``thrust`` (2,) is the effective thrust (1 - t) T of the port and starboard propellers [N];
     ``mu_hist`` (6,) the convolution's history part (zero for the state-space option);
     ``pressure`` how the pressure load is had, and ``slot`` where it is kept (``PRESSURE_*``,
-    :func:`_hull_pressure_forces`).
+    :func:`_hull_pressure_forces`). Callers pass both as run-time integers (not literal
+    constants, which numba would compile a version of ``rhs`` for each).
     ``scr.wave_ph`` rows 0, 1 hold the waves' time phasors at ``t``
     (:func:`physics.waves.grid_kernels.time_phasors`, kept by :func:`step`).
     Returns the number of wet integration points.
@@ -490,38 +491,45 @@ def step_phased(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one 
     k1, k2, k3, k4, st = scr.k1, scr.k2, scr.k3, scr.k4, scr.stage
     forces = out
     wph = scr.wave_ph
+    # the stages' pressure modes and the kept loads' slots (midpoint 0, last stage 1), as
+    # run-time integers (see rhs); Heun has every stage integrated (checked at build)
+    n_int = int(p[L.P_PRESSURE_INTEGRATIONS])
+    slot_mid = n_int - n_int
+    slot_end = slot_mid + 1
+    first = PRESSURE_NEW
+    last = PRESSURE_NEW
+    mid = PRESSURE_NEW
+    mid2 = PRESSURE_NEW
+    if n_int < 4:
+        mid = PRESSURE_KEEP
+        mid2 = PRESSURE_SHARED
+    if n_int == 2:
+        last = PRESSURE_KEEP
+        keep = scr.fk_keep[1]
+        # the previous step's last stage, if it was this ship's at this time in this sea
+        if keep[13] == t and keep[14] == sea.amp[0] and keep[15] == sea.phase[0]:
+            first = PRESSURE_SHARED
     if p[L.P_METHOD] == L.RK4:
-        n_int = int(p[L.P_PRESSURE_INTEGRATIONS])
-        mid = PRESSURE_KEEP if n_int < 4 else PRESSURE_NEW
-        first = PRESSURE_NEW
-        last = PRESSURE_NEW
-        if n_int == 2:
-            last = PRESSURE_KEEP
-            keep = scr.fk_keep[1]
-            # the previous step's last stage, if it was this ship's at this time in this sea
-            if keep[13] == t and keep[14] == sea.amp[0] and keep[15] == sea.phase[0]:
-                first = PRESSURE_SHARED
-        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1, first, 1)
+        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1, first, slot_end)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k1[i]
         rotate_phasors(wph[0], wph[1], wph[2], wph[3])
-        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k2, mid, 0)
+        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k2, mid, slot_mid)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k2[i]
-        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k3,
-                 PRESSURE_SHARED if n_int < 4 else PRESSURE_NEW, 0)
+        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k3, mid2, slot_mid)
         for i in range(n):
             st[i] = s[i] + dt * k3[i]
         rotate_phasors(wph[0], wph[1], wph[2], wph[3])
-        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k4, last, 1)
+        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k4, last, slot_end)
         for i in range(n):
             s[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
     else:
-        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1)
+        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1, first, slot_mid)
         for i in range(n):
             st[i] = s[i] + dt * k1[i]
         rotate_phasors(wph[0], wph[1], wph[2], wph[3])
-        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k2)
+        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k2, last, slot_mid)
         for i in range(n):
             s[i] += 0.5 * dt * (k1[i] + k2[i])
     # the velocity at t + dt joins the convolution history
