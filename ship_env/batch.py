@@ -38,7 +38,7 @@ from ship_env.spaces import WAVE_SCALE, action_names, action_scale, observation_
 
 __all__ = ["ShipBatch", "PlantFacts", "resolve_config", "REWARD_PARTS"]
 
-COMPILE_SECONDS = 80.0
+COMPILE_SECONDS = 100.0
 """About how long the first process on a machine compiles the env's kernels [s] (2 cores, the
 other idle: ``docs/performance.md``); said on stderr before it starts."""
 COMPILE_SECONDS_PARALLEL = 300.0
