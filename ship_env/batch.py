@@ -38,6 +38,9 @@ from ship_env.spaces import WAVE_SCALE, action_names, action_scale, observation_
 
 __all__ = ["ShipBatch", "PlantFacts", "resolve_config", "REWARD_PARTS"]
 
+_INFO_DTYPES = {float: np.float64, int: np.int64}
+"""The dtypes of the vector infos' int and float entries."""
+
 COMPILE_SECONDS = 100.0
 """About how long the first process on a machine compiles the env's kernels [s] (2 cores, the
 other idle: ``docs/performance.md``); said on stderr before it starts."""
@@ -486,6 +489,43 @@ class ShipBatch:
             table.append((e.name, a, c, e.kind))
         return table
 
+    def _info_groups(self, keys: tuple[str, ...] | None) -> list:
+        """The info entries of ``keys`` (None: all) grouped for :meth:`infos`, cached per keys.
+
+        One group per float source array with columns: (name, array, columns, entries) whose
+        entries are (name, index into the columns, float, is a reward part); every other entry
+        a group of its own with ``columns`` None and its entry's column (or None) as index.
+        """
+        cache = self.__dict__.setdefault("_info_group_cache", {})
+        key = None if keys is None else tuple(keys)
+        if key in cache:
+            return cache[key]
+        groups: list = []
+        by_array: dict[int, tuple] = {}
+        for k, a, c, kind in self._infos:
+            if keys is not None and k not in keys:
+                continue
+            reward = k.startswith("reward_")
+            if kind is float and c is not None and a.dtype == np.float64:
+                g = by_array.get(id(a))
+                if g is None:
+                    g = (k, a, [], [])
+                    by_array[id(a)] = g
+                    groups.append(g)
+                g[3].append((k, len(g[2]), kind, reward))
+                g[2].append(c)
+            else:
+                groups.append((k, a, None, [(k, c, kind, reward)]))
+        groups = [(k, a, None if cols is None else np.asarray(cols, np.intp), e)
+                  for k, a, cols, e in groups]
+        cache[key] = groups
+        return groups
+
+    def _info_order(self, keys: tuple[str, ...] | None) -> list[str]:
+        """Names and ``_name`` masks in info order (:meth:`infos` returns them so)."""
+        return [x for k, _, _, _ in self._infos if keys is None or k in keys
+                for x in (k, f"_{k}")]
+
     def info(self, i: int, *, reset: bool = False) -> dict[str, Any]:
         """Info dict of ship ``i`` (reward parts, measurements, status); Python scalars.
 
@@ -507,18 +547,23 @@ class ShipBatch:
         n = self.outs.shape[0]
         have = np.ones(n, bool) if present is None else np.asarray(present, bool)
         stepped = have & ~np.asarray(reset, bool)
+        masks = {False: (have, bool(have.any()), bool(have.all())),
+                 True: (stepped, bool(stepped.any()), bool(stepped.all()))}
         out: dict[str, Any] = {}
-        dtypes = {float: np.float64, int: np.int64}
-        for k, a, c, kind in self._infos:
-            if keys is not None and k not in keys:
-                continue
-            mask = stepped if k.startswith("reward_") else have
-            if not mask.any():
-                continue        # as Gymnasium's vector infos: no entry that no ship has
-            v = a if c is None else a[:, c]
-            v = v != 0 if kind is bool else v.astype(dtypes[kind])
-            if not mask.all():
-                v = np.where(mask, v, np.zeros((), v.dtype))
-            out[k] = v
-            out[f"_{k}"] = mask.copy()
-        return out
+        for _, a, cols, entries in self._info_groups(keys):
+            # the float columns of one source array in one gather (a copy), then a column each
+            g = a[:, cols] if cols is not None else None
+            for name, j, kind, reward in entries:
+                mask, any_, all_ = masks[reward]
+                if not any_:
+                    continue    # as Gymnasium's vector infos: no entry that no ship has
+                if g is not None:
+                    v = g[:, j]
+                else:
+                    v = a if j is None else a[:, j]
+                    v = v != 0 if kind is bool else v.astype(_INFO_DTYPES[kind])
+                if not all_:
+                    v = np.where(mask, v, np.zeros((), v.dtype))
+                out[name] = v
+                out[f"_{name}"] = mask.copy()
+        return {k: out[k] for k in self._info_order(keys) if k in out}
