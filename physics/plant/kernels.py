@@ -35,7 +35,8 @@ evaluated with the library's cos and sin once per motion step, at its start t; a
 and at the sub-step starts they follow by rotation, c_j(t + h) = c_j(t) exp(-i omega_j h), with
 the rotation factors computed once per sea and step size (:func:`_phasor_rotations`): a
 complex product per component instead of a cos and a sin, with a relative round-off of a few
-1e-16 per product.
+1e-16 per product. The motion step takes the same phasors at t and the same rotation to its
+RK4 stages (:func:`physics.seakeeping.dynamics_kernels.step_phased`).
 """
 
 from __future__ import annotations
