@@ -288,6 +288,7 @@ class ShipBatch:
             machine_efficiencies=(float(machine.efficiency_motor),
                                   float(machine.efficiency_generator)))
         self._infos = self._info_table()     # the arrays are kept (written in place)
+        self._info_plans: dict = {}            # infos()' gathers, per tuple of keys
 
     # ------------------------------------------------------------------------------------------
     def ship(self, i: int) -> tuple:
@@ -489,42 +490,40 @@ class ShipBatch:
             table.append((e.name, a, c, e.kind))
         return table
 
-    def _info_groups(self, keys: tuple[str, ...] | None) -> list:
-        """The info entries of ``keys`` (None: all) grouped for :meth:`infos`, cached per keys.
+    def _info_plan(self, keys: tuple[str, ...] | None) -> tuple[list, list[str]]:
+        """How :meth:`infos` gathers the entries of ``keys`` (None: all), made once per keys.
 
-        One group per float source array with columns: (name, array, columns, entries) whose
-        entries are (name, index into the columns, float, is a reward part); every other entry
-        a group of its own with ``columns`` None and its entry's column (or None) as index.
+        (groups, order): one group per float source array with columns, (array, columns,
+        entries) whose entries are (name, index into the columns, float, is a reward part);
+        every other entry a group of its own with ``columns`` None and its column (or None) as
+        index; ``order`` the names and ``_name`` masks in info order.
         """
-        cache = self.__dict__.setdefault("_info_group_cache", {})
         key = None if keys is None else tuple(keys)
-        if key in cache:
-            return cache[key]
+        plan = self._info_plans.get(key)
+        if plan is not None:
+            return plan
         groups: list = []
         by_array: dict[int, tuple] = {}
+        order: list[str] = []
         for k, a, c, kind in self._infos:
             if keys is not None and k not in keys:
                 continue
+            order += (k, f"_{k}")
             reward = k.startswith("reward_")
             if kind is float and c is not None and a.dtype == np.float64:
                 g = by_array.get(id(a))
                 if g is None:
-                    g = (k, a, [], [])
+                    g = (a, [], [])
                     by_array[id(a)] = g
                     groups.append(g)
-                g[3].append((k, len(g[2]), kind, reward))
-                g[2].append(c)
+                g[2].append((k, len(g[1]), kind, reward))
+                g[1].append(c)
             else:
-                groups.append((k, a, None, [(k, c, kind, reward)]))
-        groups = [(k, a, None if cols is None else np.asarray(cols, np.intp), e)
-                  for k, a, cols, e in groups]
-        cache[key] = groups
-        return groups
-
-    def _info_order(self, keys: tuple[str, ...] | None) -> list[str]:
-        """Names and ``_name`` masks in info order (:meth:`infos` returns them so)."""
-        return [x for k, _, _, _ in self._infos if keys is None or k in keys
-                for x in (k, f"_{k}")]
+                groups.append((a, None, [(k, c, kind, reward)]))
+        groups = [(a, None if cols is None else np.asarray(cols, np.intp), e)
+                  for a, cols, e in groups]
+        plan = self._info_plans[key] = (groups, order)
+        return plan
 
     def info(self, i: int, *, reset: bool = False) -> dict[str, Any]:
         """Info dict of ship ``i`` (reward parts, measurements, status); Python scalars.
@@ -550,7 +549,8 @@ class ShipBatch:
         masks = {False: (have, bool(have.any()), bool(have.all())),
                  True: (stepped, bool(stepped.any()), bool(stepped.all()))}
         out: dict[str, Any] = {}
-        for _, a, cols, entries in self._info_groups(keys):
+        groups, order = self._info_plan(keys)
+        for a, cols, entries in groups:
             # the float columns of one source array in one gather (a copy), then a column each
             g = a[:, cols] if cols is not None else None
             for name, j, kind, reward in entries:
@@ -566,4 +566,4 @@ class ShipBatch:
                     v = np.where(mask, v, np.zeros((), v.dtype))
                 out[name] = v
                 out[f"_{name}"] = mask.copy()
-        return {k: out[k] for k in self._info_order(keys) if k in out}
+        return {k: out[k] for k in order if k in out}

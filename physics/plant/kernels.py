@@ -57,7 +57,12 @@ from physics.seakeeping import layout as SL
 from physics.seakeeping.dynamics_kernels import perturbation_velocity
 from physics.seakeeping.dynamics_kernels import step_phased as seakeeping_step_phased
 from physics.shaft import shaft_kernels as SK
-from physics.waves.grid_kernels import component_phasors, grid_elevation
+from physics.waves.grid_kernels import (
+    component_phasors,
+    grid_elevation,
+    rotate_phasors,
+    rotation_factors,
+)
 
 __all__ = ["plant_step", "plant_step_batch"]
 
@@ -75,24 +80,10 @@ def _phasor_rotations(sea, pw, h, half):
     if pw.ph_key[0] == h and pw.ph_key[1] == half:
         return
     ph = pw.ph
-    for j in range(sea.omega.shape[0]):
-        ph[2, j] = math.cos(sea.omega[j] * h)
-        ph[3, j] = -math.sin(sea.omega[j] * h)
-        ph[4, j] = math.cos(sea.omega[j] * half)
-        ph[5, j] = -math.sin(sea.omega[j] * half)
+    rotation_factors(sea.omega, h, ph[2], ph[3])
+    rotation_factors(sea.omega, half, ph[4], ph[5])
     pw.ph_key[0] = h
     pw.ph_key[1] = half
-
-
-@njit
-def _rotate_phasors(pw, src_re, src_im, row):
-    """``pw.c_re``, ``pw.c_im`` = (src_re + i src_im) x (ph[row] + i ph[row + 1])."""
-    ph = pw.ph
-    for j in range(src_re.shape[0]):
-        a = src_re[j]
-        b = src_im[j]
-        pw.c_re[j] = a * ph[row, j] - b * ph[row + 1, j]
-        pw.c_im[j] = a * ph[row + 1, j] + b * ph[row, j]
 
 
 @njit
@@ -242,9 +233,8 @@ def _motion_phasors(model, sea, scr, ph, dt):
         if rk4:
             wph[2, k] = ph[4, k]
             wph[3, k] = ph[5, k]
-        else:
-            wph[2, k] = math.cos(sea.omega[k] * dt)
-            wph[3, k] = -math.sin(sea.omega[k] * dt)
+    if not rk4:
+        rotation_factors(sea.omega, dt, wph[2], wph[3])
 
 
 @njit
@@ -300,7 +290,7 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
     ph = pw.ph
     component_phasors(sea.amp, sea.omega, sea.k, sea.phase, sea.cmu, t, 0.0, ph[0], ph[1])
     _phasor_rotations(sea, pw, h, 0.5 * dt)
-    _rotate_phasors(pw, ph[0], ph[1], 4)
+    rotate_phasors(ph[0], ph[1], ph[4], ph[5], pw.c_re, pw.c_im)
     _wave_points(model, sea, pw, pw.pose_sub)
     _propeller_loads(model, pw, u0)
     _motion_phasors(model, sea, scr, ph, dt)
@@ -333,7 +323,8 @@ def plant_step(model, sea, scr, pw, state, memory, control, out):
                 pw.pose_sub[k] = (h00 * pw.pose0[k] + h10 * pw.rate0[k] + h01 * pose[k]
                                   + h11 * pw.rate1[k])
             uj = u0 + s * (u1 - u0)
-            _rotate_phasors(pw, pw.c_re, pw.c_im, 2)     # from t + (j - 1) h to t + j h
+            # from t + (j - 1) h to t + j h
+            rotate_phasors(pw.c_re, pw.c_im, ph[2], ph[3], pw.c_re, pw.c_im)
             _wave_points(model, sea, pw, pw.pose_sub)
             for side in range(2):
                 pw.omega[side] = state[idx[L.I_SHAFT + side]]

@@ -10,6 +10,7 @@ initial state and, for a seed, the sea.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import namedtuple
 from dataclasses import dataclass
@@ -104,19 +105,14 @@ class PlantBuilder:
         mesh = fidelity_mesh(ship, fid)
         prop_cfg = scenario.propulsion
         sk_cfg = scenario.seakeeping
-        if fid.motion_dt is not None:
-            import dataclasses
-
-            sk_cfg = dataclasses.replace(sk_cfg, integrator=dataclasses.replace(
-                sk_cfg.integrator, dt=fid.motion_dt))
-        if fid.pressure_integrations is not None:
-            import dataclasses
-
-            sk_cfg = dataclasses.replace(sk_cfg, integrator=dataclasses.replace(
-                sk_cfg.integrator, pressure_integrations=fid.pressure_integrations))
+        # the fidelity's settings of the motion integrator and the pressure rule
+        integ = {k: v for k, v in (("dt", fid.motion_dt),
+                                   ("pressure_integrations", fid.pressure_integrations))
+                 if v is not None}
+        if integ:
+            sk_cfg = dataclasses.replace(
+                sk_cfg, integrator=dataclasses.replace(sk_cfg.integrator, **integ))
         if fid.pressure_quadrature is not None:
-            import dataclasses
-
             sk_cfg = dataclasses.replace(sk_cfg, pressure_quadrature=fid.pressure_quadrature)
         self.motions, self.particulars = build_ship_motions(
             ship, sk_cfg, speed=scenario.speed, mesh=mesh,
@@ -221,8 +217,6 @@ class PlantBuilder:
         ``sea_state``: another :class:`~physics.config.SeaStateConfig` realised instead of the
         scenario's (domain randomisation), with the scenario's number of components and scale.
         """
-        import dataclasses
-
         sc = self.scenario
         sea_cfg = sc.sea_state if sea_state is None else sea_state
         disc = sea_cfg.discretisation

@@ -87,14 +87,23 @@ from physics.seakeeping.radiation_kernels import (
     state_space_memory,
 )
 from physics.seakeeping.rigid_body_kernels import coriolis_centripetal, euler_rates
-from physics.waves.grid_kernels import phasors_about, rotate_phasors, time_phasors
+from physics.waves.grid_kernels import (
+    component_phasors_about,
+    phasors_about,
+    rotate_phasors,
+    rotation_factors,
+)
 
 PRESSURE_NEW = 0
 """The stage integrates the pressure at its own pose."""
 PRESSURE_KEEP = 1
-"""... and keeps its load for the next stage (the first midpoint stage)."""
+"""... and keeps its load (row 0 of ``Scratch.fk_keep``) for the second midpoint stage."""
 PRESSURE_SHARED = 2
-"""The stage takes the kept load, moved by the hydrostatic stiffness (the second midpoint)."""
+"""The stage takes the load kept in row 0, moved by the hydrostatic stiffness."""
+PRESSURE_KEEP_LAST = 3
+"""As :data:`PRESSURE_KEEP`, into row 1: the last stage's, for the next step's first."""
+PRESSURE_SHARED_LAST = 4
+"""As :data:`PRESSURE_SHARED`, from row 1: the previous step's last stage."""
 
 
 @njit
@@ -156,13 +165,14 @@ def _shared_pressure_load(model, keep, pose, f3, m3):
 
 
 @njit(inline="always")
-def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure, slot):
+def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure):
     """Froude-Krylov, hydrostatic and gravity force into ``tau`` (body axes); wet point count.
 
     ``pressure``: :data:`PRESSURE_NEW` integrates the pressure at this stage's pose,
-    :data:`PRESSURE_KEEP` does and keeps the load, its pose, the time ``t`` and the sea's
-    first amplitude and phase in row ``slot`` of ``scr.fk_keep``, :data:`PRESSURE_SHARED`
-    takes the load kept there moved by the stiffness (:func:`_shared_pressure_load`).
+    :data:`PRESSURE_KEEP` (``_LAST``) does and keeps the load, its pose, the time ``t`` and
+    the sea's first amplitude and phase in row 0 (1) of ``scr.fk_keep``,
+    :data:`PRESSURE_SHARED` (``_LAST``) takes the load kept there moved by the stiffness
+    (:func:`_shared_pressure_load`).
     """
     p = model.params
     rot = scr.rot
@@ -172,7 +182,8 @@ def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure, slot):
         pose[i] = s[i]
     f3 = scr.f3
     m3 = scr.m3
-    if pressure == PRESSURE_SHARED:
+    slot = 1 if pressure >= PRESSURE_KEEP_LAST else 0
+    if pressure == PRESSURE_SHARED or pressure == PRESSURE_SHARED_LAST:
         n_wet = _shared_pressure_load(model, scr.fk_keep[slot], pose, f3, m3)
     else:
         # the stage's phasors about the CG (rows 4, 5 of scr.wave_ph), in the wave sums'
@@ -190,7 +201,7 @@ def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure, slot):
             n_wet = froude_krylov_phased(
                 model.verts, model.faces, model.edges, model.face_edges, pose, sea.j0,
                 sea.dk, sea.cmu, sea.smu, p[L.P_RHO], p[L.P_G], fk, f3, m3)
-    if pressure == PRESSURE_KEEP:
+    if pressure == PRESSURE_KEEP or pressure == PRESSURE_KEEP_LAST:
         keep = scr.fk_keep[slot]
         for i in range(6):
             keep[i] = pose[i]
@@ -351,16 +362,17 @@ def solve_accelerations(m_rb, a_b, free, tau, aug, acc):  # noqa: C901 (one numb
 
 
 @njit
-def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds, pressure, slot):
+def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds, pressure):
     """Time derivative ``ds`` of the seakeeping state ``s``; force breakdown into ``forces``.
 
     ``thrust`` (2,) is the effective thrust (1 - t) T of the port and starboard propellers [N];
     ``mu_hist`` (6,) the convolution's history part (zero for the state-space option);
-    ``pressure`` how the pressure load is had, and ``slot`` where it is kept (``PRESSURE_*``,
-    :func:`_hull_pressure_forces`). Callers pass both as run-time integers (not literal
-    constants, which numba would compile a version of ``rhs`` for each).
+    ``pressure`` how the pressure load is had (``PRESSURE_*``, :func:`_hull_pressure_forces`);
+    callers pass a run-time integer, not a literal constant, for which numba would compile a
+    version of ``rhs`` each.
     ``scr.wave_ph`` rows 0, 1 hold the waves' time phasors at ``t``
-    (:func:`physics.waves.grid_kernels.time_phasors`, kept by :func:`step`).
+    (x' = 0: :func:`physics.waves.grid_kernels.component_phasors_about`, kept by
+    :func:`step`).
     Returns the number of wet integration points.
     """
     p = model.params
@@ -369,7 +381,7 @@ def rhs(model, sea, scr, t, s, thrust, mu_hist, forces, ds, pressure, slot):
     wph = scr.wave_ph
     phasors_about(wph[0], wph[1], sea.j0, sea.dk, s[L.S_X] * sea.cmu + s[L.S_Y] * sea.smu,
                   wph[4], wph[5])
-    n_wet = _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure, slot)
+    n_wet = _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure)
     tmp = scr.tmp6
     diffraction_force(sea.dif_re, sea.dif_im, wph[4], wph[5], tmp)
     # the diffraction force is body-fixed (linear pressure on the turning hull), like the
@@ -450,11 +462,9 @@ def step(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one numba k
     # the waves' time phasors at t (rows 0, 1 of scr.wave_ph), and exp(-i omega_j c dt) (rows
     # 2, 3) that moves them to the later stages' times (c = 1/2 for RK4, 1 for Heun)
     wph = scr.wave_ph
-    time_phasors(sea.amp, sea.omega, sea.phase, t, wph[0], wph[1])
-    half = (0.5 if p[L.P_METHOD] == L.RK4 else 1.0) * p[L.P_DT]
-    for j in range(sea.omega.shape[0]):
-        wph[2, j] = math.cos(sea.omega[j] * half)
-        wph[3, j] = -math.sin(sea.omega[j] * half)
+    component_phasors_about(sea.amp, sea.omega, sea.k, sea.phase, t, 0.0, wph[0], wph[1])
+    rotation_factors(sea.omega, (0.5 if p[L.P_METHOD] == L.RK4 else 1.0) * p[L.P_DT], wph[2],
+                     wph[3])
     step_phased(model, sea, scr, memory, t, s, thrust, out)
 
 
@@ -491,11 +501,9 @@ def step_phased(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one 
     k1, k2, k3, k4, st = scr.k1, scr.k2, scr.k3, scr.k4, scr.stage
     forces = out
     wph = scr.wave_ph
-    # the stages' pressure modes and the kept loads' slots (midpoint 0, last stage 1), as
-    # run-time integers (see rhs); Heun has every stage integrated (checked at build)
+    # the stages' pressure modes, run-time integers (each variable takes two values: see
+    # rhs); Heun has every stage integrated (checked at build)
     n_int = int(p[L.P_PRESSURE_INTEGRATIONS])
-    slot_mid = n_int - n_int
-    slot_end = slot_mid + 1
     first = PRESSURE_NEW
     last = PRESSURE_NEW
     mid = PRESSURE_NEW
@@ -504,32 +512,32 @@ def step_phased(model, sea, scr, memory, t, s, thrust, out):  # noqa: C901 (one 
         mid = PRESSURE_KEEP
         mid2 = PRESSURE_SHARED
     if n_int == 2:
-        last = PRESSURE_KEEP
+        last = PRESSURE_KEEP_LAST
         keep = scr.fk_keep[1]
         # the previous step's last stage, if it was this ship's at this time in this sea
         if keep[13] == t and keep[14] == sea.amp[0] and keep[15] == sea.phase[0]:
-            first = PRESSURE_SHARED
+            first = PRESSURE_SHARED_LAST
     if p[L.P_METHOD] == L.RK4:
-        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1, first, slot_end)
+        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1, first)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k1[i]
-        rotate_phasors(wph[0], wph[1], wph[2], wph[3])
-        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k2, mid, slot_mid)
+        rotate_phasors(wph[0], wph[1], wph[2], wph[3], wph[0], wph[1])
+        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k2, mid)
         for i in range(n):
             st[i] = s[i] + 0.5 * dt * k2[i]
-        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k3, mid2, slot_mid)
+        nw = rhs(model, sea, scr, t + 0.5 * dt, st, thrust, mu_c, forces, k3, mid2)
         for i in range(n):
             st[i] = s[i] + dt * k3[i]
-        rotate_phasors(wph[0], wph[1], wph[2], wph[3])
-        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k4, last, slot_end)
+        rotate_phasors(wph[0], wph[1], wph[2], wph[3], wph[0], wph[1])
+        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k4, last)
         for i in range(n):
             s[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
     else:
-        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1, first, slot_mid)
+        nw = rhs(model, sea, scr, t, s, thrust, mu0, forces, k1, first)
         for i in range(n):
             st[i] = s[i] + dt * k1[i]
-        rotate_phasors(wph[0], wph[1], wph[2], wph[3])
-        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k2, last, slot_mid)
+        rotate_phasors(wph[0], wph[1], wph[2], wph[3], wph[0], wph[1])
+        nw = rhs(model, sea, scr, t + dt, st, thrust, mu1, forces, k2, last)
         for i in range(n):
             s[i] += 0.5 * dt * (k1[i] + k2[i])
     # the velocity at t + dt joins the convolution history

@@ -51,32 +51,34 @@ def component_phasors_about(amp, omega, k, phase, t, x_origin, c_re, c_im):
 
 
 @njit
-def time_phasors(amp, omega, phase, t, t_re, t_im):
-    """T_j = a_j exp(i (phi_j - omega_j t)) into ``t_re``/``t_im`` (N,), time t [s], x' = 0."""
-    for j in range(amp.shape[0]):
-        arg = phase[j] - omega[j] * t
-        t_re[j] = amp[j] * math.cos(arg)
-        t_im[j] = amp[j] * math.sin(arg)
+def rotation_factors(omega, h, r_re, r_im):
+    """R_j = exp(-i omega_j h) into ``r_re``/``r_im`` (N,): what moves phasors h [s] later."""
+    for j in range(omega.shape[0]):
+        r_re[j] = math.cos(omega[j] * h)
+        r_im[j] = -math.sin(omega[j] * h)
 
 
 @njit
-def rotate_phasors(t_re, t_im, r_re, r_im):
-    """T_j <- T_j R_j in place: with R_j = exp(-i omega_j h), the phasors h [s] later."""
-    for j in range(t_re.shape[0]):
-        a = t_re[j]
-        b = t_im[j]
-        t_re[j] = a * r_re[j] - b * r_im[j]
-        t_im[j] = a * r_im[j] + b * r_re[j]
+def rotate_phasors(src_re, src_im, r_re, r_im, dst_re, dst_im):
+    """dst_j = src_j R_j (:func:`rotation_factors`): the phasors h later (``dst`` may be ``src``).
+
+    A complex product per component instead of a cos and a sin.
+    """
+    for j in range(src_re.shape[0]):
+        a = src_re[j]
+        b = src_im[j]
+        dst_re[j] = a * r_re[j] - b * r_im[j]
+        dst_im[j] = a * r_im[j] + b * r_re[j]
 
 
 @njit
 def phasors_about(t_re, t_im, j0, dk, x_origin, c_re, c_im):
     """c_j = T_j exp(i k_j x_o) on the grid k_j = (j0 + j) dk, into ``c_re``/``c_im`` (N,).
 
-    :func:`component_phasors_about` from the time phasors T_j of :func:`time_phasors`
-    (``t_re``, ``t_im``) without a cos and a sin per component: exp(i k_j x_o) follows from
-    those of the first line and of the grid step by a complex product per component (relative
-    round-off about N * 1e-16).
+    :func:`component_phasors_about` from the phasors T_j of points at x' = 0
+    (``component_phasors_about`` with ``x_origin`` 0, ``t_re``, ``t_im``) without a cos and a
+    sin per component: exp(i k_j x_o) follows from those of the first line and of the grid step
+    by a complex product per component (relative round-off about N * 1e-16).
     """
     a = j0 * dk * x_origin
     pr = math.cos(a)

@@ -11,7 +11,7 @@ from physics.seakeeping.dynamics_kernels import diffraction_force
 from physics.seakeeping.model import build_sea
 from physics.seakeeping.ship import hydro_coefficients
 from physics.waves import realise
-from physics.waves.grid_kernels import phasors_about, time_phasors
+from physics.waves.grid_kernels import component_phasors_about, phasors_about
 
 
 @pytest.fixture(scope="module")
@@ -31,7 +31,7 @@ def test_diffraction_force_is_the_superposition(hydro, t, x, y):
     sea = build_sea(comps, hydro)
     out = np.empty(6)
     t_re, t_im, c_re, c_im = (np.empty(60) for _ in range(4))
-    time_phasors(sea.amp, sea.omega, sea.phase, t, t_re, t_im)
+    component_phasors_about(sea.amp, sea.omega, sea.k, sea.phase, t, 0.0, t_re, t_im)
     phasors_about(t_re, t_im, sea.j0, sea.dk, x * sea.cmu + y * sea.smu, c_re, c_im)
     diffraction_force(sea.dif_re, sea.dif_im, c_re, c_im, out)
     xf = interpolate_transfer(hydro.omega, hydro.headings, hydro.diffraction, comps.omega,

@@ -23,7 +23,7 @@ from physics.seakeeping.dynamics_kernels import (
 )
 from physics.seakeeping.model import memory_size
 from physics.waves import realise
-from physics.waves.grid_kernels import time_phasors
+from physics.waves.grid_kernels import component_phasors_about
 from ship_env.config import TRAINING_FIDELITY
 
 
@@ -34,9 +34,10 @@ def head_sea():
 
 def _stage_load(builder, sea, scr, t, s, pressure):
     sk = builder.model.sk
-    time_phasors(sea.amp, sea.omega, sea.phase, t, scr.wave_ph[0], scr.wave_ph[1])
+    component_phasors_about(sea.amp, sea.omega, sea.k, sea.phase, t, 0.0, scr.wave_ph[0],
+                            scr.wave_ph[1])
     forces = np.zeros(SL.N_OUTPUTS)
-    rhs(sk, sea, scr, t, s, np.zeros(2), np.zeros(6), forces, np.zeros_like(s), pressure, 0)
+    rhs(sk, sea, scr, t, s, np.zeros(2), np.zeros(6), forces, np.zeros_like(s), pressure)
     return np.concatenate([scr.f3, scr.m3])       # earth axes
 
 

@@ -14,7 +14,7 @@ from physics.waves.grid_kernels import (
     grid_sum_factors,
     phasors_about,
     rotate_phasors,
-    time_phasors,
+    rotation_factors,
 )
 
 
@@ -90,10 +90,12 @@ def test_phasors_by_rotation_and_grid_products_are_the_direct_ones(x_o):
     np.testing.assert_allclose(comps.wavenumber, (j0 + np.arange(comps.n)) * dk, rtol=1e-12)
     t0, h = 1234.5, 0.25
     t_re, t_im = np.empty(comps.n), np.empty(comps.n)
-    time_phasors(comps.amplitude, comps.omega, comps.phase, t0, t_re, t_im)
-    r_re, r_im = np.cos(comps.omega * h), -np.sin(comps.omega * h)
-    rotate_phasors(t_re, t_im, r_re, r_im)
-    rotate_phasors(t_re, t_im, r_re, r_im)
+    component_phasors_about(comps.amplitude, comps.omega, comps.wavenumber, comps.phase, t0,
+                            0.0, t_re, t_im)
+    r_re, r_im = np.empty(comps.n), np.empty(comps.n)
+    rotation_factors(comps.omega, h, r_re, r_im)
+    rotate_phasors(t_re, t_im, r_re, r_im, t_re, t_im)
+    rotate_phasors(t_re, t_im, r_re, r_im, t_re, t_im)
     c_re, c_im, d_re, d_im = (np.empty(comps.n) for _ in range(4))
     phasors_about(t_re, t_im, j0, dk, x_o, c_re, c_im)
     component_phasors_about(comps.amplitude, comps.omega, comps.wavenumber, comps.phase,
