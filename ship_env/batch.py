@@ -162,9 +162,9 @@ class ShipBatch:
         self.scenario = scenario
         self.n = n
         from physics._jit import announce_compile
-        from physics.plant.kernels import run_plant
+        from physics.plant.kernels import plant_step
 
-        announce_compile((run_plant, K.batch_interval_parallel if parallel
+        announce_compile((plant_step, K.batch_interval_parallel if parallel
                           else K.batch_interval), "environment kernels",
                          COMPILE_SECONDS_PARALLEL if parallel else COMPILE_SECONDS)
         self.plant = plant = settled_plant(scenario, cfg.settle)

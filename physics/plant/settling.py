@@ -19,8 +19,9 @@ from typing import NamedTuple
 import numpy as np
 
 from physics.plant import layout as L
-from physics.plant.kernels import run_plant, write_outputs
+from physics.plant.kernels import plant_step, write_outputs
 from physics.plant.model import PlantBuilder
+from physics.plant.precompile import precompile
 from physics.seakeeping import layout as SL
 
 __all__ = ["Settled", "settle", "MAX_SETTLE"]
@@ -72,10 +73,15 @@ def settle(builder: PlantBuilder, seconds: float, *, min_steps: int = 0,
     control = np.zeros(L.N_CONTROLS) if control is None else control
     ramp_start = model.ctl[L.K_RAMP_START]
     model.ctl[L.K_RAMP_START] = math.inf     # no setpoint ramp while settling
+    if n > 0:
+        precompile(b)
     try:
-        if n > 0:
-            run_plant(model, calm, scr, pw, state, memory, control, n, n,
-                      np.zeros((1, L.N_OUTPUTS)), 0, out)
+        # one plant step per call (not run_plant): an environment compiles only the kernels
+        # it steps with
+        for _ in range(n):
+            plant_step(model, calm, scr, pw, state, memory, control, out)
+            if out[L.O_STATUS] != L.ST_OK:
+                break
     finally:
         model.ctl[L.K_RAMP_START] = ramp_start
     if out[L.O_STATUS] != L.ST_OK:
