@@ -41,7 +41,7 @@ __all__ = ["ShipBatch", "PlantFacts", "resolve_config", "REWARD_PARTS"]
 _INFO_DTYPES = {float: np.float64, int: np.int64}
 """The dtypes of the vector infos' int and float entries."""
 
-COMPILE_SECONDS = 100.0
+COMPILE_SECONDS = 60.0
 """About how long the first process on a machine compiles the env's kernels [s] (2 cores, the
 other idle: ``docs/performance.md``); said on stderr before it starts."""
 COMPILE_SECONDS_PARALLEL = 300.0
