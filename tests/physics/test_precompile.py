@@ -90,7 +90,7 @@ def test_a_failed_helper_warns_and_the_plant_still_runs(head_scenario, monkeypat
     b = _builder(head_scenario)
     with pytest.warns(RuntimeWarning, match="exit 3"):
         assert P.precompile(b) is True
-    start = settle(b, 2.0)
+        start = settle(b, 2.0)          # settling asks again (the cache is "cold" here)
     assert np.all(np.isfinite(start.state))
 
 
