@@ -289,6 +289,8 @@ class ShipBatch:
                                   float(machine.efficiency_generator)))
         self._infos = self._info_table()     # the arrays are kept (written in place)
         self._info_plans: dict = {}            # infos()' gathers, per tuple of keys
+        self._i_time = int(b.idx[L.I_TIME])
+        self._apply = None                     # apply_actions' compiled entry point
 
     # ------------------------------------------------------------------------------------------
     def ship(self, i: int) -> tuple:
@@ -302,7 +304,7 @@ class ShipBatch:
 
     def time(self, i: int) -> float:
         """Simulated time of ship ``i`` since its episode start [s]."""
-        return float(self.states[i, self.plant.builder.idx[L.I_TIME]])
+        return float(self.states[i, self._i_time])
 
     def times(self) -> np.ndarray:
         """Simulated time of every ship since its episode start [s], (N,) (a copy)."""
@@ -379,19 +381,31 @@ class ShipBatch:
         ValueError
             For a wrong shape, or a NaN or infinite entry (naming the ship and component).
         """
-        if np.iscomplexobj(actions):
-            raise ValueError(f"action {actions!r} is complex; expected real numbers in [-1, 1]")
-        try:
-            a = np.asarray(actions, dtype=np.float64)
-        except (TypeError, ValueError) as exc:
-            raise ValueError(f"action {actions!r} is not an array of numbers") from exc
+        if isinstance(actions, np.ndarray) and actions.dtype.kind == "f":
+            a = actions.astype(np.float64)      # a new array: never the caller's
+        else:
+            if np.iscomplexobj(actions):
+                raise ValueError(f"action {actions!r} is complex; expected real numbers in "
+                                 "[-1, 1]")
+            try:
+                a = np.asarray(actions, dtype=np.float64)
+            except (TypeError, ValueError) as exc:
+                raise ValueError(f"action {actions!r} is not an array of numbers") from exc
         shape = (self.n_act,) if single else (self.n, self.n_act)
         if a.shape != shape:
             raise ValueError(f"action has shape {a.shape}; expected {shape} "
                              f"({', '.join(self.act_names)} in [-1, 1])")
         a = np.ascontiguousarray(a.reshape(self.n, self.n_act))
-        bad = K.apply_actions(a, mask, self.act_cols, self.act_scale, self.controls,
-                              self.clipped)
+        mask = np.ascontiguousarray(mask, dtype=np.bool_)
+        args = (a, mask, self.act_cols, self.act_scale, self.controls, self.clipped)
+        if self._apply is None:
+            # the compiled entry point for these argument types (they are fixed: a float64
+            # C array (n, n_act), a bool mask and the batch's own arrays), as _interval does
+            bad = K.apply_actions(*args)
+            d = K.apply_actions
+            self._apply = d.overloads[tuple(d.typeof_pyval(x) for x in args)].entry_point
+        else:
+            bad = self._apply(*args)
         if bad >= 0:
             i, j = divmod(int(bad), self.n_act)
             where = f"[{j}]" if single else f"[{i}, {j}]"

@@ -284,8 +284,22 @@ def _burn(params, state, b, idx):
 
 
 @njit
-def _woschni(params, state, b, idx, p, t, omega):
-    """Woschni heat-transfer coefficient [W/(m^2 K)] at crank index ``idx``."""
+def woschni_factor(params):
+    """The constant factor C 3.26 B^-0.2 of the Woschni correlation (:func:`_woschni`).
+
+    C is the calibration ``P_WOSCHNI`` [-], B the bore [m]; the crank step computes it once for
+    all cylinders.
+    """
+    return params[P_WOSCHNI] * 3.26 * math.exp(-0.2 * math.log(params[P_BORE]))
+
+
+@njit
+def _woschni(params, state, b, idx, p, t, omega, factor):
+    """Woschni heat-transfer coefficient [W/(m^2 K)] at crank index ``idx``.
+
+    h = C 3.26 B^-0.2 (p [kPa] w)^0.8 T^-0.55, ``factor`` the constant part
+    (:func:`woschni_factor`).
+    """
     cm = params[P_CM_FACTOR] * omega
     ivc = int(params[P_IVC])
     evo = int(params[P_EVO])
@@ -297,8 +311,7 @@ def _woschni(params, state, b, idx, p, t, omega):
             pref * params[P_V_IVC]) * max(p - p_mot, 0.0)
     else:
         w = 6.18 * cm
-    return params[P_WOSCHNI] * 3.26 * math.exp(
-        -0.2 * math.log(params[P_BORE]) + 0.8 * math.log(p * 1e-3 * w) - 0.55 * math.log(t))
+    return factor * math.exp(0.8 * math.log(p * 1e-3 * w) - 0.55 * math.log(t))
 
 
 @njit
@@ -321,7 +334,7 @@ def _valve(params, area, p, t, r, h, fr, vol, pr, tr, rr, hr, frr, dt):
 
 @njit
 def _cylinder_step(params, state, b, idx, dt, omega, fuel,
-                   p_im, t_im, r_im, h_im, fr_im, p_em, t_em, r_em, h_em, fr_em):
+                   p_im, t_im, r_im, h_im, fr_im, p_em, t_em, r_em, h_em, fr_em, k_wall):
     """Advance one cylinder by one crank degree; returns the fluxes to the receivers."""
     afr = params[P_AFR_ST]
     m = state[b + C_M]
@@ -342,7 +355,7 @@ def _cylinder_step(params, state, b, idx, dt, omega, fuel,
     q_ex = -q_ex  # positive out of the cylinder into the exhaust receiver
     dmf = _burn(params, state, b, idx)
     eta_c = state[b + C_ETA_C]
-    hc = _woschni(params, state, b, idx, p, t, omega)
+    hc = _woschni(params, state, b, idx, p, t, omega, k_wall)
     q_wall = hc * params[T_AWALL + idx] * (t - params[P_T_WALL]) * dt
     dvol = params[T_VOL + idx + 1] - vol
     # p dV with the pressure at mid-step predicted along the isentrope. That alone is second
@@ -436,6 +449,7 @@ def _crank_step(params, state, dt, omega, fuel):
     ncyl = int(params[P_NCYL])
     interval = N_CA // ncyl
     crank = int(state[S_CRANK])
+    k_wall = woschni_factor(params)
     dm_im = 0.0
     du_im = 0.0
     df_im = 0.0
@@ -449,7 +463,7 @@ def _crank_step(params, state, dt, omega, fuel):
         b = S_CYL + k * N_CYL_STATES
         a1, a2, a3, a4, a5, a6 = _cylinder_step(params, state, b, idx, dt, omega, fuel,
                                                 p_im, t_im, r_im, h_im, fr_im,
-                                                p_em, t_em, r_em, h_em, fr_em)
+                                                p_em, t_em, r_em, h_em, fr_em, k_wall)
         dm_im += a1
         du_im += a2
         df_im += a3

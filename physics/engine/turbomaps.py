@@ -227,6 +227,36 @@ def _bilinear(params, off, ni, nj, x0, x1, y0, y1, x, y):
 
 
 @njit
+def _bilinear_pair(params, off_a, off_b, ni, nj, x0, x1, y0, y1, x, y):
+    """:func:`_bilinear` of two tables on the same grid (offsets ``off_a``, ``off_b``) at once."""
+    fx = (x - x0) / (x1 - x0) * (ni - 1)
+    fy = (y - y0) / (y1 - y0) * (nj - 1)
+    if not fx >= 0.0:
+        fx = 0.0
+    if fx > ni - 1.000001:
+        fx = ni - 1.000001
+    if not fy >= 0.0:
+        fy = 0.0
+    if fy > nj - 1.000001:
+        fy = nj - 1.000001
+    i = int(fx)
+    j = int(fy)
+    wx = fx - i
+    wy = fy - j
+    w00 = (1.0 - wx) * (1.0 - wy)
+    w01 = (1.0 - wx) * wy
+    w10 = wx * (1.0 - wy)
+    w11 = wx * wy
+    k = i * nj + j
+    ka = off_a + k
+    kb = off_b + k
+    return (w00 * params[ka] + w01 * params[ka + 1] + w10 * params[ka + nj]
+            + w11 * params[ka + nj + 1],
+            w00 * params[kb] + w01 * params[kb + 1] + w10 * params[kb + nj]
+            + w11 * params[kb + nj + 1])
+
+
+@njit
 def compressor_point(params, p_in, t_in, p_out, omega):
     """Compressor operating point from the map.
 
@@ -255,10 +285,8 @@ def compressor_point(params, p_in, t_in, p_out, omega):
     # line is read at the actual head (a plain clamp of the speed)
     n_y = min(max(n_n, L.CN_0), L.CN_1)
     y = head_n / (n_y * n_y)
-    phi = _bilinear(params, L.T_C_FLOW, L.N_CN, L.N_CH, L.CN_0, L.CN_1, L.CH_0, L.CH_1,
-                    n_n, y)
-    eta_rel = _bilinear(params, L.T_C_ETA, L.N_CN, L.N_CH, L.CN_0, L.CN_1, L.CH_0, L.CH_1,
-                        n_n, y)
+    phi, eta_rel = _bilinear_pair(params, L.T_C_FLOW, L.T_C_ETA, L.N_CN, L.N_CH, L.CN_0,
+                                  L.CN_1, L.CH_0, L.CH_1, n_n, y)
     eta = eta_rel * params[L.P_C_ETA_MAX]
     mcorr = phi * params[L.P_C_FLOW_D]
     mdot = mcorr * (p_in / P_STD) / theta
@@ -299,10 +327,9 @@ def turbine_point(params, p_in, t_in, p_out, omega):
         return 0.0, 0.0, 0.0
     theta = math.sqrt(t_in / T_STD)
     n_n = omega / theta / params[L.P_T_SPEED_D]
-    phi = _bilinear(params, L.T_T_FLOW, L.N_TN, L.N_TP, L.TN_0, L.TN_1, L.TP_0, L.TP_1,
-                    n_n, pr)
-    eta = params[L.P_T_ETA_MAX] * _bilinear(params, L.T_T_ETA, L.N_TN, L.N_TP, L.TN_0, L.TN_1,
-                                            L.TP_0, L.TP_1, n_n, pr)
+    phi, eta_rel = _bilinear_pair(params, L.T_T_FLOW, L.T_T_ETA, L.N_TN, L.N_TP, L.TN_0,
+                                  L.TN_1, L.TP_0, L.TP_1, n_n, pr)
+    eta = params[L.P_T_ETA_MAX] * eta_rel
     mdot = phi * params[L.P_T_FLOW_D] * (p_in / P_STD) / theta
     drop = 1.0 - math.exp(-KG_TURB * math.log(pr))
     return mdot, drop, eta

@@ -65,7 +65,6 @@ import numpy as np
 
 from physics._jit import njit
 from physics.hull.panel_kernels import (
-    classify_face,
     clip_panels_shared,
     cut_face,
     integrate_pressure,
@@ -217,14 +216,21 @@ def froude_krylov_phased(verts_body, faces, edges, face_edges, pose, j0, dk, cmu
     return n
 
 
-@njit
-def _add_linear_triangle(ax, ay, az, bx, by, bz, cx, cy, cz, pa, pb, pc, ref, fm):
-    """Add the force and moment of a pressure linear over triangle (a, b, c) into ``fm`` (6,).
+_THIRD = 1.0 / 3.0
+_TWELFTH = 1.0 / 12.0
+
+
+@njit(inline="always")
+def _linear_triangle(ax, ay, az, bx, by, bz, cx, cy, cz, pa, pb, pc, r0, r1, r2):
+    """(F, M) of a pressure linear over triangle (a, b, c), with the signs of +p n A.
 
     p takes the values ``pa``, ``pb``, ``pc`` [Pa] at the vertices (counter-clockwise seen from
     outside). With n A = (b - a) x (c - a) / 2 the outward area vector, both integrals are exact
-    for a linear p on the flat triangle: F = -(pa + pb + pc) / 3 n A, and the moment about
-    ``ref`` M = -(int p r' dA) x n, int p r' dA = A / 12 (sum p_i r'_i + sum p_i sum r'_i).
+    for a linear p on the flat triangle: (pa + pb + pc) / 3 n A, and about the point
+    (``r0``, ``r1``, ``r2``) (int p r' dA) x n, int p r' dA = A / 12 (sum p_i r'_i + sum p_i
+    sum r'_i). The load of the pressure is minus these (it pushes against the normal). Six
+    values returned, not added into an array, so that a loop over triangles keeps its sums in
+    registers.
     """
     ux, uy, uz = bx - ax, by - ay, bz - az
     vx, vy, vz = cx - ax, cy - ay, cz - az
@@ -232,40 +238,94 @@ def _add_linear_triangle(ax, ay, az, bx, by, bz, cx, cy, cz, pa, pb, pc, ref, fm
     ny = 0.5 * (uz * vx - ux * vz)
     nz = 0.5 * (ux * vy - uy * vx)
     psum = pa + pb + pc
-    fm[0] -= psum * nx / 3.0
-    fm[1] -= psum * ny / 3.0
-    fm[2] -= psum * nz / 3.0
-    rax, ray, raz = ax - ref[0], ay - ref[1], az - ref[2]
-    rbx, rby, rbz = bx - ref[0], by - ref[1], bz - ref[2]
-    rcx, rcy, rcz = cx - ref[0], cy - ref[1], cz - ref[2]
+    f = psum * _THIRD
+    rax, ray, raz = ax - r0, ay - r1, az - r2
+    rbx, rby, rbz = bx - r0, by - r1, bz - r2
+    rcx, rcy, rcz = cx - r0, cy - r1, cz - r2
     # (int p r' dA) / A
-    qx = (pa * rax + pb * rbx + pc * rcx + psum * (rax + rbx + rcx)) / 12.0
-    qy = (pa * ray + pb * rby + pc * rcy + psum * (ray + rby + rcy)) / 12.0
-    qz = (pa * raz + pb * rbz + pc * rcz + psum * (raz + rbz + rcz)) / 12.0
-    fm[3] -= qy * nz - qz * ny
-    fm[4] -= qz * nx - qx * nz
-    fm[5] -= qx * ny - qy * nx
+    qx = (pa * rax + pb * rbx + pc * rcx + psum * (rax + rbx + rcx)) * _TWELFTH
+    qy = (pa * ray + pb * rby + pc * rcy + psum * (ray + rby + rcy)) * _TWELFTH
+    qz = (pa * raz + pb * rbz + pc * rcz + psum * (raz + rbz + rcz)) * _TWELFTH
+    return (f * nx, f * ny, f * nz,
+            qy * nz - qz * ny, qz * nx - qx * nz, qx * ny - qy * nx)
 
 
-@njit
-def _add_cut_face(verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, p_dyn, wet, ref, fx):
-    """Add the wet part of a triangle cut by the surface (1 or 2 wet vertices) into ``fx``.
+@njit(inline="always")
+def _cut_faces(verts_e, faces, eta_v, p_dyn, wet, ref):
+    """The cut triangles' load (F, M about ``ref``, earth axes) less their as-if-wet part.
 
-    The pressure is ``p_dyn[wet[i]]`` at a wet vertex i and zero at the cut points.
+    The pressure is ``p_dyn[wet[i]]`` at a wet vertex i, zero at a dry one. For each triangle
+    with one or two wet vertices: minus the linear-pressure load of the whole triangle with
+    p = 0 at its dry vertices (what the vertex weights counted), plus that of its wet part, the
+    pressure zero at the cut points (:func:`physics.hull.panel_kernels.cut_face`). Six values.
     """
-    ia, ib, ic, _, _, pbx, pby, pbz, pcx, pcy, pcz = cut_face(
-        verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet)
-    ax, ay, az = verts_e[ia, 0], verts_e[ia, 1], verts_e[ia, 2]
-    bx, by, bz = verts_e[ib, 0], verts_e[ib, 1], verts_e[ib, 2]
-    cx, cy, cz = verts_e[ic, 0], verts_e[ic, 1], verts_e[ic, 2]
-    if n_wet == 1:
-        _add_linear_triangle(ax, ay, az, pbx, pby, pbz, pcx, pcy, pcz,
-                             p_dyn[int(wet[ia])], 0.0, 0.0, ref, fx)
-    else:
-        pb_ = p_dyn[int(wet[ib])]
-        pc_ = p_dyn[int(wet[ic])]
-        _add_linear_triangle(bx, by, bz, cx, cy, cz, pcx, pcy, pcz, pb_, pc_, 0.0, ref, fx)
-        _add_linear_triangle(bx, by, bz, pcx, pcy, pcz, pbx, pby, pbz, pb_, 0.0, 0.0, ref, fx)
+    r0, r1, r2 = ref[0], ref[1], ref[2]
+    s0 = s1 = s2 = s3 = s4 = s5 = 0.0
+    for f in range(faces.shape[0]):
+        i0 = faces[f, 0]
+        i1 = faces[f, 1]
+        i2 = faces[f, 2]
+        q0 = wet[i0]
+        q1 = wet[i1]
+        q2 = wet[i2]
+        w0 = q0 >= 0.0
+        w1 = q1 >= 0.0
+        w2 = q2 >= 0.0
+        n_wet = int(w0) + int(w1) + int(w2)
+        if n_wet == 0 or n_wet == 3:
+            continue
+        pa = p_dyn[int(q0)] if w0 else 0.0
+        pb = p_dyn[int(q1)] if w1 else 0.0
+        pc = p_dyn[int(q2)] if w2 else 0.0
+        # off: the as-if-wet triangle (the load is minus the returned integrals)
+        a0, a1, a2, a3, a4, a5 = _linear_triangle(
+            verts_e[i0, 0], verts_e[i0, 1], verts_e[i0, 2],
+            verts_e[i1, 0], verts_e[i1, 1], verts_e[i1, 2],
+            verts_e[i2, 0], verts_e[i2, 1], verts_e[i2, 2], pa, pb, pc, r0, r1, r2)
+        s0 += a0
+        s1 += a1
+        s2 += a2
+        s3 += a3
+        s4 += a4
+        s5 += a5
+        # on: the wet part
+        d0 = verts_e[i0, 2] - eta_v[i0]
+        d1 = verts_e[i1, 2] - eta_v[i1]
+        d2 = verts_e[i2, 2] - eta_v[i2]
+        ia, ib, ic, _, _, pbx, pby, pbz, pcx, pcy, pcz = cut_face(
+            verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet)
+        if n_wet == 1:
+            a0, a1, a2, a3, a4, a5 = _linear_triangle(
+                verts_e[ia, 0], verts_e[ia, 1], verts_e[ia, 2], pbx, pby, pbz, pcx, pcy, pcz,
+                p_dyn[int(wet[ia])], 0.0, 0.0, r0, r1, r2)
+            s0 -= a0
+            s1 -= a1
+            s2 -= a2
+            s3 -= a3
+            s4 -= a4
+            s5 -= a5
+        else:
+            bx, by, bz = verts_e[ib, 0], verts_e[ib, 1], verts_e[ib, 2]
+            pb_ = p_dyn[int(wet[ib])]
+            pc_ = p_dyn[int(wet[ic])]
+            a0, a1, a2, a3, a4, a5 = _linear_triangle(
+                bx, by, bz, verts_e[ic, 0], verts_e[ic, 1], verts_e[ic, 2], pcx, pcy, pcz,
+                pb_, pc_, 0.0, r0, r1, r2)
+            s0 -= a0
+            s1 -= a1
+            s2 -= a2
+            s3 -= a3
+            s4 -= a4
+            s5 -= a5
+            a0, a1, a2, a3, a4, a5 = _linear_triangle(
+                bx, by, bz, pcx, pcy, pcz, pbx, pby, pbz, pb_, 0.0, 0.0, r0, r1, r2)
+            s0 -= a0
+            s1 -= a1
+            s2 -= a2
+            s3 -= a3
+            s4 -= a4
+            s5 -= a5
+    return s0, s1, s2, s3, s4, s5
 
 
 def vertex_weights(verts_body: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -278,7 +338,7 @@ def vertex_weights(verts_body: np.ndarray, faces: np.ndarray) -> np.ndarray:
 
     where a triangle a, b, c with area vector n A = (b - a) x (c - a) / 2 adds n A / 3 to each
     of its vertices' W[:3] and (r_v + r_a + r_b + r_c) / 12 x n A to W[v, 3:] (the exact
-    integrals of :func:`_add_linear_triangle`, split by vertex). Precomputed once per mesh in
+    integrals of :func:`_linear_triangle`, split by vertex). Precomputed once per mesh in
     float64 (NumPy).
     """
     v = np.asarray(verts_body, np.float64)
@@ -304,7 +364,7 @@ def froude_krylov_force_vertex(verts_body, faces, vert_w, pose, t, amp, omega, k
     each wet triangle and over the wet part of each cut triangle, where it is zero at the cut
     points (they lie on the surface, linear along the edges as in the clipping, so hydrostatic
     and dynamic pressure cancel there). Force and moment of a linear pressure on a flat triangle
-    are integrated exactly (:func:`_add_linear_triangle`), so the hydrostatic part (linear in
+    are integrated exactly (:func:`_linear_triangle`), so the hydrostatic part (linear in
     z) is exact, as in the edge-midpoint rule, and the two rules give the same calm-water loads
     to round-off; the dynamic part, exp(k (z - eta)) cos(k x'), is interpolated linearly
     between vertices, an error of order (k h)^2 / 8 for panels of size h, against (k h)^3 for
@@ -387,31 +447,12 @@ def froude_krylov_vertex_phased(verts_body, faces, vert_w, pose, j0, dk, cmu, sm
         fb4 -= pv * vert_w[i, 4]
         fb5 -= pv * vert_w[i, 5]
     # the cut triangles, earth axes: off their as-if-wet part, on their wet part
-    fx = arg[0, :6]             # force and moment accumulators (arg row 0 is free now)
-    for m in range(6):
-        fx[m] = 0.0
-    ref = pose
-    for f in range(faces.shape[0]):
-        i0 = faces[f, 0]
-        i1 = faces[f, 1]
-        i2 = faces[f, 2]
-        nw = int(wet[i0] >= 0.0) + int(wet[i1] >= 0.0) + int(wet[i2] >= 0.0)
-        if nw == 0 or nw == 3:
-            continue
-        i0, i1, i2, d0, d1, d2, w0, w1, n_wet = classify_face(verts_e, faces, eta_v, f)
-        pa = -p_dyn[int(wet[i0])] if wet[i0] >= 0.0 else 0.0
-        pb = -p_dyn[int(wet[i1])] if wet[i1] >= 0.0 else 0.0
-        pc = -p_dyn[int(wet[i2])] if wet[i2] >= 0.0 else 0.0
-        _add_linear_triangle(
-            verts_e[i0, 0], verts_e[i0, 1], verts_e[i0, 2],
-            verts_e[i1, 0], verts_e[i1, 1], verts_e[i1, 2],
-            verts_e[i2, 0], verts_e[i2, 1], verts_e[i2, 2], pa, pb, pc, ref, fx)
-        _add_cut_face(verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet, p_dyn, wet, ref, fx)
+    c0, c1, c2, c3, c4, c5 = _cut_faces(verts_e, faces, eta_v, p_dyn, wet, pose)
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(pose[3], pose[4], pose[5])
-    force_out[0] = fx[0] + r00 * fb0 + r01 * fb1 + r02 * fb2
-    force_out[1] = fx[1] + r10 * fb0 + r11 * fb1 + r12 * fb2
-    force_out[2] = fx[2] + r20 * fb0 + r21 * fb1 + r22 * fb2
-    moment_out[0] = fx[3] + r00 * fb3 + r01 * fb4 + r02 * fb5
-    moment_out[1] = fx[4] + r10 * fb3 + r11 * fb4 + r12 * fb5
-    moment_out[2] = fx[5] + r20 * fb3 + r21 * fb4 + r22 * fb5
+    force_out[0] = r00 * fb0 + r01 * fb1 + r02 * fb2 + c0
+    force_out[1] = r10 * fb0 + r11 * fb1 + r12 * fb2 + c1
+    force_out[2] = r20 * fb0 + r21 * fb1 + r22 * fb2 + c2
+    moment_out[0] = r00 * fb3 + r01 * fb4 + r02 * fb5 + c3
+    moment_out[1] = r10 * fb3 + r11 * fb4 + r12 * fb5 + c4
+    moment_out[2] = r20 * fb3 + r21 * fb4 + r22 * fb5 + c5
     return n
