@@ -277,54 +277,43 @@ def _cut_faces(verts_e, faces, eta_v, p_dyn, wet, ref):
         pa = p_dyn[int(q0)] if w0 else 0.0
         pb = p_dyn[int(q1)] if w1 else 0.0
         pc = p_dyn[int(q2)] if w2 else 0.0
-        # off: the as-if-wet triangle (the load is minus the returned integrals)
-        a0, a1, a2, a3, a4, a5 = _linear_triangle(
-            verts_e[i0, 0], verts_e[i0, 1], verts_e[i0, 2],
-            verts_e[i1, 0], verts_e[i1, 1], verts_e[i1, 2],
-            verts_e[i2, 0], verts_e[i2, 1], verts_e[i2, 2], pa, pb, pc, r0, r1, r2)
-        s0 += a0
-        s1 += a1
-        s2 += a2
-        s3 += a3
-        s4 += a4
-        s5 += a5
-        # on: the wet part
         d0 = verts_e[i0, 2] - eta_v[i0]
         d1 = verts_e[i1, 2] - eta_v[i1]
         d2 = verts_e[i2, 2] - eta_v[i2]
         ia, ib, ic, _, _, pbx, pby, pbz, pcx, pcy, pcz = cut_face(
             verts_e, i0, i1, i2, d0, d1, d2, w0, w1, n_wet)
-        if n_wet == 1:
-            a0, a1, a2, a3, a4, a5 = _linear_triangle(
-                verts_e[ia, 0], verts_e[ia, 1], verts_e[ia, 2], pbx, pby, pbz, pcx, pcy, pcz,
-                p_dyn[int(wet[ia])], 0.0, 0.0, r0, r1, r2)
-            s0 -= a0
-            s1 -= a1
-            s2 -= a2
-            s3 -= a3
-            s4 -= a4
-            s5 -= a5
-        else:
-            bx, by, bz = verts_e[ib, 0], verts_e[ib, 1], verts_e[ib, 2]
-            pb_ = p_dyn[int(wet[ib])]
-            pc_ = p_dyn[int(wet[ic])]
-            a0, a1, a2, a3, a4, a5 = _linear_triangle(
-                bx, by, bz, verts_e[ic, 0], verts_e[ic, 1], verts_e[ic, 2], pcx, pcy, pcz,
-                pb_, pc_, 0.0, r0, r1, r2)
-            s0 -= a0
-            s1 -= a1
-            s2 -= a2
-            s3 -= a3
-            s4 -= a4
-            s5 -= a5
-            a0, a1, a2, a3, a4, a5 = _linear_triangle(
-                bx, by, bz, pcx, pcy, pcz, pbx, pby, pbz, pb_, 0.0, 0.0, r0, r1, r2)
-            s0 -= a0
-            s1 -= a1
-            s2 -= a2
-            s3 -= a3
-            s4 -= a4
-            s5 -= a5
+        # the triangles: 0 the as-if-wet one (off: its load is minus the returned integrals,
+        # so they are added), then the wet part (on: subtracted), one triangle (n_wet = 1) or
+        # the quadrilateral b, c, p_ac, p_ab as two; one call site of _linear_triangle
+        for t in range(2 if n_wet == 1 else 3):
+            if t == 0:
+                ax, ay, az = verts_e[i0, 0], verts_e[i0, 1], verts_e[i0, 2]
+                bx, by, bz = verts_e[i1, 0], verts_e[i1, 1], verts_e[i1, 2]
+                cx, cy, cz = verts_e[i2, 0], verts_e[i2, 1], verts_e[i2, 2]
+                p0, p1, p2, sign = pa, pb, pc, 1.0
+            elif n_wet == 1:
+                ax, ay, az = verts_e[ia, 0], verts_e[ia, 1], verts_e[ia, 2]
+                bx, by, bz = pbx, pby, pbz
+                cx, cy, cz = pcx, pcy, pcz
+                p0, p1, p2, sign = p_dyn[int(wet[ia])], 0.0, 0.0, -1.0
+            elif t == 1:
+                ax, ay, az = verts_e[ib, 0], verts_e[ib, 1], verts_e[ib, 2]
+                bx, by, bz = verts_e[ic, 0], verts_e[ic, 1], verts_e[ic, 2]
+                cx, cy, cz = pcx, pcy, pcz
+                p0, p1, p2, sign = p_dyn[int(wet[ib])], p_dyn[int(wet[ic])], 0.0, -1.0
+            else:
+                ax, ay, az = verts_e[ib, 0], verts_e[ib, 1], verts_e[ib, 2]
+                bx, by, bz = pcx, pcy, pcz
+                cx, cy, cz = pbx, pby, pbz
+                p0, p1, p2, sign = p_dyn[int(wet[ib])], 0.0, 0.0, -1.0
+            a0, a1, a2, a3, a4, a5 = _linear_triangle(ax, ay, az, bx, by, bz, cx, cy, cz,
+                                                      p0, p1, p2, r0, r1, r2)
+            s0 += sign * a0
+            s1 += sign * a1
+            s2 += sign * a2
+            s3 += sign * a3
+            s4 += sign * a4
+            s5 += sign * a5
     return s0, s1, s2, s3, s4, s5
 
 
