@@ -382,7 +382,7 @@ class ShipBatch:
             For a wrong shape, or a NaN or infinite entry (naming the ship and component).
         """
         if isinstance(actions, np.ndarray) and actions.dtype.kind == "f":
-            a = actions.astype(np.float64)      # a new array: never the caller's
+            a = np.array(actions, dtype=np.float64)     # a new base-class array
         else:
             if np.iscomplexobj(actions):
                 raise ValueError(f"action {actions!r} is complex; expected real numbers in "

@@ -204,33 +204,16 @@ def generic_turbine_map(design_pressure_ratio):
 
 
 @njit
-def _bilinear(params, off, ni, nj, x0, x1, y0, y1, x, y):
-    fx = (x - x0) / (x1 - x0) * (ni - 1)
-    fy = (y - y0) / (y1 - y0) * (nj - 1)
-    # clamped to the table (constant beyond its edges); "not >=" also catches NaN, so a
-    # non-physical state never reads outside the table (numba does no bounds check)
-    if not fx >= 0.0:
-        fx = 0.0
-    if fx > ni - 1.000001:
-        fx = ni - 1.000001
-    if not fy >= 0.0:
-        fy = 0.0
-    if fy > nj - 1.000001:
-        fy = nj - 1.000001
-    i = int(fx)
-    j = int(fy)
-    wx = fx - i
-    wy = fy - j
-    k = off + i * nj + j
-    return ((1.0 - wx) * ((1.0 - wy) * params[k] + wy * params[k + 1])
-            + wx * ((1.0 - wy) * params[k + nj] + wy * params[k + nj + 1]))
-
-
-@njit
 def _bilinear_pair(params, off_a, off_b, ni, nj, x0, x1, y0, y1, x, y):
-    """:func:`_bilinear` of two tables on the same grid (offsets ``off_a``, ``off_b``) at once."""
+    """Bilinear values at (x, y) of two tables (ni, nj) on the same grid, one set of weights.
+
+    The tables start at ``params[off_a]`` and ``params[off_b]`` (row-major, x along the rows);
+    the grid spans [x0, x1] x [y0, y1].
+    """
     fx = (x - x0) / (x1 - x0) * (ni - 1)
     fy = (y - y0) / (y1 - y0) * (nj - 1)
+    # clamped to the tables (constant beyond their edges); "not >=" also catches NaN, so a
+    # non-physical state never reads outside them (numba does no bounds check)
     if not fx >= 0.0:
         fx = 0.0
     if fx > ni - 1.000001:
