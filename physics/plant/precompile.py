@@ -17,8 +17,8 @@ the plant step looks up; ``tests/physics/test_precompile.py`` checks that the pl
 compiled after them, compiles none of them again. The split changes no kernel and no result:
 it only decides which process compiles what first. It is skipped where the plant step is
 already cached, where the JIT is disabled, on a single core, or with the environment variable
-``SHIPSIM_PARALLEL_COMPILE=0``; if the helper process fails, this process compiles what it
-left (with a warning), as it would have without it.
+``SHIPSIM_PARALLEL_COMPILE=0``; if the helper process fails or outlasts ``HELPER_TIMEOUT``,
+this process compiles what it left (with a warning), as it would have without it.
 
 The helper is ``python -m physics.plant.precompile SCENARIO.json``: it rebuilds the plant from
 the scenario's plain data (:func:`physics.config.base.to_mapping`, read back with
@@ -43,6 +43,10 @@ __all__ = ["precompile", "rhs_signature", "propulsion_jobs"]
 
 ENV_SWITCH = "SHIPSIM_PARALLEL_COMPILE"
 """Environment variable: ``0`` compiles everything in this process (no helper)."""
+
+HELPER_TIMEOUT = 900.0
+"""Longest wait for the helper process after this one's share [s]; then it is stopped and this
+process compiles what it left."""
 
 
 def _slice_type(a: np.ndarray):
@@ -114,15 +118,27 @@ def precompile(builder) -> bool:
     ship = builder.ship_arrays(builder.sea(0))
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "scenario.json")
+        try:
+            text = json.dumps(to_mapping(builder.scenario), default=str)
+        except (TypeError, ValueError) as exc:
+            warnings.warn(f"the scenario could not be handed to a helper process as JSON "
+                          f"({exc}); compiling every kernel in this process", RuntimeWarning,
+                          stacklevel=2)
+            return False
         with open(path, "w") as f:
-            json.dump(to_mapping(builder.scenario), f)
+            f.write(text)
         with open(os.path.join(tmp, "stderr.txt"), "w+b") as err:
             helper = subprocess.Popen(_helper_command(path), stdout=subprocess.DEVNULL,
                                       stderr=err)
             try:
                 _compile(propulsion_jobs(builder, ship))
-            finally:
-                code = helper.wait()
+                code = helper.wait(timeout=HELPER_TIMEOUT)
+            except BaseException as exc:    # also a timeout or an interrupt: no orphan
+                helper.kill()
+                helper.wait()
+                if not isinstance(exc, subprocess.TimeoutExpired):
+                    raise
+                code = "timed out"
             err.seek(0)
             text = err.read().decode(errors="replace").strip()
     if code != 0:

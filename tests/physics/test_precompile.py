@@ -102,3 +102,28 @@ def test_the_helper_reads_the_scenario_as_plain_data(head_scenario, tmp_path):
     path = tmp_path / "scenario.json"
     path.write_text(json.dumps(to_mapping(head_scenario)))
     assert from_mapping(ScenarioConfig, json.loads(path.read_text())) == head_scenario
+
+
+def test_a_helper_that_outlasts_the_timeout_is_stopped(head_scenario, monkeypatch):
+    monkeypatch.setattr(P, "is_cached", lambda _k: False)
+    monkeypatch.setenv(P.ENV_SWITCH, "1")
+    monkeypatch.setattr(P.os, "cpu_count", lambda: 2)
+    monkeypatch.setattr(P, "HELPER_TIMEOUT", 0.5)
+    monkeypatch.setattr(P, "_helper_command",
+                        lambda path: [sys.executable, "-c", "import time; time.sleep(60)"])
+    b = _builder(head_scenario)
+    with pytest.warns(RuntimeWarning, match="timed out"):
+        assert P.precompile(b) is True
+
+
+def test_a_scenario_that_is_not_json_falls_back_to_one_process(head_scenario, monkeypatch):
+    def refuse(*_a, **_k):
+        raise TypeError("not serialisable")
+
+    b = _builder(head_scenario)
+    monkeypatch.setattr(P, "is_cached", lambda _k: False)
+    monkeypatch.setenv(P.ENV_SWITCH, "1")
+    monkeypatch.setattr(P.os, "cpu_count", lambda: 2)
+    monkeypatch.setattr(P.json, "dumps", refuse)
+    with pytest.warns(RuntimeWarning, match="as JSON"):
+        assert P.precompile(b) is False
