@@ -12,13 +12,14 @@ them from the cache instead of compiling them, and only the plant step and its c
 (the cold start's time: ``benchmarks/startup.py --cold``, ``docs/performance.md``).
 
 The callees are compiled for the argument types the plant step passes (``numba.typeof`` of the
-builder's own arrays and the slice types the kernel makes), so the cache entries are the ones
-the plant step looks up; ``tests/physics/test_precompile.py`` checks that the plant step,
-compiled after them, compiles none of them again. The split changes no kernel and no result:
-it only decides which process compiles what first. It is skipped where the plant step is
-already cached, where the JIT is disabled, on a single core, or with the environment variable
-``SHIPSIM_PARALLEL_COMPILE=0``; if the helper process fails or outlasts ``HELPER_TIMEOUT``,
-this process compiles what it left (with a warning), as it would have without it.
+builder's own arrays and the types of the slices and rows the kernel takes), so the cache
+entries are the ones the plant step looks up; ``tests/physics/test_precompile.py`` checks that
+the plant step, compiled after them, compiles none of them again. The split changes no kernel
+and no result: it only decides which process compiles what first. It is skipped where the plant
+step is already cached, where the JIT is disabled, on a single core, or with the environment
+variable ``SHIPSIM_PARALLEL_COMPILE=0``; if the helper process fails or outlasts
+``HELPER_TIMEOUT``, this process compiles what it left (with a warning), as it would have
+without it.
 
 The helper is ``python -m physics.plant.precompile SCENARIO.json``: it rebuilds the plant from
 the scenario's plain data (:func:`physics.config.base.to_mapping`, read back with
@@ -34,7 +35,6 @@ import sys
 import tempfile
 import warnings
 
-import numpy as np
 from numba import typeof, types
 
 from physics._jit import _DISABLED, is_cached
@@ -49,9 +49,9 @@ HELPER_TIMEOUT = 900.0
 process compiles what it left."""
 
 
-def _slice_type(a: np.ndarray):
-    """The type numba gives a basic slice ``a[i:j]`` taken inside a kernel (dtype, ndim, 'C')."""
-    return types.Array(typeof(a).dtype, a.ndim, "C")
+_ROW = types.Array(types.float64, 1, "C")
+"""A flat float64 array; also the type numba gives, inside a kernel, a basic slice ``a[i:j]`` of
+one and a row ``a[i]`` of a 2-D C array."""
 
 
 def rhs_signature(builder, ship) -> tuple:
@@ -61,10 +61,9 @@ def rhs_signature(builder, ship) -> tuple:
     (:meth:`~physics.plant.model.PlantBuilder.ship_arrays`).
     """
     sea, scr, pw = ship
-    state = builder.initial_state()
-    return (typeof(builder.model.sk), typeof(sea), typeof(scr), types.float64,
-            _slice_type(state), typeof(pw.thrust), typeof(scr.mu_hist), typeof(pw.sk_out),
-            typeof(scr.k1), types.int64)
+    return (typeof(builder.model.sk), typeof(sea), typeof(scr), types.float64, _ROW,
+            typeof(pw.thrust), typeof(scr.mu_hist), typeof(pw.sk_out), typeof(scr.k1),
+            types.int64)
 
 
 def propulsion_jobs(builder, ship) -> list:
@@ -75,24 +74,20 @@ def propulsion_jobs(builder, ship) -> list:
 
     sea, scr, pw = ship
     model = builder.model
-    state = builder.initial_state()
     f8 = types.float64
-    row = _slice_type(state)
+    row = _ROW          # the flat state, its slices, rows of the work arrays, the controls...
     t = typeof
     return [
         (PK._phasor_rotations, (t(sea), t(pw), f8, f8)),
         (PK._wave_points, (t(model), t(sea), t(pw), t(pw.pose_sub))),
         (PK._propeller_loads, (t(model), t(pw), f8)),
         (PK._pose_rates, (row, t(pw.rot), t(pw.rate0))),
-        (GK.governor_step, (t(model.governor), row, f8, f8, f8, f8,
-                            _slice_type(pw.gov_out[0]))),
-        (engine_advance, (t(model.engine), t(model.engine_cycle), row, f8, f8, f8,
-                          _slice_type(pw.eng_out[0]))),
-        (PK._shaft_rates, (t(model), t(pw.omega), row, t(pw), t(np.zeros(2)), t(pw.q_engine),
+        (GK.governor_step, (t(model.governor), row, f8, f8, f8, f8, row)),
+        (engine_advance, (t(model.engine), t(model.engine_cycle), row, f8, f8, f8, row)),
+        (PK._shaft_rates, (t(model), t(pw.omega), row, t(pw), row, t(pw.q_engine),
                            t(pw.q_prop), t(pw.d_omega), t(pw.d_batt))),
         (PK._propellers_at, (t(model), t(pw.omega_pred), f8, t(pw))),
-        (PK.write_outputs, (t(model), row, t(pw), t(state), t(np.zeros(2)), f8,
-                            t(np.zeros(1)))),
+        (PK.write_outputs, (t(model), row, t(pw), row, row, f8, row)),
     ]
 
 
@@ -101,11 +96,12 @@ def _compile(jobs) -> None:
         disp.compile(sig)
 
 
-def precompile(builder) -> bool:
+def precompile(builder, ship=None) -> bool:
     """Compile the plant step's callees in two processes if the plant step is not cached.
 
-    Returns whether the split ran (False: nothing to do, or not possible here; the first plant
-    step then compiles everything itself, as always).
+    ``ship``: one (SeaArrays, Scratch, PlantWork) triple of ``builder`` whose types the plant
+    step will see (default: built here). Returns whether the split ran (False: nothing to do,
+    or not possible here; the first plant step then compiles everything itself, as always).
     """
     from physics.plant.kernels import plant_step
     from physics.seakeeping.dynamics_kernels import rhs
@@ -115,7 +111,8 @@ def precompile(builder) -> bool:
         return False
     from physics.config.base import to_mapping
 
-    ship = builder.ship_arrays(builder.sea(0))
+    if ship is None:
+        ship = builder.ship_arrays(builder.sea(0))
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "scenario.json")
         try:

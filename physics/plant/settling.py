@@ -74,7 +74,7 @@ def settle(builder: PlantBuilder, seconds: float, *, min_steps: int = 0,
     ramp_start = model.ctl[L.K_RAMP_START]
     model.ctl[L.K_RAMP_START] = math.inf     # no setpoint ramp while settling
     if n > 0:
-        precompile(b)
+        precompile(b, (calm, scr, pw))
     try:
         # one plant step per call (not run_plant): an environment compiles only the kernels
         # it steps with
