@@ -136,16 +136,19 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
     (real, imaginary parts) of each point; rows 8, 9 are overwritten (the partial sums).
 
     The polynomial s = sum_j c_j E^j is evaluated by Horner's rule from the highest component,
-    s <- s E + c_j, eight components per pass over the points (an eighth of the loads and stores
-    of the partial sums), and acc = Re(W s) at the end. The loop over points has no dependency
-    between iterations and no library call, so the compiler vectorises it; it is compiled with
-    floating-point contraction (``fastmath={"contract"}``: each multiply-add is one fused
-    instruction, one rounding instead of two), which changes no other rule of IEEE arithmetic and
-    gives the same result on every run on one machine. It runs in the precision of the
-    arrays it is given (float64, or float32 for the Froude-Krylov kernel). Round-off: relative
-    to sum_j |c_j| |E|^j, about (n_components + 1) u at worst (u = 1.1e-16 in double, 6e-8 in
-    single precision), as for the recurrence E^j = E^(j-1) E that this replaces (the timing
-    of the two is in ``docs/performance.md``).
+    s <- s E + c_j, four components per pass over the points (a quarter of the loads and
+    stores of the partial sums; with more per pass the coefficients no longer stay in
+    registers), and acc = Re(W s) at the end. The loop over points has no dependency between
+    iterations and no library call, so the compiler vectorises it. Each step is written as
+    Re: (s_r E_r + c_r) - s_i E_i, Im: (s_r E_i + c_i) + s_i E_r, and compiled with
+    floating-point contraction (``fastmath={"contract"}``), so that it is four fused
+    multiply-adds (one rounding each, the coefficient inside the first): the dependency chain
+    from one step to the next is two fused operations. Contraction changes no other rule of
+    IEEE arithmetic and gives the same result on every run on one machine. It runs in the
+    precision of the arrays it is given (float64, or float32 for the Froude-Krylov kernel).
+    Round-off: relative to sum_j |c_j| |E|^j, about (n_components + 1) u at worst (u = 1.1e-16
+    in double, 6e-8 in single precision), as for the recurrence E^j = E^(j-1) E that this
+    replaces (the timings are in ``docs/performance.md``).
     """
     e_re, e_im, w_re, w_im, s_re, s_im = work[4], work[5], work[6], work[7], work[8], work[9]
     n_c = c_re.shape[0]
@@ -153,8 +156,8 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
         s_re[p] = 0.0
         s_im[p] = 0.0
     j = n_c - 1
-    r = n_c % 8
-    while r > 0:                      # the top n_c mod 8 components, one per pass
+    r = n_c % 4
+    while r > 0:                      # the top n_c mod 4 components, one per pass
         cr = c_re[j]
         ci = c_im[j]
         for p in range(n_pts):
@@ -162,49 +165,33 @@ def grid_sum_factors(n_pts, c_re, c_im, acc, work):
             si = s_im[p]
             er = e_re[p]
             ei = e_im[p]
-            s_re[p] = sr * er - si * ei + cr
-            s_im[p] = sr * ei + si * er + ci
+            s_re[p] = (sr * er + cr) - si * ei
+            s_im[p] = (sr * ei + ci) + si * er
         j -= 1
         r -= 1
-    while j >= 7:                     # then eight per pass: j, j - 1, ..., j - 7
-        a7r = c_re[j]
-        a7i = c_im[j]
-        a6r = c_re[j - 1]
-        a6i = c_im[j - 1]
-        a5r = c_re[j - 2]
-        a5i = c_im[j - 2]
-        a4r = c_re[j - 3]
-        a4i = c_im[j - 3]
-        a3r = c_re[j - 4]
-        a3i = c_im[j - 4]
-        a2r = c_re[j - 5]
-        a2i = c_im[j - 5]
-        a1r = c_re[j - 6]
-        a1i = c_im[j - 6]
-        a0r = c_re[j - 7]
-        a0i = c_im[j - 7]
+    while j >= 3:                     # then four per pass: j, j - 1, j - 2, j - 3
+        a3r = c_re[j]
+        a3i = c_im[j]
+        a2r = c_re[j - 1]
+        a2i = c_im[j - 1]
+        a1r = c_re[j - 2]
+        a1i = c_im[j - 2]
+        a0r = c_re[j - 3]
+        a0i = c_im[j - 3]
         for p in range(n_pts):
             sr = s_re[p]
             si = s_im[p]
             er = e_re[p]
             ei = e_im[p]
-            tr = sr * er - si * ei + a7r
-            ti = sr * ei + si * er + a7i
-            sr = tr * er - ti * ei + a6r
-            si = tr * ei + ti * er + a6i
-            tr = sr * er - si * ei + a5r
-            ti = sr * ei + si * er + a5i
-            sr = tr * er - ti * ei + a4r
-            si = tr * ei + ti * er + a4i
-            tr = sr * er - si * ei + a3r
-            ti = sr * ei + si * er + a3i
-            sr = tr * er - ti * ei + a2r
-            si = tr * ei + ti * er + a2i
-            tr = sr * er - si * ei + a1r
-            ti = sr * ei + si * er + a1i
-            s_re[p] = tr * er - ti * ei + a0r
-            s_im[p] = tr * ei + ti * er + a0i
-        j -= 8
+            tr = (sr * er + a3r) - si * ei
+            ti = (sr * ei + a3i) + si * er
+            sr = (tr * er + a2r) - ti * ei
+            si = (tr * ei + a2i) + ti * er
+            tr = (sr * er + a1r) - si * ei
+            ti = (sr * ei + a1i) + si * er
+            s_re[p] = (tr * er + a0r) - ti * ei
+            s_im[p] = (tr * ei + a0i) + ti * er
+        j -= 4
     for p in range(n_pts):
         acc[p] = w_re[p] * s_re[p] - w_im[p] * s_im[p]
 

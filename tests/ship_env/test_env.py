@@ -369,3 +369,36 @@ def test_reset_shows_the_scenarios_initial_heel():
     assert np.array_equal(vobs[0], obs) and vinfo["roll"][0] == info["roll"]
     vobs, _, _, _, vinfo = venv.step(np.zeros((2, 2)))
     assert np.array_equal(vobs[0], obs1) and vinfo["roll"][0] == info1["roll"]
+
+
+def test_info_equals_the_entries_read_one_by_one():
+    """The dict from the compiled gather has every entry's value, type and order."""
+    env = make(action_mode="both", wave_preview=(0.0, 60.0))
+    env.reset(seed=3)
+    b = env.unwrapped._batch
+    rng = np.random.default_rng(4)
+    for k in range(4):
+        action = rng.uniform(-1.5, 1.5, 4)      # out of range too: action_clipped True
+        info = env.step(action)[-1]
+        ref = {name: kind(a[0] if c is None else a[0, c]) for name, a, c, kind in b._infos}
+        assert list(info) == list(ref)
+        for name, v in ref.items():
+            assert type(info[name]) is type(v), name
+            assert info[name] == v, name
+        assert info["action_clipped"] == bool(np.any(np.abs(action) > 1.0))
+
+
+def test_actions_of_any_accepted_type_give_the_same_controls():
+    """float32, float64, a list and a non-contiguous view set the same controls."""
+    env = make(action_mode="both")
+    env.reset(seed=0)
+    b = env.unwrapped._batch
+    a = np.array([0.3, -0.7, 0.2, 1.2])
+    controls = []
+    for x in (a, a.astype(np.float32), a.tolist(), np.stack([a, a], axis=1)[:, 0]):
+        b.set_actions(x, env.unwrapped._mask, single=True)
+        controls.append(b.controls.copy())
+    for c in controls[1:]:
+        np.testing.assert_allclose(c, controls[0], rtol=1e-7)
+    np.testing.assert_array_equal(controls[2], controls[0])
+    np.testing.assert_array_equal(controls[3], controls[0])
