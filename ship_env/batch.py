@@ -289,7 +289,6 @@ class ShipBatch:
                                   float(machine.efficiency_generator)))
         self._infos = self._info_table()     # the arrays are kept (written in place)
         self._info_plans: dict = {}            # infos()' gathers, per tuple of keys
-        self._single_info = self._single_info_plan()
         self._i_time = int(b.idx[L.I_TIME])
         self._apply = None                     # apply_actions' compiled entry point
         self._action_buf = np.zeros((self.n, self.n_act))   # set_actions' float64 copy
@@ -549,52 +548,14 @@ class ShipBatch:
         plan = self._info_plans[key] = (groups, order)
         return plan
 
-    def _single_info_plan(self) -> tuple:
-        """How :meth:`info` builds one ship's dict, made once.
-
-        :func:`ship_env.kernels.gather_info`'s sources and columns and its buffer, the entries
-        read here (not in the kernel's arrays), the kinds to convert, the entry point's slot.
-        """
-        by_array = {id(self.outs): K.INFO_OUTPUT, id(self.accs): K.INFO_INTERVAL,
-                    id(self.states): K.INFO_STATE}
-        source, cols, names, here, convert = [], [], [], [], []
-        for j, (k, a, c, kind) in enumerate(self._infos):
-            s = by_array.get(id(a), K.INFO_OTHER) if c is not None else K.INFO_OTHER
-            source.append(s)
-            cols.append(-1 if c is None else int(c))
-            names.append(k)
-            if s == K.INFO_OTHER:
-                here.append((j, a, c, kind))
-            elif kind is not float:
-                convert.append((j, kind))
-        return (np.asarray(source, np.int64), np.asarray(cols, np.int64),
-                np.zeros(len(names)), tuple(names), tuple(here), tuple(convert), [None])
-
     def info(self, i: int, *, reset: bool = False) -> dict[str, Any]:
         """Info dict of ship ``i`` (reward parts, measurements, status); Python scalars.
 
         A reset info (``reset``) has no reward parts. The entries are those of
-        :meth:`infos`, which gives all ships' at once. The float entries of the batch's arrays
-        are read by one compiled call (:func:`ship_env.kernels.gather_info`, through its entry
-        point for these fixed argument types, as :meth:`_interval` does).
+        :meth:`infos`, which gives all ships' at once.
         """
-        if reset:
-            return {k: kind(a[i] if c is None else a[i, c]) for k, a, c, kind in self._infos
-                    if not k.startswith("reward_")}
-        source, cols, buf, names, here, convert, entry = self._single_info
-        args = (self.outs, self.accs, self.states, int(i), source, cols, buf)
-        if entry[0] is None:
-            d = K.gather_info
-            d(*args)
-            entry[0] = d.overloads[tuple(d.typeof_pyval(x) for x in args)].entry_point
-        else:
-            entry[0](*args)
-        vals = buf.tolist()
-        for j, a, c, kind in here:
-            vals[j] = kind(a[i] if c is None else a[i, c])
-        for j, kind in convert:
-            vals[j] = kind(vals[j])
-        return dict(zip(names, vals, strict=True))
+        return {k: kind(a[i] if c is None else a[i, c]) for k, a, c, kind in self._infos
+                if not (reset and k.startswith("reward_"))}
 
     def infos(self, reset: np.ndarray, present: np.ndarray | None = None,
               keys: tuple[str, ...] | None = None) -> dict[str, Any]:

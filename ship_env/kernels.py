@@ -141,35 +141,6 @@ def observation_scratch(n: int, n_components: int, n_preview: int) -> Observatio
                               z((n, m)), z((n, m)), z((n, 10, max(m, 1))))
 
 
-INFO_OUTPUT = 0
-"""Info entry read from the plant outputs (``BatchArrays.outs``), for :func:`gather_info`."""
-INFO_INTERVAL = 1
-"""... from the interval results (``BatchArrays.accs``)."""
-INFO_STATE = 2
-"""... from the flat plant states (``BatchArrays.states``)."""
-INFO_OTHER = -1
-"""... from an array outside the kernel (left to the caller)."""
-
-
-@njit
-def gather_info(outs, accs, states, i, source, cols, buf):
-    """Ship ``i``'s float info values into ``buf`` (n_entries,), one entry each.
-
-    Entry j is ``outs[i, cols[j]]``, ``accs[i, cols[j]]`` or ``states[i, cols[j]]`` as
-    ``source[j]`` is :data:`INFO_OUTPUT`, :data:`INFO_INTERVAL` or :data:`INFO_STATE`;
-    :data:`INFO_OTHER` entries are left as they are (:meth:`ship_env.batch.ShipBatch.info`
-    fills them). One call for the whole dict instead of an element read per entry.
-    """
-    for j in range(source.shape[0]):
-        s = source[j]
-        if s == INFO_OUTPUT:
-            buf[j] = outs[i, cols[j]]
-        elif s == INFO_INTERVAL:
-            buf[j] = accs[i, cols[j]]
-        elif s == INFO_STATE:
-            buf[j] = states[i, cols[j]]
-
-
 @njit
 def apply_actions(a, mask, cols, scale, controls, clipped):
     """Clip the actions ``a`` (n, m) to [-1, 1] and write the controls of the ships of ``mask``.

@@ -372,12 +372,12 @@ def test_reset_shows_the_scenarios_initial_heel():
 
 
 def test_info_equals_the_entries_read_one_by_one():
-    """The dict from the compiled gather has every entry's value, type and order."""
+    """Every entry of the info dict has its array's value, its kind and its place."""
     env = make(action_mode="both", wave_preview=(0.0, 60.0))
     env.reset(seed=3)
     b = env.unwrapped._batch
     rng = np.random.default_rng(4)
-    for k in range(4):
+    for _ in range(4):
         action = rng.uniform(-1.5, 1.5, 4)      # out of range too: action_clipped True
         info = env.step(action)[-1]
         ref = {name: kind(a[0] if c is None else a[0, c]) for name, a, c, kind in b._infos}
