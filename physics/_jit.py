@@ -26,7 +26,7 @@ import numba
 from numba.core import caching
 
 __all__ = ["njit", "njit_parallel", "JIT_OPTIONS", "prange", "is_cached", "announce_compile",
-           "kernel_tree_stamp", "tree_digest"]
+           "kernel_tree_stamp", "tree_digest", "compile_settings"]
 
 JIT_OPTIONS = {"cache": True, "fastmath": False, "nogil": True, "error_model": "numpy"}
 """Options passed to :func:`numba.njit` for serial kernels."""
@@ -167,6 +167,23 @@ def tree_digest(roots) -> str:
     return h.hexdigest()
 
 
+def compile_settings() -> tuple:
+    """The process-wide numba settings that change the machine code of every kernel.
+
+    A process run with debug information (``NUMBA_DEBUGINFO``, or ``NUMBA_ENABLE_PROFILING``
+    for ``perf``), another optimisation level (``NUMBA_OPT``) or bounds checks
+    (``NUMBA_BOUNDSCHECK``) compiles slower code; numba's cache index records the signature
+    and the CPU, not these, so such a process would leave its code in the cache for every later
+    one (measured: the cycle engine 1.6 x slower after one profiling run). They are part of
+    the kernels' cache stamp (:func:`_install_tree_stamp`): a process with other settings
+    compiles its own code and later processes with the usual ones compile theirs again.
+    """
+    from numba.core import config
+
+    return (bool(config.DEBUGINFO_DEFAULT), bool(config.ENABLE_PROFILING), str(config.OPT),
+            config.BOUNDSCHECK)
+
+
 def _install_tree_stamp() -> None:
     """Stamp the project's cached kernels with :func:`kernel_tree_stamp` (others unchanged)."""
     cls = caching._SourceFileBackedLocatorMixin
@@ -177,7 +194,7 @@ def _install_tree_stamp() -> None:
 
     def get_source_stamp(self):
         if os.path.realpath(self._py_file).startswith(roots):
-            return ("shipsim kernel tree", kernel_tree_stamp())
+            return ("shipsim kernel tree", kernel_tree_stamp(), compile_settings())
         return original(self)
 
     cls.get_source_stamp = get_source_stamp

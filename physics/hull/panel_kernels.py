@@ -34,10 +34,11 @@ __all__ = [
     "rotation_matrix",
     "transform_vertices",
     "clip_panels",
-    "clip_panels_shared",
+    "clip_cut_faces",
     "classify_face",
     "cut_face",
     "mesh_edges",
+    "edge_faces",
     "integrate_pressure",
     "hydrostatic_pressure",
     "volume_moments",
@@ -262,7 +263,7 @@ def mesh_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     Returns ``edges`` (n_edges, 2) int64, vertex pairs with the lower index first, and
     ``face_edges`` (n_faces, 3) int64: the edges a-b, b-c, c-a of each face (a, b, c = its
     vertices in order), i.e. the edges whose midpoints :func:`_emit_triangle` writes in that
-    order. Interior edges are shared by two faces.
+    order. Interior edges are shared by two faces (:func:`edge_faces`).
     """
     f = np.asarray(faces, dtype=np.int64)
     pairs = np.stack([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]], axis=1).reshape(-1, 2)
@@ -272,46 +273,47 @@ def mesh_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             np.ascontiguousarray(inverse.reshape(-1, 3), dtype=np.int64))
 
 
-@njit
-def clip_panels_shared(vertices_earth, faces, face_edges, eta_vertices, points, weights,
-                       eta_points, edge_weights, edge_wet):
-    """:func:`clip_panels` with the edge midpoints of fully wet triangles shared.
+def edge_faces(face_edges: np.ndarray, n_edges: int) -> np.ndarray:
+    """The faces on either side of each edge, (n_edges, 2) int64 (NumPy, at model build).
 
-    A triangle under the surface contributes its 3 edge midpoints with weights n A / 3, and an
-    interior edge's midpoint is the same point for both triangles that share it: so the weights
-    of fully wet triangles are summed per mesh edge into ``edge_weights`` (n_edges, 3) and
-    ``edge_wet`` (n_edges,) is set to 1 for edges that carry any, and the caller evaluates the
-    pressure once per wet edge (about half the points of the per-triangle rule, the same
-    quadrature). Triangles cut by the surface are clipped as in :func:`clip_panels`, and their
-    points are written to ``points``/``weights``/``eta_points`` from index 0.
+    From ``face_edges`` of :func:`mesh_edges`; -1 where an edge has only one face (an open
+    mesh's rim). An edge with more than two faces (a non-manifold mesh) is refused.
+    """
+    fe = np.asarray(face_edges, dtype=np.int64)
+    out = np.full((int(n_edges), 2), -1, dtype=np.int64)
+    count = np.zeros(int(n_edges), dtype=np.int64)
+    for f in range(fe.shape[0]):
+        for e in fe[f]:
+            if count[e] >= 2:
+                raise ValueError(f"mesh edge {int(e)} belongs to more than two faces: "
+                                 "the hull mesh must be a manifold surface")
+            out[e, count[e]] = f
+            count[e] += 1
+    return out
+
+
+@njit
+def clip_cut_faces(vertices_earth, faces, eta_vertices, points, weights, eta_points,
+                   face_wet):
+    """The points of the triangles cut by the surface, and which triangles are under it.
+
+    ``face_wet`` (n_faces,) gets 1 for a triangle whose three vertices are wet (under the
+    surface) and 0 otherwise; the caller integrates those from the edge midpoints it shares
+    with its neighbours (see :func:`physics.seakeeping.froude_krylov_kernels.froude_krylov_phased`).
+    Triangles cut by the surface are clipped as in :func:`clip_panels`, and their points are
+    written to ``points``/``weights``/``eta_points`` from index 0.
 
     Returns
     -------
     int
         Number of points of the cut triangles written.
     """
-    for e in range(edge_wet.shape[0]):
-        edge_wet[e] = 0.0
-        edge_weights[e, 0] = 0.0
-        edge_weights[e, 1] = 0.0
-        edge_weights[e, 2] = 0.0
     k = 0
     for f in range(faces.shape[0]):
         i0, i1, i2, d0, d1, d2, w0, w1, n_wet = classify_face(vertices_earth, faces,
                                                                eta_vertices, f)
-        if n_wet == 0:
-            continue
-        if n_wet == 3:
-            wx, wy, wz = _triangle_weight(
-                vertices_earth[i0, 0], vertices_earth[i0, 1], vertices_earth[i0, 2],
-                vertices_earth[i1, 0], vertices_earth[i1, 1], vertices_earth[i1, 2],
-                vertices_earth[i2, 0], vertices_earth[i2, 1], vertices_earth[i2, 2])
-            for m in range(3):
-                e = face_edges[f, m]
-                edge_weights[e, 0] += wx
-                edge_weights[e, 1] += wy
-                edge_weights[e, 2] += wz
-                edge_wet[e] = 1.0
+        face_wet[f] = 1.0 if n_wet == 3 else 0.0
+        if n_wet == 0 or n_wet == 3:
             continue
         k = _emit_cut_face(vertices_earth, eta_vertices, i0, i1, i2, d0, d1, d2, w0, w1, n_wet,
                            points, weights, k, eta_points)

@@ -85,8 +85,8 @@ def _sea_view(s, i):
 @njit(inline="always")
 def _fk_view(w, i):
     return FKWork(w.verts_e[i], w.vert_f[i], w.eta_v[i], w.points[i], w.weights[i], w.eta_p[i],
-                  w.p_dyn[i], w.c_re[i], w.c_im[i], w.work_v[i], w.work_p[i], w.edge_w[i],
-                  w.edge_wet[i], w.arg[i])
+                  w.z_p[i], w.p_dyn[i], w.c_re[i], w.c_im[i], w.work_v[i], w.work_p[i],
+                  w.face_wet[i], w.edge_wet[i], w.arg[i])
 
 
 @njit(inline="always")

@@ -27,9 +27,13 @@ implementation the hydrostatics use):
 Evaluation (the same quadrature as :func:`physics.hull.panel_kernels.clip_panels`, about half the
 pressure evaluations and no libm call for most points): a triangle under the surface has its 3
 edge midpoints as integration points, and the two triangles that share an interior edge share
-its midpoint, so the pressure is evaluated once per wet mesh edge with the summed weights
-(:func:`physics.hull.panel_kernels.clip_panels_shared`); only the triangles cut by the surface
-get their own points. Since the midpoint's coordinates, and its height below the (linearly
+its midpoint, so the pressure is evaluated once per wet mesh edge with the summed weights;
+only the triangles cut by the surface get their own points
+(:func:`physics.hull.panel_kernels.clip_cut_faces`). The wet triangles' weights n A / 3 and
+the edge midpoints are body-fixed, so they are precomputed in body axes
+(:func:`midpoint_geometry`): the load of the wet edges is summed in body axes and turned to
+earth axes once, the cut triangles' in earth axes. Since the midpoint's coordinates, and its
+height below the (linearly
 interpolated) surface, are the means of the edge's two vertices, its wave factor
 E = exp(dk (z - eta + i x')) is the product of the two vertices' half-factors
 exp(dk (z - eta + i x') / 2), computed once per vertex: products of exponentials, exact up to
@@ -65,9 +69,11 @@ import numpy as np
 
 from physics._jit import njit
 from physics.hull.panel_kernels import (
-    clip_panels_shared,
+    clip_cut_faces,
     cut_face,
+    edge_faces,
     integrate_pressure,
+    mesh_edges,
     rotation_entries,
     transform_vertices,
 )
@@ -75,12 +81,12 @@ from physics.series_kernels import cis_array, exp_array
 from physics.waves.grid_kernels import component_phasors_about, factor_power, grid_sum_factors
 
 __all__ = ["FKWork", "fk_work", "froude_krylov_force", "froude_krylov_force_vertex",
-           "froude_krylov_phased", "froude_krylov_vertex_phased",
+           "froude_krylov_phased", "froude_krylov_vertex_phased", "midpoint_geometry",
            "vertex_weights"]
 
 FKWork = namedtuple("FKWork", [
-    "verts_e", "vert_f", "eta_v", "points", "weights", "eta_p", "p_dyn", "c_re", "c_im",
-    "work_v", "work_p", "edge_w", "edge_wet", "arg"])
+    "verts_e", "vert_f", "eta_v", "points", "weights", "eta_p", "z_p", "p_dyn", "c_re", "c_im",
+    "work_v", "work_p", "face_wet", "edge_wet", "arg"])
 """Scratch arrays of :func:`froude_krylov_force` (one set per ship; see :func:`fk_work`)."""
 
 
@@ -99,16 +105,16 @@ def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int,
     if dt not in (np.dtype(np.float32), np.dtype(np.float64)):
         raise ValueError(f"sum_dtype = {dt}: must be float32 or float64")
     return FKWork(verts_e=e((n_vertices, 3)), vert_f=e((3, n_vertices)), eta_v=e(n_vertices),
-                  points=e((n_pts, 3)), weights=e((n_pts, 3)), eta_p=e(n_pts), p_dyn=e(n_pts),
-                  c_re=e(n_components, dt), c_im=e(n_components, dt),
+                  points=e((n_pts, 3)), weights=e((n_pts, 3)), eta_p=e(n_pts), z_p=e(n_pts),
+                  p_dyn=e(n_pts), c_re=e(n_components, dt), c_im=e(n_components, dt),
                   work_v=e((10, n_vertices), dt), work_p=e((10, n_pts), dt),
-                  edge_w=e((n_edges, 3)), edge_wet=e(n_edges),
+                  face_wet=e(n_faces), edge_wet=e(max(n_edges, n_vertices)),
                   arg=e((5, max(n_pts, n_vertices))))
 
 
 @njit(inline="always")
-def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omega, k, phase, j0,
-                        dk, cmu, smu, rho, g, w, force_out, moment_out):
+def froude_krylov_force(verts_body, faces, edges, edge_faces, face_w, pose, t, amp, omega, k,
+                        phase, j0, dk, cmu, smu, rho, g, w, force_out, moment_out):
     """Froude-Krylov + hydrostatic force [N] and moment about the CG [N m], earth axes.
 
     Parameters
@@ -117,8 +123,9 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
         Hull vertices in the body frame [m].
     faces : ndarray (n_f, 3) int64
         Triangles, counter-clockwise seen from outside.
-    edges, face_edges : ndarray (n_e, 2), (n_f, 3) int64
-        Mesh edges and the edges of each face (:func:`physics.hull.panel_kernels.mesh_edges`).
+    edges, edge_faces, face_w : ndarray (n_e, 2) int64, (n_e, 2) int64, (n_f, 3)
+        Mesh edges, the faces on either side of each, and each face's body-frame weight n A / 3
+        [m^2] (:func:`midpoint_geometry`).
     pose : ndarray (6,)
         Earth position of the CG [m] and roll, pitch, yaw [rad].
     t : float
@@ -146,13 +153,73 @@ def froude_krylov_force(verts_body, faces, edges, face_edges, pose, t, amp, omeg
     # x' from the CG's: the point factors have arguments of at most k x' ~ 1 rad
     x_o = pose[0] * cmu + pose[1] * smu
     component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
-    return froude_krylov_phased(verts_body, faces, edges, face_edges, pose, j0, dk, cmu, smu,
-                                rho, g, w, force_out, moment_out)
+    return froude_krylov_phased(verts_body, faces, edges, edge_faces, face_w, pose, j0, dk, cmu,
+                                smu, rho, g, w, force_out, moment_out)
+
+
+def midpoint_geometry(verts_body: np.ndarray, faces: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """What the edge-midpoint rule precomputes per mesh (NumPy, at model build).
+
+    Returns ``edges`` (n_e, 2) int64 (:func:`physics.hull.panel_kernels.mesh_edges`),
+    ``edge_faces`` (n_e, 2) int64, the faces on either side of each edge (-1 for none:
+    :func:`physics.hull.panel_kernels.edge_faces`), and ``face_w`` (n_f, 3), each face's
+    weight n A / 3 [m^2] in body axes, n A = (b - a) x (c - a) / 2: the weight each of its
+    three edge midpoints carries when the face is wet.
+    """
+    f = np.asarray(faces, dtype=np.int64)
+    v = np.asarray(verts_body, dtype=np.float64)
+    edges, face_edges = mesh_edges(f)
+    a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
+    face_w = np.cross(b - a, c - a) / 6.0
+    return edges, edge_faces(face_edges, edges.shape[0]), np.ascontiguousarray(face_w)
+
+
+@njit
+def _wet_edge_points(verts_body, verts_e, edges, edge_faces, face_w, face_wet, vf, points,
+                     weights, z_p, wp, n):
+    """The midpoints of the edges of wet faces as integration points from index ``n`` on.
+
+    Each gets the summed body-frame weight of its wet faces (``weights``), its body-frame
+    position (``points``), its earth height (``z_p``) and its wave factor, the product of its
+    vertices' half-factors in ``vf`` (``wp`` rows 4, 5). Returns the new point count.
+    """
+    for e in range(edges.shape[0]):
+        f0 = edge_faces[e, 0]
+        f1 = edge_faces[e, 1]
+        wet0 = f0 >= 0 and face_wet[f0] != 0.0
+        wet1 = f1 >= 0 and face_wet[f1] != 0.0
+        if not (wet0 or wet1):
+            continue
+        wx = 0.0
+        wy = 0.0
+        wz = 0.0
+        if wet0:
+            wx += face_w[f0, 0]
+            wy += face_w[f0, 1]
+            wz += face_w[f0, 2]
+        if wet1:
+            wx += face_w[f1, 0]
+            wy += face_w[f1, 1]
+            wz += face_w[f1, 2]
+        a = edges[e, 0]
+        b = edges[e, 1]
+        for c in range(3):
+            points[n, c] = 0.5 * (verts_body[a, c] + verts_body[b, c])
+        weights[n, 0] = wx
+        weights[n, 1] = wy
+        weights[n, 2] = wz
+        z_p[n] = 0.5 * (verts_e[a, 2] + verts_e[b, 2])
+        ev = vf[2, a] * vf[2, b]
+        wp[4, n] = ev * (vf[0, a] * vf[0, b] - vf[1, a] * vf[1, b])
+        wp[5, n] = ev * (vf[0, a] * vf[1, b] + vf[1, a] * vf[0, b])
+        n += 1
+    return n
 
 
 @njit(inline="always")
-def froude_krylov_phased(verts_body, faces, edges, face_edges, pose, j0, dk, cmu, smu, rho, g,
-                         w, force_out, moment_out):
+def froude_krylov_phased(verts_body, faces, edges, edge_faces, face_w, pose, j0, dk, cmu, smu,
+                         rho, g, w, force_out, moment_out):
     """:func:`froude_krylov_force` with the phasors already in ``w.c_re``, ``w.c_im``.
 
     They are c_j = a_j exp(i (phi_j - omega_j t + k_j x'_CG)), x'_CG = x cos(mu) + y sin(mu)
@@ -160,7 +227,7 @@ def froude_krylov_phased(verts_body, faces, edges, face_edges, pose, j0, dk, cmu
     :func:`physics.waves.grid_kernels.phasors_about`).
     """
     verts_e, vf, eta_v = w.verts_e, w.vert_f, w.eta_v
-    points, weights, eta_p, p_dyn = w.points, w.weights, w.eta_p, w.p_dyn
+    points, weights, eta_p, z_p, p_dyn = w.points, w.weights, w.eta_p, w.z_p, w.p_dyn
     wv, wp = w.work_v, w.work_p
     transform_vertices(verts_body, pose, verts_e)
     x_o = pose[0] * cmu + pose[1] * smu
@@ -177,42 +244,57 @@ def froude_krylov_phased(verts_body, faces, edges, face_edges, pose, j0, dk, cmu
         wv[5, i] = 2.0 * hr * hi
     factor_power(n_v, j0, wv)
     grid_sum_factors(n_v, w.c_re, w.c_im, eta_v, wv)
-    n_cut = clip_panels_shared(verts_e, faces, face_edges, eta_v, points, weights, eta_p,
-                               w.edge_w, w.edge_wet)
-    # points of cut triangles: factors from their own coordinates (Wheeler-stretched height)
+    face_wet = w.face_wet
+    n_cut = clip_cut_faces(verts_e, faces, eta_v, points, weights, eta_p, face_wet)
+    # points of cut triangles (earth axes): factors from their own coordinates
+    # (Wheeler-stretched height)
     for i in range(n_cut):
         arg[0, i] = dk * (points[i, 0] * cmu + points[i, 1] * smu - x_o)
         arg[1, i] = dk * (points[i, 2] - eta_p[i])
+        z_p[i] = points[i, 2]
     cis_array(arg[0], n_cut, arg[2], arg[3])
     exp_array(arg[1], n_cut, arg[4])
     for i in range(n_cut):
         wp[4, i] = arg[4, i] * arg[2, i]
         wp[5, i] = arg[4, i] * arg[3, i]
-    # wet edge midpoints: factors as products of the vertices' half-factors
+    # wet edge midpoints: factors as products of the vertices' half-factors; the summed weight
+    # of the edge's wet faces and the midpoint in body axes (into points, weights), the
+    # midpoint's earth height into z_p
     for i in range(n_v):
         arg[0, i] = 0.5 * dk * (verts_e[i, 2] - eta_v[i])
     exp_array(arg[0], n_v, vf[2])
-    n = n_cut
-    edge_w, edge_wet = w.edge_w, w.edge_wet
-    for e in range(edges.shape[0]):
-        if edge_wet[e] == 0.0:
-            continue
-        a = edges[e, 0]
-        b = edges[e, 1]
-        for c in range(3):
-            points[n, c] = 0.5 * (verts_e[a, c] + verts_e[b, c])
-            weights[n, c] = edge_w[e, c]
-        eta_p[n] = 0.5 * (eta_v[a] + eta_v[b])
-        ev = vf[2, a] * vf[2, b]
-        wp[4, n] = ev * (vf[0, a] * vf[0, b] - vf[1, a] * vf[1, b])
-        wp[5, n] = ev * (vf[0, a] * vf[1, b] + vf[1, a] * vf[0, b])
-        n += 1
+    n = _wet_edge_points(verts_body, verts_e, edges, edge_faces, face_w, face_wet, vf, points,
+                         weights, z_p, wp, n_cut)
     factor_power(n, j0, wp)
     grid_sum_factors(n, w.c_re, w.c_im, p_dyn, wp)
     rho_g = rho * g
     for i in range(n):
-        p_dyn[i] = rho_g * (p_dyn[i] - points[i, 2])
-    integrate_pressure(points, weights, p_dyn, n, pose[:3], force_out, moment_out)
+        p_dyn[i] = rho_g * (p_dyn[i] - z_p[i])
+    # the cut triangles' points in earth axes, about the CG
+    integrate_pressure(points, weights, p_dyn, n_cut, pose[:3], force_out, moment_out)
+    # the wet edges' in body axes (about the CG, the body origin), turned to earth axes
+    fb0 = fb1 = fb2 = fb3 = fb4 = fb5 = 0.0
+    for k in range(n_cut, n):
+        p = p_dyn[k]
+        gx = -p * weights[k, 0]
+        gy = -p * weights[k, 1]
+        gz = -p * weights[k, 2]
+        rx = points[k, 0]
+        ry = points[k, 1]
+        rz = points[k, 2]
+        fb0 += gx
+        fb1 += gy
+        fb2 += gz
+        fb3 += ry * gz - rz * gy
+        fb4 += rz * gx - rx * gz
+        fb5 += rx * gy - ry * gx
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(pose[3], pose[4], pose[5])
+    force_out[0] += r00 * fb0 + r01 * fb1 + r02 * fb2
+    force_out[1] += r10 * fb0 + r11 * fb1 + r12 * fb2
+    force_out[2] += r20 * fb0 + r21 * fb1 + r22 * fb2
+    moment_out[0] += r00 * fb3 + r01 * fb4 + r02 * fb5
+    moment_out[1] += r10 * fb3 + r11 * fb4 + r12 * fb5
+    moment_out[2] += r20 * fb3 + r21 * fb4 + r22 * fb5
     return n
 
 

@@ -3,7 +3,8 @@
 Three namedtuples of arrays feed :func:`physics.seakeeping.dynamics_kernels.step`:
 
 - :class:`SeakeepingModel` (shared by every ship of a batch): parameter vector
-  (:mod:`physics.seakeeping.layout`), hull vertices, faces and edges, rigid-body inertia and
+  (:mod:`physics.seakeeping.layout`), hull vertices, faces and edges (with the edge-midpoint
+  rule's body-frame face weights and the vertex rule's vertex weights), rigid-body inertia and
   mass matrix M_RB, the infinite-frequency added mass A_inf (the kernels assemble
   M_RB + A_inf T at the instantaneous pose and solve it at every stage; no inverse is held),
   retardation functions or state-space radiation models, resistance table;
@@ -22,18 +23,17 @@ import numpy as np
 
 from physics.config.seakeeping import SeakeepingConfig
 from physics.constants import RHO_SEAWATER, G
-from physics.hull.panel_kernels import mesh_edges
 from physics.seakeeping import layout as L
-from physics.seakeeping.froude_krylov_kernels import fk_work, vertex_weights
+from physics.seakeeping.froude_krylov_kernels import fk_work, midpoint_geometry, vertex_weights
 from physics.waves.realisation import WaveComponents
 
 __all__ = ["SeakeepingModel", "SeaArrays", "Scratch", "HydroCoefficients", "build_model",
            "build_sea", "build_scratch", "clarke_damping", "autopilot_gains"]
 
 SeakeepingModel = namedtuple("SeakeepingModel", [
-    "params", "verts", "faces", "edges", "face_edges", "vert_w", "inertia", "m_rb", "free",
-    "a_inf", "ret_kernel", "ret_pairs", "ss_a", "ss_b", "ss_c", "ss_order", "ss_pairs", "res_u",
-    "res_r", "c_hs"])
+    "params", "verts", "faces", "edges", "edge_faces", "face_w", "vert_w", "inertia", "m_rb",
+    "free", "a_inf", "ret_kernel", "ret_pairs", "ss_a", "ss_b", "ss_c", "ss_order", "ss_pairs",
+    "res_u", "res_r", "c_hs"])
 
 SeaArrays = namedtuple("SeaArrays", [
     "amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_re", "dif_im"])
@@ -246,10 +246,11 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
         ss_a, ss_b, ss_c = np.zeros((1, 1, 1)), np.zeros((1, 1)), np.zeros((1, 1))
         ss_order, ss_pairs = np.zeros(1, np.int64), np.zeros((1, 2), np.int64)
     res = cfg.resistance
-    edges, face_edges = mesh_edges(faces)
+    edges, e_faces, face_w = midpoint_geometry(verts_body, faces)
     return SeakeepingModel(
         params=p, verts=np.ascontiguousarray(verts_body, dtype=np.float64),
-        faces=np.ascontiguousarray(faces, dtype=np.int64), edges=edges, face_edges=face_edges,
+        faces=np.ascontiguousarray(faces, dtype=np.int64), edges=edges, edge_faces=e_faces,
+        face_w=face_w,
         vert_w=vertex_weights(verts_body, faces),
         inertia=np.ascontiguousarray(inertia, dtype=np.float64), m_rb=m_rb,
         free=free.astype(np.float64),

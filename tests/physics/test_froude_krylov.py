@@ -7,12 +7,12 @@ import pytest
 
 from physics.config import SeaStateConfig, from_mapping
 from physics.constants import RHO_SEAWATER, G
-from physics.hull.panel_kernels import mesh_edges
 from physics.hull.shapes import box_barge
 from physics.seakeeping.froude_krylov_kernels import (
     fk_work,
     froude_krylov_force,
     froude_krylov_force_vertex,
+    midpoint_geometry,
     vertex_weights,
 )
 from physics.waves import realise
@@ -35,9 +35,10 @@ def call_kernel(mesh, cg, pose, comps, t, sum_dtype=np.float64, kernel=froude_kr
     j0, dk = comps.wavenumber_grid()
     mu = comps.direction[0]
     f, m = np.zeros(3), np.zeros(3)
-    edges, face_edges = mesh_edges(mesh.faces)
+    edges, e_faces, face_w = midpoint_geometry(vb, mesh.faces)
     mesh_args = ((vb, mesh.faces, vertex_weights(vb, mesh.faces))
-                 if kernel is froude_krylov_force_vertex else (vb, mesh.faces, edges, face_edges))
+                 if kernel is froude_krylov_force_vertex
+                 else (vb, mesh.faces, edges, e_faces, face_w))
     npts = kernel(
         *mesh_args, np.asarray(pose, float), t, comps.amplitude,
         comps.omega, comps.wavenumber, comps.phase, j0, dk, math.cos(mu), math.sin(mu), RHO, G,

@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+
 import numba
 
 from physics import _jit
@@ -20,7 +24,20 @@ def test_tree_digest_follows_kernel_modules_only(tmp_path):
 
 def test_project_kernels_carry_the_tree_stamp():
     stamp = K.batch_interval._cache._cache_file._source_stamp
-    assert stamp == ("shipsim kernel tree", _jit.kernel_tree_stamp())
+    assert stamp == ("shipsim kernel tree", _jit.kernel_tree_stamp(), _jit.compile_settings())
+
+
+def test_debug_and_profiling_settings_change_the_stamp():
+    """A process that compiles with debug information never shares the usual cache entries."""
+    code = "from physics import _jit; print(repr(_jit.compile_settings()))"
+    plain = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
+    out = {}
+    for name, extra in (("plain", {}), ("profiling", {"NUMBA_ENABLE_PROFILING": "1"}),
+                        ("debug", {"NUMBA_DEBUGINFO": "1"}), ("opt0", {"NUMBA_OPT": "0"})):
+        r = subprocess.run([sys.executable, "-c", code], env={**plain, **extra},
+                           capture_output=True, text=True, check=True)
+        out[name] = r.stdout.strip()
+    assert len(set(out.values())) == 4, out
 
 
 def test_compile_notice_once_and_only_when_not_cached(capsys):
