@@ -7,6 +7,9 @@
 Every rate is timed in this one process on pre-sampled actions (a seeded generator's uniform
 draws in each action space, cycled; no ``action_space.sample()`` in the loop), after a warm-up,
 as the best of ``--repeats`` timings (on a shared machine other tenants only slow a run down).
+The timings are interleaved: each round times every env once, so that the reference envs and
+the ship envs meet the same phases of the machine's speed (which can change by 1.5 x within
+minutes here) and the ratios compare like with like.
 Printed per line: env steps per wall-second, per CPU-second of this process (all its threads),
 and the ratio against HalfCheetah-v5 (MuJoCo) and Pendulum-v1 stepped the same way.
 
@@ -44,8 +47,8 @@ def _actions(space, n: int, seed: int = 0, batch: int | None = None) -> np.ndarr
     return rng.uniform(space.low, space.high, size=shape).astype(space.dtype)
 
 
-def _rate(env, actions: np.ndarray, per_step: int, repeats: int, vector: bool = False):
-    """(best env steps per wall-second, per CPU-second) of stepping ``env`` through ``actions``.
+def _runner(env, actions: np.ndarray, vector: bool = False):
+    """A function that steps ``env`` once through ``actions``.
 
     Episodes that end are reset inside the timing (as a training loop would).
     """
@@ -57,16 +60,26 @@ def _rate(env, actions: np.ndarray, per_step: int, repeats: int, vector: bool = 
             _, _, term, trunc, _ = env.step(a)
             if term or trunc:
                 env.reset()
-    run()                            # warm (compiles, fills caches)
-    best_wall = best_cpu = 0.0
-    n = len(actions) * per_step
-    for _ in range(repeats):
-        w0, c0 = time.perf_counter(), time.process_time()
+    return run
+
+
+def _interleaved(jobs: dict, repeats: int) -> dict:
+    """Best (env steps per wall-second, per CPU-second) of each job, timed in rounds.
+
+    ``jobs`` maps a label to (run, env steps per run). Each is warmed once (compiles, fills
+    caches); then every round times each job once, so that all of them meet the same phases
+    of a shared machine's speed and their ratios hold within a round.
+    """
+    for run, _ in jobs.values():
         run()
-        w, c = time.perf_counter() - w0, time.process_time() - c0
-        best_wall = max(best_wall, n / w)
-        best_cpu = max(best_cpu, n / max(c, 1e-9))
-    return best_wall, best_cpu
+    best = {k: (0.0, 0.0) for k in jobs}
+    for _ in range(repeats):
+        for k, (run, n) in jobs.items():
+            w0, c0 = time.perf_counter(), time.process_time()
+            run()
+            w, c = time.perf_counter() - w0, time.process_time() - c0
+            best[k] = (max(best[k][0], n / w), max(best[k][1], n / max(c, 1e-9)))
+    return best
 
 
 def _line(label: str, wall: float, cpu: float, refs: dict[str, float], extra: str = "") -> None:
@@ -99,7 +112,7 @@ def main() -> None:
     args = ap.parse_args()
     print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}; "
           f"cores this process may use: {len(os.sched_getaffinity(0))}")
-    refs = {}
+    jobs, closers, ref_names = {}, [], []
     for name in ("HalfCheetah-v5", "Pendulum-v1"):
         try:
             env = gym.make(name)
@@ -107,44 +120,54 @@ def main() -> None:
             print(f"{name}: not available ({exc}); pip install -e '.[bench]' for MuJoCo")
             continue
         env.reset(seed=0)
-        refs[name] = _rate(env, _actions(env.action_space, args.steps), 1, args.repeats)[0]
-        env.close()
-        print(f"{name:<34s} {refs[name]:9.0f} /s wall")
+        jobs[name] = (_runner(env, _actions(env.action_space, args.steps)), args.steps)
+        closers.append(env)
+        ref_names.append(name)
     fid = _fidelity(args.fidelity)
     kw = {} if fid is None else {"fidelity": fid}
     env = gym.make("ShipPropulsion-v0", **kw)
     env.reset(seed=0)
+    closers.append(env)
     f = env.unwrapped._batch.scenario.fidelity
     print(f"fidelity: mesh {f.mesh} x {f.mesh_scale}, {f.n_components} components, "
           f"{f.engine_model} engine, motions {f.motion_dt} s / {f.propulsion_substeps} "
           "propulsion sub-steps; control interval 0.5 s")
-    acts = _actions(env.action_space, args.steps)
-    single, single_cpu = _rate(env, acts, 1, args.repeats)
-    env.close()
-    _line("single env", single, single_cpu, refs)
-    for n in (int(s) for s in args.sizes.split(",")):
+    jobs["single env"] = (_runner(env, _actions(env.action_space, args.steps)), args.steps)
+    sizes = [int(x) for x in args.sizes.split(",")]
+    for n in sizes:
         k = max(20, args.steps // n)
-        native = gym.make_vec("ShipPropulsion-v0", num_envs=n, **kw)
-        native.reset(seed=0)
-        va = _actions(native.single_action_space, k, batch=n)
-        r_nat, c_nat = _rate(native, va, n, args.repeats, vector=True)
-        native.close()
-        _line(f"native vector N = {n}, one thread", r_nat, c_nat, refs,
-              f"{r_nat / single:.2f} x single env")
+        forms = [("one thread", {})]
         if not args.no_parallel:
-            par = gym.make_vec("ShipPropulsion-v0", num_envs=n, parallel=True, **kw)
-            par.reset(seed=0)
-            r_par, c_par = _rate(par, va, n, args.repeats, vector=True)
-            par.close()
-            _line(f"native vector N = {n}, threads", r_par, c_par, refs,
-                  f"{r_par / r_nat:.2f} x one thread")
+            forms.append(("threads", {"parallel": True}))
+        for label, extra in forms:
+            vec = gym.make_vec("ShipPropulsion-v0", num_envs=n, **extra, **kw)
+            vec.reset(seed=0)
+            closers.append(vec)
+            va = _actions(vec.single_action_space, k, batch=n)
+            jobs[f"native vector N = {n}, {label}"] = (_runner(vec, va, vector=True), k * n)
         if args.sync:
             sync = gym.vector.SyncVectorEnv([lambda: gym.make("ShipPropulsion-v0", **kw)] * n)
             sync.reset(seed=0)
-            r_sync, c_sync = _rate(sync, va, n, args.repeats, vector=True)
-            sync.close()
-            _line(f"SyncVectorEnv N = {n}", r_sync, c_sync, refs,
-                  f"native {r_nat / r_sync:.2f} x")
+            closers.append(sync)
+            va = _actions(sync.single_action_space, k, batch=n)
+            jobs[f"SyncVectorEnv N = {n}"] = (_runner(sync, va, vector=True), k * n)
+    best = _interleaved(jobs, args.repeats)
+    for e in closers:
+        e.close()
+    refs = {name: best[name][0] for name in ref_names}
+    for name in ref_names:
+        print(f"{name:<34s} {refs[name]:9.0f} /s wall")
+    single = best["single env"][0]
+    _line("single env", *best["single env"], refs)
+    for n in sizes:
+        one = f"native vector N = {n}, one thread"
+        _line(one, *best[one], refs, f"{best[one][0] / single:.2f} x single env")
+        thr = f"native vector N = {n}, threads"
+        if thr in best:
+            _line(thr, *best[thr], refs, f"{best[thr][0] / best[one][0]:.2f} x one thread")
+        syn = f"SyncVectorEnv N = {n}"
+        if syn in best:
+            _line(syn, *best[syn], refs, f"native {best[one][0] / best[syn][0]:.2f} x")
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     print("targets (docs/performance.md): single env >= 6,000 /s per CPU-s and >= 0.4 x "
           "HalfCheetah-v5; vector N = 32 >= 1.3 x single; threads >= 1.7 x one thread on 2 "
