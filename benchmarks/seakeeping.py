@@ -50,8 +50,9 @@ def bench_mesh(label, mesh, ship, sk, sea, u, duration):
     m, s_, scr = sm.model, sm.sea, sm.scratch
     pose = sm.state[:6].copy()
     t_fk = per_call(lambda: froude_krylov_force(
-        m.verts, m.faces, m.edges, m.edge_faces, m.face_w, pose, 10.0, s_.amp, s_.omega, s_.k,
-        s_.phase, s_.j0, s_.dk, s_.cmu, s_.smu, RHO_SEAWATER, G, scr.fk, scr.f3, scr.m3))
+        m.verts, m.faces, m.edges, m.edge_faces, m.edge_mid, m.face_w, pose, 10.0, s_.amp,
+        s_.omega, s_.k, s_.phase, s_.j0, s_.dk, s_.cmu, s_.smu, RHO_SEAWATER, G, scr.fk, scr.f3,
+        scr.m3))
     out6 = np.zeros(6)
     wph = scr.wave_ph
     t_dif = per_call(lambda: diffraction_force(s_.dif_re, s_.dif_im, wph[4], wph[5], out6))

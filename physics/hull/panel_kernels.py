@@ -293,15 +293,17 @@ def edge_faces(face_edges: np.ndarray, n_edges: int) -> np.ndarray:
 
 
 @njit
-def clip_cut_faces(vertices_earth, faces, eta_vertices, points, weights, eta_points,
-                   face_wet):
+def clip_cut_faces(vertices_earth, faces, d_vertices, eta_vertices, points, weights,
+                   eta_points, face_wet):
     """The points of the triangles cut by the surface, and which triangles are under it.
 
-    ``face_wet`` (n_faces,) gets 1 for a triangle whose three vertices are wet (under the
-    surface) and 0 otherwise; the caller integrates those from the edge midpoints it shares
-    with its neighbours (see :func:`physics.seakeeping.froude_krylov_kernels.froude_krylov_phased`).
-    Triangles cut by the surface are clipped as in :func:`clip_panels`, and their points are
-    written to ``points``/``weights``/``eta_points`` from index 0.
+    ``d_vertices`` (n_v,) holds each vertex's signed distance z - eta to the surface (wet
+    where negative), computed once per vertex by the caller. ``face_wet`` (n_faces,) gets 1
+    for a triangle whose three vertices are wet and 0 otherwise; the caller integrates those
+    from the edge midpoints it shares with its neighbours (see
+    :func:`physics.seakeeping.froude_krylov_kernels.froude_krylov_phased`). Triangles cut by
+    the surface are clipped as in :func:`clip_panels`, and their points are written to
+    ``points``/``weights``/``eta_points`` from index 0.
 
     Returns
     -------
@@ -310,8 +312,15 @@ def clip_cut_faces(vertices_earth, faces, eta_vertices, points, weights, eta_poi
     """
     k = 0
     for f in range(faces.shape[0]):
-        i0, i1, i2, d0, d1, d2, w0, w1, n_wet = classify_face(vertices_earth, faces,
-                                                               eta_vertices, f)
+        i0 = faces[f, 0]
+        i1 = faces[f, 1]
+        i2 = faces[f, 2]
+        d0 = d_vertices[i0]
+        d1 = d_vertices[i1]
+        d2 = d_vertices[i2]
+        w0 = d0 < 0.0
+        w1 = d1 < 0.0
+        n_wet = int(w0) + int(w1) + int(d2 < 0.0)
         face_wet[f] = 1.0 if n_wet == 3 else 0.0
         if n_wet == 0 or n_wet == 3:
             continue

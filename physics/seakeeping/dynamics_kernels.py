@@ -199,8 +199,9 @@ def _hull_pressure_forces(model, sea, scr, t, s, tau, forces, pressure):
                 sea.smu, p[L.P_RHO], p[L.P_G], fk, f3, m3)
         else:
             n_wet = froude_krylov_phased(
-                model.verts, model.faces, model.edges, model.edge_faces, model.face_w, pose,
-                sea.j0, sea.dk, sea.cmu, sea.smu, p[L.P_RHO], p[L.P_G], fk, f3, m3)
+                model.verts, model.faces, model.edges, model.edge_faces, model.edge_mid,
+                model.face_w, pose, sea.j0, sea.dk, sea.cmu, sea.smu, p[L.P_RHO], p[L.P_G], fk,
+                f3, m3)
     if pressure == PRESSURE_KEEP or pressure == PRESSURE_KEEP_LAST:
         keep = scr.fk_keep[slot]
         for i in range(6):

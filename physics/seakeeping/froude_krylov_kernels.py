@@ -113,8 +113,8 @@ def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int,
 
 
 @njit(inline="always")
-def froude_krylov_force(verts_body, faces, edges, edge_faces, face_w, pose, t, amp, omega, k,
-                        phase, j0, dk, cmu, smu, rho, g, w, force_out, moment_out):
+def froude_krylov_force(verts_body, faces, edges, edge_faces, edge_mid, face_w, pose, t, amp,
+                        omega, k, phase, j0, dk, cmu, smu, rho, g, w, force_out, moment_out):
     """Froude-Krylov + hydrostatic force [N] and moment about the CG [N m], earth axes.
 
     Parameters
@@ -123,9 +123,10 @@ def froude_krylov_force(verts_body, faces, edges, edge_faces, face_w, pose, t, a
         Hull vertices in the body frame [m].
     faces : ndarray (n_f, 3) int64
         Triangles, counter-clockwise seen from outside.
-    edges, edge_faces, face_w : ndarray (n_e, 2) int64, (n_e, 2) int64, (n_f, 3)
-        Mesh edges, the faces on either side of each, and each face's body-frame weight n A / 3
-        [m^2] (:func:`midpoint_geometry`).
+    edges, edge_faces, edge_mid, face_w : ndarray (n_e, 2) int64, (n_e, 2) int64, (n_e, 3),
+        (n_f, 3)
+        Mesh edges, the faces on either side of each, the edges' midpoints in the body frame
+        [m] and each face's body-frame weight n A / 3 [m^2] (:func:`midpoint_geometry`).
     pose : ndarray (6,)
         Earth position of the CG [m] and roll, pitch, yaw [rad].
     t : float
@@ -153,37 +154,43 @@ def froude_krylov_force(verts_body, faces, edges, edge_faces, face_w, pose, t, a
     # x' from the CG's: the point factors have arguments of at most k x' ~ 1 rad
     x_o = pose[0] * cmu + pose[1] * smu
     component_phasors_about(amp, omega, k, phase, t, x_o, w.c_re, w.c_im)
-    return froude_krylov_phased(verts_body, faces, edges, edge_faces, face_w, pose, j0, dk, cmu,
-                                smu, rho, g, w, force_out, moment_out)
+    return froude_krylov_phased(verts_body, faces, edges, edge_faces, edge_mid, face_w, pose, j0,
+                                dk, cmu, smu, rho, g, w, force_out, moment_out)
 
 
 def midpoint_geometry(verts_body: np.ndarray, faces: np.ndarray
-                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """What the edge-midpoint rule precomputes per mesh (NumPy, at model build).
 
     Returns ``edges`` (n_e, 2) int64 (:func:`physics.hull.panel_kernels.mesh_edges`),
     ``edge_faces`` (n_e, 2) int64, the faces on either side of each edge (-1 for none:
-    :func:`physics.hull.panel_kernels.edge_faces`), and ``face_w`` (n_f, 3), each face's
-    weight n A / 3 [m^2] in body axes, n A = (b - a) x (c - a) / 2: the weight each of its
-    three edge midpoints carries when the face is wet.
+    :func:`physics.hull.panel_kernels.edge_faces`), ``edge_mid`` (n_e, 3), the edges'
+    midpoints in body axes [m], and ``face_w`` (n_f, 3), each face's weight n A / 3 [m^2] in
+    body axes, n A = (b - a) x (c - a) / 2: the weight each of its three edge midpoints
+    carries when the face is wet.
     """
     f = np.asarray(faces, dtype=np.int64)
     v = np.asarray(verts_body, dtype=np.float64)
     edges, face_edges = mesh_edges(f)
     a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
     face_w = np.cross(b - a, c - a) / 6.0
-    return edges, edge_faces(face_edges, edges.shape[0]), np.ascontiguousarray(face_w)
+    edge_mid = 0.5 * (v[edges[:, 0]] + v[edges[:, 1]])
+    return (edges, edge_faces(face_edges, edges.shape[0]), np.ascontiguousarray(edge_mid),
+            np.ascontiguousarray(face_w))
 
 
 @njit
-def _wet_edge_points(verts_body, verts_e, edges, edge_faces, face_w, face_wet, vf, points,
-                     weights, z_p, wp, n):
+def _wet_edge_points(edge_mid, pose, edges, edge_faces, face_w, face_wet, vf, points, weights,
+                     z_p, wp, n):
     """The midpoints of the edges of wet faces as integration points from index ``n`` on.
 
     Each gets the summed body-frame weight of its wet faces (``weights``), its body-frame
-    position (``points``), its earth height (``z_p``) and its wave factor, the product of its
-    vertices' half-factors in ``vf`` (``wp`` rows 4, 5). Returns the new point count.
+    position (``points``, from ``edge_mid``), its earth height at ``pose`` (``z_p``) and its
+    wave factor, the product of its vertices' half-factors in ``vf`` (``wp`` rows 4, 5).
+    Returns the new point count.
     """
+    _, _, _, _, _, _, r20, r21, r22 = rotation_entries(pose[3], pose[4], pose[5])
+    z0 = pose[2]
     for e in range(edges.shape[0]):
         f0 = edge_faces[e, 0]
         f1 = edge_faces[e, 1]
@@ -202,14 +209,18 @@ def _wet_edge_points(verts_body, verts_e, edges, edge_faces, face_w, face_wet, v
             wx += face_w[f1, 0]
             wy += face_w[f1, 1]
             wz += face_w[f1, 2]
-        a = edges[e, 0]
-        b = edges[e, 1]
-        for c in range(3):
-            points[n, c] = 0.5 * (verts_body[a, c] + verts_body[b, c])
+        mx = edge_mid[e, 0]
+        my = edge_mid[e, 1]
+        mz = edge_mid[e, 2]
+        points[n, 0] = mx
+        points[n, 1] = my
+        points[n, 2] = mz
         weights[n, 0] = wx
         weights[n, 1] = wy
         weights[n, 2] = wz
-        z_p[n] = 0.5 * (verts_e[a, 2] + verts_e[b, 2])
+        z_p[n] = z0 + r20 * mx + r21 * my + r22 * mz
+        a = edges[e, 0]
+        b = edges[e, 1]
         ev = vf[2, a] * vf[2, b]
         wp[4, n] = ev * (vf[0, a] * vf[0, b] - vf[1, a] * vf[1, b])
         wp[5, n] = ev * (vf[0, a] * vf[1, b] + vf[1, a] * vf[0, b])
@@ -218,8 +229,8 @@ def _wet_edge_points(verts_body, verts_e, edges, edge_faces, face_w, face_wet, v
 
 
 @njit(inline="always")
-def froude_krylov_phased(verts_body, faces, edges, edge_faces, face_w, pose, j0, dk, cmu, smu,
-                         rho, g, w, force_out, moment_out):
+def froude_krylov_phased(verts_body, faces, edges, edge_faces, edge_mid, face_w, pose, j0, dk,
+                         cmu, smu, rho, g, w, force_out, moment_out):
     """:func:`froude_krylov_force` with the phasors already in ``w.c_re``, ``w.c_im``.
 
     They are c_j = a_j exp(i (phi_j - omega_j t + k_j x'_CG)), x'_CG = x cos(mu) + y sin(mu)
@@ -245,7 +256,10 @@ def froude_krylov_phased(verts_body, faces, edges, edge_faces, face_w, pose, j0,
     factor_power(n_v, j0, wv)
     grid_sum_factors(n_v, w.c_re, w.c_im, eta_v, wv)
     face_wet = w.face_wet
-    n_cut = clip_cut_faces(verts_e, faces, eta_v, points, weights, eta_p, face_wet)
+    d_v = arg[1]                # each vertex's z - eta (until the cut points' factors)
+    for i in range(n_v):
+        d_v[i] = verts_e[i, 2] - eta_v[i]
+    n_cut = clip_cut_faces(verts_e, faces, d_v, eta_v, points, weights, eta_p, face_wet)
     # points of cut triangles (earth axes): factors from their own coordinates
     # (Wheeler-stretched height)
     for i in range(n_cut):
@@ -263,7 +277,7 @@ def froude_krylov_phased(verts_body, faces, edges, edge_faces, face_w, pose, j0,
     for i in range(n_v):
         arg[0, i] = 0.5 * dk * (verts_e[i, 2] - eta_v[i])
     exp_array(arg[0], n_v, vf[2])
-    n = _wet_edge_points(verts_body, verts_e, edges, edge_faces, face_w, face_wet, vf, points,
+    n = _wet_edge_points(edge_mid, pose, edges, edge_faces, face_w, face_wet, vf, points,
                          weights, z_p, wp, n_cut)
     factor_power(n, j0, wp)
     grid_sum_factors(n, w.c_re, w.c_im, p_dyn, wp)

@@ -31,9 +31,9 @@ __all__ = ["SeakeepingModel", "SeaArrays", "Scratch", "HydroCoefficients", "buil
            "build_sea", "build_scratch", "clarke_damping", "autopilot_gains"]
 
 SeakeepingModel = namedtuple("SeakeepingModel", [
-    "params", "verts", "faces", "edges", "edge_faces", "face_w", "vert_w", "inertia", "m_rb",
-    "free", "a_inf", "ret_kernel", "ret_pairs", "ss_a", "ss_b", "ss_c", "ss_order", "ss_pairs",
-    "res_u", "res_r", "c_hs"])
+    "params", "verts", "faces", "edges", "edge_faces", "edge_mid", "face_w", "vert_w", "inertia",
+    "m_rb", "free", "a_inf", "ret_kernel", "ret_pairs", "ss_a", "ss_b", "ss_c", "ss_order",
+    "ss_pairs", "res_u", "res_r", "c_hs"])
 
 SeaArrays = namedtuple("SeaArrays", [
     "amp", "omega", "k", "phase", "j0", "dk", "cmu", "smu", "dif_re", "dif_im"])
@@ -246,11 +246,11 @@ def build_model(*, verts_body: np.ndarray, faces: np.ndarray, mass: float, inert
         ss_a, ss_b, ss_c = np.zeros((1, 1, 1)), np.zeros((1, 1)), np.zeros((1, 1))
         ss_order, ss_pairs = np.zeros(1, np.int64), np.zeros((1, 2), np.int64)
     res = cfg.resistance
-    edges, e_faces, face_w = midpoint_geometry(verts_body, faces)
+    edges, e_faces, edge_mid, face_w = midpoint_geometry(verts_body, faces)
     return SeakeepingModel(
         params=p, verts=np.ascontiguousarray(verts_body, dtype=np.float64),
         faces=np.ascontiguousarray(faces, dtype=np.int64), edges=edges, edge_faces=e_faces,
-        face_w=face_w,
+        edge_mid=edge_mid, face_w=face_w,
         vert_w=vertex_weights(verts_body, faces),
         inertia=np.ascontiguousarray(inertia, dtype=np.float64), m_rb=m_rb,
         free=free.astype(np.float64),

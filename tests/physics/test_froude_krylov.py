@@ -35,10 +35,10 @@ def call_kernel(mesh, cg, pose, comps, t, sum_dtype=np.float64, kernel=froude_kr
     j0, dk = comps.wavenumber_grid()
     mu = comps.direction[0]
     f, m = np.zeros(3), np.zeros(3)
-    edges, e_faces, face_w = midpoint_geometry(vb, mesh.faces)
+    edges, e_faces, e_mid, face_w = midpoint_geometry(vb, mesh.faces)
     mesh_args = ((vb, mesh.faces, vertex_weights(vb, mesh.faces))
                  if kernel is froude_krylov_force_vertex
-                 else (vb, mesh.faces, edges, e_faces, face_w))
+                 else (vb, mesh.faces, edges, e_faces, e_mid, face_w))
     npts = kernel(
         *mesh_args, np.asarray(pose, float), t, comps.amplitude,
         comps.omega, comps.wavenumber, comps.phase, j0, dk, math.cos(mu), math.sin(mu), RHO, G,
