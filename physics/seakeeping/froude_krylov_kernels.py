@@ -94,7 +94,10 @@ def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int,
             sum_dtype=np.float32) -> FKWork:
     """Scratch arrays of :func:`froude_krylov_force` for a mesh and a number of wave components.
 
-    Integration points: at most 6 per cut triangle plus one per mesh edge. ``sum_dtype`` is the
+    Integration points: at most 6 per cut triangle plus one per mesh edge (``points``,
+    ``weights``: earth axes for the cut triangles' points, body axes for the wet edges'; ``z_p``
+    the earth height of each; ``face_wet`` which faces are under the surface; ``edge_wet`` the
+    vertex rule's wet-vertex index, sized for the edges or the vertices). ``sum_dtype`` is the
     precision of the wave sums (the phasors and the Horner factors and partial sums,
     ``c_re``, ``c_im``, ``work_v``, ``work_p``): single precision by default (see the module
     docstring, "Precision"); everything else is double.
