@@ -273,23 +273,28 @@ def mesh_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             np.ascontiguousarray(inverse.reshape(-1, 3), dtype=np.int64))
 
 
-def edge_faces(face_edges: np.ndarray, n_edges: int) -> np.ndarray:
-    """The faces on either side of each edge, (n_edges, 2) int64 (NumPy, at model build).
+def edge_faces(face_edges: np.ndarray, n_edges: int) -> tuple[np.ndarray, np.ndarray]:
+    """The faces on either side of each edge (NumPy, at model build).
 
-    From ``face_edges`` of :func:`mesh_edges`; -1 where an edge has only one face (an open
-    mesh's rim). An edge with more than two faces (a non-manifold mesh) is refused.
+    From ``face_edges`` of :func:`mesh_edges`. Returns ``slot_edge`` (n_slots,) int64, the edge
+    of each slot, and ``slot_faces`` (n_slots, 2) int64, up to two of its faces (-1 for none:
+    an open mesh's rim). An edge has one slot, or more where more than two faces meet at it (a
+    non-manifold mesh): its faces are then split over several slots, each a copy of the edge,
+    so that the weights of all of them are counted.
     """
     fe = np.asarray(face_edges, dtype=np.int64)
-    out = np.full((int(n_edges), 2), -1, dtype=np.int64)
-    count = np.zeros(int(n_edges), dtype=np.int64)
+    faces_of: list[list[int]] = [[] for _ in range(int(n_edges))]
     for f in range(fe.shape[0]):
         for e in fe[f]:
-            if count[e] >= 2:
-                raise ValueError(f"mesh edge {int(e)} belongs to more than two faces: "
-                                 "the hull mesh must be a manifold surface")
-            out[e, count[e]] = f
-            count[e] += 1
-    return out
+            faces_of[int(e)].append(f)
+    slot_edge, slot_faces = [], []
+    for e, fs in enumerate(faces_of):
+        for k in range(0, max(len(fs), 1), 2):
+            pair = fs[k:k + 2]
+            slot_edge.append(e)
+            slot_faces.append(pair + [-1] * (2 - len(pair)))
+    return (np.asarray(slot_edge, dtype=np.int64),
+            np.asarray(slot_faces, dtype=np.int64).reshape(-1, 2))
 
 
 @njit

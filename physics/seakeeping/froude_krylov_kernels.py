@@ -165,21 +165,23 @@ def midpoint_geometry(verts_body: np.ndarray, faces: np.ndarray
                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """What the edge-midpoint rule precomputes per mesh (NumPy, at model build).
 
-    Returns ``edges`` (n_e, 2) int64 (:func:`physics.hull.panel_kernels.mesh_edges`),
-    ``edge_faces`` (n_e, 2) int64, the faces on either side of each edge (-1 for none:
-    :func:`physics.hull.panel_kernels.edge_faces`), ``edge_mid`` (n_e, 3), the edges'
-    midpoints in body axes [m], and ``face_w`` (n_f, 3), each face's weight n A / 3 [m^2] in
-    body axes, n A = (b - a) x (c - a) / 2: the weight each of its three edge midpoints
-    carries when the face is wet.
+    Returns ``edges`` (n_e, 2) int64, the mesh's edges
+    (:func:`physics.hull.panel_kernels.mesh_edges`; an edge where more than two faces meet
+    appears more than once: :func:`physics.hull.panel_kernels.edge_faces`), ``edge_faces``
+    (n_e, 2) int64, the faces on either side of each (-1 for none), ``edge_mid`` (n_e, 3), the
+    edges' midpoints in body axes [m], and ``face_w`` (n_f, 3), each face's weight n A / 3
+    [m^2] in body axes, n A = (b - a) x (c - a) / 2: the weight each of its three edge
+    midpoints carries when the face is wet.
     """
     f = np.asarray(faces, dtype=np.int64)
     v = np.asarray(verts_body, dtype=np.float64)
     edges, face_edges = mesh_edges(f)
     a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
     face_w = np.cross(b - a, c - a) / 6.0
+    slot_edge, slot_faces = edge_faces(face_edges, edges.shape[0])
+    edges = np.ascontiguousarray(edges[slot_edge])
     edge_mid = 0.5 * (v[edges[:, 0]] + v[edges[:, 1]])
-    return (edges, edge_faces(face_edges, edges.shape[0]), np.ascontiguousarray(edge_mid),
-            np.ascontiguousarray(face_w))
+    return edges, slot_faces, np.ascontiguousarray(edge_mid), np.ascontiguousarray(face_w)
 
 
 @njit

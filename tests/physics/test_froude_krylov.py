@@ -323,3 +323,21 @@ def test_vertex_rule_on_the_ropax_training_mesh_matches_its_numpy_reference(roll
     np.testing.assert_allclose(f, fr, atol=1e-9 * scale)
     np.testing.assert_allclose(m, mr, atol=1e-9 * scale * ship.hull.lpp)
     assert 0 < n < len(mesh.vertices)
+
+
+def test_midpoint_geometry_counts_every_face_at_each_of_its_edges():
+    """Each face is in the slots of its three edges once; an edge of three faces gets two slots."""
+    v = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    for faces, n_slots in ((np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]]), 6),
+                           (np.array([[0, 1, 2], [1, 0, 3], [0, 1, 3]]), 6)):
+        edges, e_faces, e_mid, face_w = midpoint_geometry(v, faces)
+        assert edges.shape == (n_slots, 2) and e_faces.shape == (n_slots, 2)
+        for f, tri in enumerate(faces):
+            own = {tuple(sorted((tri[k], tri[(k + 1) % 3]))) for k in range(3)}
+            slots = [tuple(edges[s]) for s in range(n_slots) if f in e_faces[s]]
+            assert sorted(slots) == sorted(own)
+        np.testing.assert_allclose(e_mid, 0.5 * (v[edges[:, 0]] + v[edges[:, 1]]))
+        a, b, c = v[faces[:, 0]], v[faces[:, 1]], v[faces[:, 2]]
+        np.testing.assert_allclose(face_w, np.cross(b - a, c - a) / 6.0)
+    # the non-manifold edge 0-1 (three faces) has two slots
+    assert sum(1 for s in range(n_slots) if tuple(edges[s]) == (0, 1)) == 2
