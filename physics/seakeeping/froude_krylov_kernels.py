@@ -33,9 +33,8 @@ only the triangles cut by the surface get their own points
 the edge midpoints are body-fixed, so they are precomputed in body axes
 (:func:`midpoint_geometry`): the load of the wet edges is summed in body axes and turned to
 earth axes once, the cut triangles' in earth axes. Since the midpoint's coordinates, and its
-height below the (linearly
-interpolated) surface, are the means of the edge's two vertices, its wave factor
-E = exp(dk (z - eta + i x')) is the product of the two vertices' half-factors
+height below the (linearly interpolated) surface, are the means of the edge's two vertices,
+its wave factor E = exp(dk (z - eta + i x')) is the product of the two vertices' half-factors
 exp(dk (z - eta + i x') / 2), computed once per vertex: products of exponentials, exact up to
 round-off (relative 1e-16 per product). The first component's factor exp(k_0 (z - eta + i x'))
 of every point is E^j0 (k_0 = j0 dk), by binary exponentiation vectorised over the points
