@@ -40,6 +40,7 @@ __all__ = [
     "mesh_edges",
     "edge_faces",
     "integrate_pressure",
+    "pressure_load",
     "hydrostatic_pressure",
     "volume_moments",
     "waterplane_moments",
@@ -335,6 +336,33 @@ def clip_cut_faces(vertices_earth, faces, d_vertices, eta_vertices, points, weig
 
 
 @njit
+def pressure_load(points, weights, pressure, k0, k1, r0, r1, r2):
+    """Force and moment of the pressure at points ``k0 <= k < k1``, as six values.
+
+    (F_x, F_y, F_z, M_x, M_y, M_z) of F = -sum p_k w_k and M = sum (x_k - r) x (-p_k w_k), in the
+    axes of ``points`` and ``weights`` (see :func:`integrate_pressure`), about r = (``r0``,
+    ``r1``, ``r2``).
+    """
+    fx = fy = fz = 0.0
+    mx = my = mz = 0.0
+    for k in range(k0, k1):
+        p = pressure[k]
+        gx = -p * weights[k, 0]
+        gy = -p * weights[k, 1]
+        gz = -p * weights[k, 2]
+        rx = points[k, 0] - r0
+        ry = points[k, 1] - r1
+        rz = points[k, 2] - r2
+        fx += gx
+        fy += gy
+        fz += gz
+        mx += ry * gz - rz * gy
+        my += rz * gx - rx * gz
+        mz += rx * gy - ry * gx
+    return fx, fy, fz, mx, my, mz
+
+
+@njit
 def integrate_pressure(points, weights, pressure, n_points, ref, force_out, moment_out):
     """Force and moment of a pressure field over the wet integration points.
 
@@ -351,22 +379,8 @@ def integrate_pressure(points, weights, pressure, n_points, ref, force_out, mome
     force_out, moment_out : ndarray (3,)
         Receive the force [N] and the moment about ``ref`` [N m], earth-frame components.
     """
-    fx = fy = fz = 0.0
-    mx = my = mz = 0.0
-    for k in range(n_points):
-        p = pressure[k]
-        gx = -p * weights[k, 0]
-        gy = -p * weights[k, 1]
-        gz = -p * weights[k, 2]
-        rx = points[k, 0] - ref[0]
-        ry = points[k, 1] - ref[1]
-        rz = points[k, 2] - ref[2]
-        fx += gx
-        fy += gy
-        fz += gz
-        mx += ry * gz - rz * gy
-        my += rz * gx - rx * gz
-        mz += rx * gy - ry * gx
+    fx, fy, fz, mx, my, mz = pressure_load(points, weights, pressure, 0, n_points, ref[0],
+                                           ref[1], ref[2])
     force_out[0] = fx
     force_out[1] = fy
     force_out[2] = fz

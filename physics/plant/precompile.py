@@ -116,7 +116,7 @@ def precompile(builder, ship=None) -> bool:
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "scenario.json")
         try:
-            text = json.dumps(to_mapping(builder.scenario), default=str)
+            text = json.dumps(to_mapping(builder.scenario))
         except (TypeError, ValueError) as exc:
             warnings.warn(f"the scenario could not be handed to a helper process as JSON "
                           f"({exc}); compiling every kernel in this process", RuntimeWarning,

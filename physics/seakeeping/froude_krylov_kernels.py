@@ -71,8 +71,8 @@ from physics.hull.panel_kernels import (
     clip_cut_faces,
     cut_face,
     edge_faces,
-    integrate_pressure,
     mesh_edges,
+    pressure_load,
     rotation_entries,
     transform_vertices,
 )
@@ -288,31 +288,18 @@ def froude_krylov_phased(verts_body, faces, edges, edge_faces, edge_mid, face_w,
     rho_g = rho * g
     for i in range(n):
         p_dyn[i] = rho_g * (p_dyn[i] - z_p[i])
-    # the cut triangles' points in earth axes, about the CG
-    integrate_pressure(points, weights, p_dyn, n_cut, pose[:3], force_out, moment_out)
-    # the wet edges' in body axes (about the CG, the body origin), turned to earth axes
-    fb0 = fb1 = fb2 = fb3 = fb4 = fb5 = 0.0
-    for k in range(n_cut, n):
-        p = p_dyn[k]
-        gx = -p * weights[k, 0]
-        gy = -p * weights[k, 1]
-        gz = -p * weights[k, 2]
-        rx = points[k, 0]
-        ry = points[k, 1]
-        rz = points[k, 2]
-        fb0 += gx
-        fb1 += gy
-        fb2 += gz
-        fb3 += ry * gz - rz * gy
-        fb4 += rz * gx - rx * gz
-        fb5 += rx * gy - ry * gx
+    # the cut triangles' points in earth axes, about the CG; the wet edges' in body axes
+    # (about the CG, the body origin), turned to earth axes
+    c0, c1, c2, c3, c4, c5 = pressure_load(points, weights, p_dyn, 0, n_cut, pose[0], pose[1],
+                                           pose[2])
+    b0, b1, b2, b3, b4, b5 = pressure_load(points, weights, p_dyn, n_cut, n, 0.0, 0.0, 0.0)
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(pose[3], pose[4], pose[5])
-    force_out[0] += r00 * fb0 + r01 * fb1 + r02 * fb2
-    force_out[1] += r10 * fb0 + r11 * fb1 + r12 * fb2
-    force_out[2] += r20 * fb0 + r21 * fb1 + r22 * fb2
-    moment_out[0] += r00 * fb3 + r01 * fb4 + r02 * fb5
-    moment_out[1] += r10 * fb3 + r11 * fb4 + r12 * fb5
-    moment_out[2] += r20 * fb3 + r21 * fb4 + r22 * fb5
+    force_out[0] = r00 * b0 + r01 * b1 + r02 * b2 + c0
+    force_out[1] = r10 * b0 + r11 * b1 + r12 * b2 + c1
+    force_out[2] = r20 * b0 + r21 * b1 + r22 * b2 + c2
+    moment_out[0] = r00 * b3 + r01 * b4 + r02 * b5 + c3
+    moment_out[1] = r10 * b3 + r11 * b4 + r12 * b5 + c4
+    moment_out[2] = r20 * b3 + r21 * b4 + r22 * b5 + c5
     return n
 
 

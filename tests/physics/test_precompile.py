@@ -65,11 +65,12 @@ def _builder(scenario):
 
 
 def test_nothing_to_do_when_the_plant_step_is_cached(head_scenario, monkeypatch):
-    """The test session has the kernels compiled: no helper is started."""
+    """Once the plant step is compiled (here by a settling), no helper is started."""
     def refuse(*_a, **_k):
         raise AssertionError("no helper process expected")
 
     b = _builder(head_scenario)
+    settle(b, 1.0)                   # compiles (or loads) the plant step, whatever ran before
     monkeypatch.setattr(P, "_helper_command", refuse)
     assert P.precompile(b) is False
 
