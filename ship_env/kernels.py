@@ -322,12 +322,13 @@ def observe(model, sea, state, out, aux, spec, scratch, i, obs):
 
 
 @njit(inline="always")
-def _interval_and_observe(model, ships, a, i, n_sub, rp, spec, scratch):
+def _interval_and_observe(model, ships, a, i, j, n_sub, rp, spec, scratch):
     """:func:`ship_interval` then :func:`observe` for ship ``i`` of ``ships`` / ``a``.
 
-    With ``n_sub`` 0 only :func:`observe` (the observation at a reset).
+    ``j``: the row of the shared Froude-Krylov scratch (:mod:`physics.plant.stack`). With
+    ``n_sub`` 0 only :func:`observe` (the observation at a reset).
     """
-    sea, scr, pw = ship_view(ships[0], ships[1], ships[2], i)
+    sea, scr, pw = ship_view(ships[0], ships[1], ships[2], i, j)
     if n_sub > 0:
         ship_interval(model, sea, scr, pw, a.states[i], a.memories[i], a.controls[i], n_sub,
                       rp, a.aux[i], a.outs[i], a.accs[i])
@@ -342,11 +343,11 @@ def batch_interval(model, ships, arrays, active, n_sub, rp, spec, scratch):
     once). ``ships`` is the stacked (SeaArrays, Scratch, PlantWork) triple of
     :func:`physics.plant.stack.stack`; ``arrays`` the
     :class:`BatchArrays`, ``spec`` the :class:`ObservationSpec`, ``scratch`` the
-    :class:`ObservationScratch`.
+    :class:`ObservationScratch`. The ships share row 0 of the Froude-Krylov scratch.
     """
     for i in range(arrays.states.shape[0]):
         if active[i]:
-            _interval_and_observe(model, ships, arrays, i, n_sub, rp, spec, scratch)
+            _interval_and_observe(model, ships, arrays, i, 0, n_sub, rp, spec, scratch)
 
 
 @njit_parallel
@@ -356,13 +357,15 @@ def batch_interval_parallel(models, ships, arrays, active, n_sub, rp, spec, scra
     ``models`` is a typed list holding the (shared) PlantModel once per ship and ``ships`` a
     typed list holding the stacked triple once: numba's parfor cannot capture a namedtuple
     that holds namedtuples from outside the loop, but it can read one out of a typed list
-    inside it. Each ship touches only its own rows, so the result equals the serial kernel's
-    bit for bit. (The typed lists cost seconds of compilation in every process, which is why
-    only this opt-in kernel uses them.)
+    inside it. Each ship touches only its own rows and its thread's row of the Froude-Krylov
+    scratch (``numba.get_thread_id()``; the batch holds ``NUMBA_NUM_THREADS`` of them), so the
+    result equals the serial kernel's bit for bit. (The typed lists cost seconds of
+    compilation in every process, which is why only this opt-in kernel uses them.)
     """
     # the bundles are only handed on to a function inside the loop: numba 0.68's parfor
     # loses a store written through a captured namedtuple's member in the loop body itself
     for i in prange(arrays.states.shape[0]):
         if active[i]:
             j = numba.int64(i)      # prange's index is uint64; typed lists take int64
-            _interval_and_observe(models[j], ships[0], arrays, j, n_sub, rp, spec, scratch)
+            _interval_and_observe(models[j], ships[0], arrays, j, numba.get_thread_id(),
+                                  n_sub, rp, spec, scratch)

@@ -11,6 +11,14 @@ level, which spares a separately optimised module), so one compiled kernel serve
 batch size, and no :class:`numba.typed.List` is needed (whose methods numba compiles again in
 every process, seconds at start-up).
 
+The Froude-Krylov work (:class:`~physics.seakeeping.froude_krylov_kernels.FKWork`) is pure
+scratch: every pressure integration writes each of its entries before it reads them, and
+nothing in it outlives the integration. Its stacked arrays therefore have ``fk_rows`` rows
+instead of ``n`` (:func:`stack`): ships stepped one after the other share one row (it stays in
+the core's caches from ship to ship instead of each ship's own copy being fetched from memory,
+and a batch of N ships holds one set, about 0.9 MB on the full mesh, instead of N), ships
+stepped in threads take the row of their thread. :func:`ship_view` takes the row to use.
+
 :func:`stack` builds the stacked tuples from one ship's arrays (all ships of a batch share the
 hull mesh and the number of wave components, so the shapes agree); :func:`store` writes a
 ship's new arrays (a new sea at a reset) into its row; :func:`row` gives the same views in
@@ -31,32 +39,45 @@ __all__ = ["stack", "store", "row", "ship_view"]
 _TYPES = (SeaArrays, Scratch, PlantWork)
 
 
-def _stack_one(item, n: int):
-    """The stacked form of one namedtuple (recursively), ``n`` rows, each a copy of ``item``."""
+def _stack_one(item, n: int, fk_rows: int):
+    """The stacked form of one namedtuple (recursively), ``n`` rows, each a copy of ``item``.
+
+    An :class:`FKWork` gets ``fk_rows`` rows.
+    """
+    if type(item) is FKWork:
+        n = fk_rows
     fields = []
     for v in item:
         if isinstance(v, tuple) and hasattr(v, "_fields"):
-            fields.append(_stack_one(v, n))
+            fields.append(_stack_one(v, n, fk_rows))
         else:
             a = np.asarray(v)
             fields.append(np.array(np.broadcast_to(a, (n,) + a.shape), order="C"))
     return type(item)(*fields)
 
 
-def stack(ship: tuple, n: int) -> tuple:
+def stack(ship: tuple, n: int, *, fk_rows: int = 1) -> tuple:
     """(SeaArrays, Scratch, PlantWork) with a leading axis of ``n`` rows, each a copy of ``ship``.
 
     ``ship`` is one ship's triple (:meth:`physics.plant.model.PlantBuilder.ship_arrays`).
+    ``fk_rows``: rows of the Froude-Krylov scratch (see the module docstring): 1 where the
+    ships are stepped one after the other, at least the number of threads where they are
+    stepped in threads (the row of thread ``j`` is ``j``).
     """
     if n < 1:
         raise ValueError(f"n = {n}: a batch holds at least one ship")
+    if fk_rows < 1:
+        raise ValueError(f"fk_rows = {fk_rows}: the Froude-Krylov scratch needs at least one "
+                         "row")
     if tuple(map(type, ship)) != _TYPES:
         raise TypeError("ship must be a (SeaArrays, Scratch, PlantWork) triple")
-    return tuple(_stack_one(item, int(n)) for item in ship)
+    return tuple(_stack_one(item, int(n), int(fk_rows)) for item in ship)
 
 
 def _store_one(stacked, item, i: int, where: str) -> None:
     for name, dst, v in zip(item._fields, stacked, item, strict=True):
+        if type(v) is FKWork:
+            continue        # scratch shared by the ships: nothing of a ship's own to store
         if isinstance(v, tuple) and hasattr(v, "_fields"):
             _store_one(dst, v, i, f"{where}.{name}")
             continue
@@ -69,7 +90,10 @@ def _store_one(stacked, item, i: int, where: str) -> None:
 
 
 def store(stacked: tuple, ship: tuple, i: int) -> None:
-    """Write one ship's (SeaArrays, Scratch, PlantWork) into row ``i`` of ``stacked``."""
+    """Write one ship's (SeaArrays, Scratch, PlantWork) into row ``i`` of ``stacked``.
+
+    The Froude-Krylov scratch is left as it is (it holds nothing between integrations).
+    """
     if tuple(map(type, ship)) != _TYPES:
         raise TypeError("ship must be a (SeaArrays, Scratch, PlantWork) triple")
     for name, dst, item in zip(("sea", "scratch", "work"), stacked, ship, strict=True):
@@ -90,8 +114,8 @@ def _fk_view(w, i):
 
 
 @njit(inline="always")
-def _scratch_view(c, i):
-    return Scratch(_fk_view(c.fk, i), c.f3[i], c.m3[i], c.rot[i], c.pose[i], c.tau[i],
+def _scratch_view(c, i, j):
+    return Scratch(_fk_view(c.fk, j), c.f3[i], c.m3[i], c.rot[i], c.pose[i], c.tau[i],
                    c.tmp6[i], c.nu[i], c.dnu[i], c.mu[i], c.mu_hist[i], c.mu_hist1[i],
                    c.mu_stage[i], c.k1[i], c.k2[i], c.k3[i], c.k4[i], c.stage[i], c.a_pose[i],
                    c.m_pose[i], c.fk_keep[i], c.wave_ph[i])
@@ -110,16 +134,21 @@ def _work_view(w, i):
 
 
 @njit(inline="always")
-def ship_view(seas, scratches, works, i):
-    """Ship ``i``'s (SeaArrays, Scratch, PlantWork): views into the stacked arrays, no copies."""
-    return _sea_view(seas, i), _scratch_view(scratches, i), _work_view(works, i)
+def ship_view(seas, scratches, works, i, j):
+    """Ship ``i``'s (SeaArrays, Scratch, PlantWork): views into the stacked arrays, no copies.
+
+    ``j`` is the row of the Froude-Krylov scratch to use (0 for ships stepped one after the
+    other, the thread's own in threads).
+    """
+    return _sea_view(seas, i), _scratch_view(scratches, i, j), _work_view(works, i)
 
 
-def row(stacked, i: int):
+def row(stacked, i: int, j: int = 0):
     """Ship ``i``'s namedtuples (NumPy views into the stacked arrays), for use outside kernels.
 
-    Scalar fields come back as NumPy scalars.
+    ``j``: the row of the Froude-Krylov scratch. Scalar fields come back as NumPy scalars.
     """
     if isinstance(stacked, tuple) and not hasattr(stacked, "_fields"):
-        return tuple(row(s, i) for s in stacked)
-    return type(stacked)(*(row(v, i) if isinstance(v, tuple) else v[i] for v in stacked))
+        return tuple(row(s, i, j) for s in stacked)
+    k = j if type(stacked) is FKWork else i
+    return type(stacked)(*(row(v, i, j) if isinstance(v, tuple) else v[k] for v in stacked))

@@ -24,12 +24,17 @@ def test_make_vec_uses_native_vector_env():
     assert venv.action_space.shape == (3, 2)
 
 
-@pytest.mark.parametrize("mode, machine_action", [("pto_pti", "rated"), ("both", "rated"),
-                                                  ("pto_pti", "tracking")])
-def test_vector_equals_single_envs_bit_for_bit(mode, machine_action):
+@pytest.mark.parametrize("mode, machine_action, quadrature", [
+    ("pto_pti", "rated", "vertex"), ("both", "rated", "vertex"), ("pto_pti", "tracking", "vertex"),
+    ("pto_pti", "rated", "edge_midpoint")])
+def test_vector_equals_single_envs_bit_for_bit(mode, machine_action, quadrature):
+    """The vector env's ships share one row of the Froude-Krylov scratch
+    (:mod:`physics.plant.stack`): with either pressure rule, nothing of one ship's integration
+    reaches the next ship's."""
     n, steps = 3, 12
-    kw = {**FAST, "action_mode": mode, "wave_preview": (30.0,), "hs_range": (3.0, 6.5),
-          "machine_action": machine_action}
+    fidelity = {**FAST["fidelity"], "pressure_quadrature": quadrature}
+    kw = {**FAST, "fidelity": fidelity, "action_mode": mode, "wave_preview": (30.0,),
+          "hs_range": (3.0, 6.5), "machine_action": machine_action}
     venv = gym.make_vec("ShipPropulsion-v0", num_envs=n, **kw)
     envs = [gym.make("ShipPropulsion-v0", **kw) for _ in range(n)]
     rng = np.random.default_rng(7)
