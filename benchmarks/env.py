@@ -11,7 +11,9 @@ The timings are interleaved: each round times every env once, so that the refere
 the ship envs meet the same phases of the machine's speed (which can change by 1.5 x within
 minutes here) and the ratios compare like with like.
 Printed per line: env steps per wall-second, per CPU-second of this process (all its threads),
-and the ratio against HalfCheetah-v5 (MuJoCo) and Pendulum-v1 stepped the same way.
+and the ratio against HalfCheetah-v5 (MuJoCo) and Pendulum-v1 stepped the same way; under the
+table each floor's ratio within every round (median, lowest, highest), which shows how far the
+host's changing speed moves it.
 
 Lines:
 
@@ -63,23 +65,46 @@ def _runner(env, actions: np.ndarray, vector: bool = False):
     return run
 
 
-def _interleaved(jobs: dict, repeats: int) -> dict:
+def _interleaved(jobs: dict, repeats: int) -> tuple[dict, dict]:
     """Best (env steps per wall-second, per CPU-second) of each job, timed in rounds.
 
     ``jobs`` maps a label to (run, env steps per run). Each is warmed once (compiles, fills
     caches); then every round times each job once, so that all of them meet the same phases
-    of a shared machine's speed and their ratios hold within a round.
+    of a shared machine's speed and their ratios hold within a round. Also returns each job's
+    wall rate in every round (in round order).
     """
     for run, _ in jobs.values():
         run()
     best = {k: (0.0, 0.0) for k in jobs}
+    rounds: dict[str, list[float]] = {k: [] for k in jobs}
     for _ in range(repeats):
         for k, (run, n) in jobs.items():
             w0, c0 = time.perf_counter(), time.process_time()
             run()
             w, c = time.perf_counter() - w0, time.process_time() - c0
             best[k] = (max(best[k][0], n / w), max(best[k][1], n / max(c, 1e-9)))
-    return best
+            rounds[k].append(n / w)
+    return best, rounds
+
+
+def _spread(label: str, num: list[float], den: list[float]) -> None:
+    """One floor's ratio in each round: median [lowest, highest]."""
+    r = np.asarray(num) / np.asarray(den)
+    print(f"  {label:<40s} {np.median(r):5.2f} x [{r.min():.2f}, {r.max():.2f}]")
+
+
+def _round_ratios(rounds: dict, sizes: list[int]) -> None:
+    """The floors' ratios within each round (see :func:`_spread`)."""
+    print(f"the ratios within each of the {len(rounds['single env'])} rounds, median [lowest, "
+          "highest] (the table's are of the best rounds):")
+    if "HalfCheetah-v5" in rounds:
+        _spread("single env / HalfCheetah-v5", rounds["single env"], rounds["HalfCheetah-v5"])
+    for n in sizes:
+        one = f"native vector N = {n}, one thread"
+        _spread(f"vector N = {n} / single env", rounds[one], rounds["single env"])
+        thr = f"native vector N = {n}, threads"
+        if thr in rounds:
+            _spread(f"vector N = {n}, threads / one thread", rounds[thr], rounds[one])
 
 
 def _line(label: str, wall: float, cpu: float, refs: dict[str, float], extra: str = "") -> None:
@@ -151,7 +176,7 @@ def main() -> None:
             closers.append(sync)
             va = _actions(sync.single_action_space, k, batch=n)
             jobs[f"SyncVectorEnv N = {n}"] = (_runner(sync, va, vector=True), k * n)
-    best = _interleaved(jobs, args.repeats)
+    best, rounds = _interleaved(jobs, args.repeats)
     for e in closers:
         e.close()
     refs = {name: best[name][0] for name in ref_names}
@@ -168,6 +193,7 @@ def main() -> None:
         syn = f"SyncVectorEnv N = {n}"
         if syn in best:
             _line(syn, *best[syn], refs, f"native {best[one][0] / best[syn][0]:.2f} x")
+    _round_ratios(rounds, sizes)
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     print("targets (docs/performance.md): single env >= 6,000 /s per CPU-s and >= 0.4 x "
           "HalfCheetah-v5; vector N = 32 >= 1.3 x single; threads >= 1.7 x one thread on 2 "

@@ -293,7 +293,6 @@ class ShipBatch:
                                   float(machine.efficiency_generator)))
         self._infos = self._info_table()     # the arrays are kept (written in place)
         self._info_plans: dict = {}            # infos()' gathers, per tuple of keys
-        self._ship_plans: dict = {}            # info()'s gathers, per reset flag
         self._i_time = int(b.idx[L.I_TIME])
         self._apply = None                     # apply_actions' compiled entry point
         self._action_buf = np.zeros((self.n, self.n_act))   # set_actions' float64 copy
@@ -556,61 +555,14 @@ class ShipBatch:
         plan = self._info_plans[key] = (groups, order)
         return plan
 
-    def _ship_info_plan(self, reset: bool) -> tuple:
-        """How :meth:`info` gathers one ship's entries, made once per ``reset``.
-
-        (gathers, fixes, pick, names): ``gathers`` (array, columns) pairs, columns an index
-        array (one fancy-indexed row read and ``tolist`` per source array) or None (the
-        array's element); ``fixes`` (position, kind) of the gathered values that are not
-        floats; ``pick`` the positions of the entries in info order, ``names`` their names.
-        """
-        plan = self._ship_plans.get(reset)
-        if plan is not None:
-            return plan
-        gathers: list = []
-        by_array: dict[int, int] = {}   # id of a source array with columns: its gather
-        entries: list = []          # (name, gather, position within it, kind) in info order
-        for k, a, c, kind in self._infos:
-            if reset and k.startswith("reward_"):
-                continue
-            if c is None:
-                gathers.append([a, None])
-                entries.append((k, len(gathers) - 1, 0, kind))
-                continue
-            gi = by_array.get(id(a))
-            if gi is None:
-                gi = by_array[id(a)] = len(gathers)
-                gathers.append([a, []])
-            cols = gathers[gi][1]
-            entries.append((k, gi, len(cols), kind))
-            cols.append(c)
-        starts = np.cumsum([0] + [1 if cols is None else len(cols) for _, cols in gathers])
-        pick = [int(starts[gi] + j) for _, gi, j, _ in entries]
-        fixes = [(p, kind) for p, (_, _, _, kind) in zip(pick, entries, strict=True)
-                 if kind is not float]
-        gathers = [(a, None if cols is None else np.asarray(cols, np.intp))
-                   for a, cols in gathers]
-        plan = self._ship_plans[reset] = (gathers, fixes, pick, [e[0] for e in entries])
-        return plan
-
     def info(self, i: int, *, reset: bool = False) -> dict[str, Any]:
         """Info dict of ship ``i`` (reward parts, measurements, status); Python scalars.
 
         A reset info (``reset``) has no reward parts. The entries are those of
-        :meth:`infos`, which gives all ships' at once: entry ``name`` is
-        ``kind(array[i, column])`` of :data:`ship_env.infos.INFOS` (read as one row gather per
-        source array).
+        :meth:`infos`, which gives all ships' at once.
         """
-        gathers, fixes, pick, names = self._ship_info_plan(bool(reset))
-        vals: list = []
-        for a, cols in gathers:
-            if cols is None:
-                vals.append(a[i].item())
-            else:
-                vals += a[i, cols].tolist()
-        for p, kind in fixes:
-            vals[p] = kind(vals[p])
-        return dict(zip(names, [vals[p] for p in pick], strict=True))
+        return {k: kind(a[i] if c is None else a[i, c]) for k, a, c, kind in self._infos
+                if not (reset and k.startswith("reward_"))}
 
     def infos(self, reset: np.ndarray, present: np.ndarray | None = None,
               keys: tuple[str, ...] | None = None) -> dict[str, Any]:
