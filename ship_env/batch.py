@@ -524,7 +524,8 @@ class ShipBatch:
         """How :meth:`infos` gathers the entries of ``keys`` (None: all), made once per keys.
 
         (groups, order): one group per float source array with columns, (array, columns,
-        entries) whose entries are (name, index into the columns, float, is a reward part);
+        entries) whose entries are (name, mask name, index into the columns, float, is a
+        reward part);
         every other entry a group of its own with ``columns`` None and its column (or None) as
         index; ``order`` the names and ``_name`` masks in info order.
         """
@@ -546,10 +547,10 @@ class ShipBatch:
                     g = (a, [], [])
                     by_array[id(a)] = g
                     groups.append(g)
-                g[2].append((k, len(g[1]), kind, reward))
+                g[2].append((k, f"_{k}", len(g[1]), kind, reward))
                 g[1].append(c)
             else:
-                groups.append((a, None, [(k, c, kind, reward)]))
+                groups.append((a, None, [(k, f"_{k}", c, kind, reward)]))
         groups = [(a, None if cols is None else np.asarray(cols, np.intp), e)
                   for a, cols, e in groups]
         plan = self._info_plans[key] = (groups, order)
@@ -581,19 +582,20 @@ class ShipBatch:
         out: dict[str, Any] = {}
         groups, order = self._info_plan(keys)
         for a, cols, entries in groups:
-            # the float columns of one source array in one gather (a copy), then a column each
-            g = a[:, cols] if cols is not None else None
-            for name, j, kind, reward in entries:
+            # the float columns of one source array in one gather (a copy, transposed: each
+            # entry a contiguous row of it), then a row each
+            g = a[:, cols].T.copy() if cols is not None else None
+            for name, mname, j, kind, reward in entries:
                 mask, any_, all_ = masks[reward]
                 if not any_:
                     continue    # as Gymnasium's vector infos: no entry that no ship has
                 if g is not None:
-                    v = g[:, j]
+                    v = g[j]
                 else:
                     v = a if j is None else a[:, j]
                     v = v != 0 if kind is bool else v.astype(_INFO_DTYPES[kind])
                 if not all_:
                     v = np.where(mask, v, np.zeros((), v.dtype))
                 out[name] = v
-                out[f"_{name}"] = mask.copy()
+                out[mname] = mask.copy()
         return {k: out[k] for k in order if k in out}
