@@ -12,12 +12,15 @@ batch size, and no :class:`numba.typed.List` is needed (whose methods numba comp
 every process, seconds at start-up).
 
 The Froude-Krylov work (:class:`~physics.seakeeping.froude_krylov_kernels.FKWork`) is pure
-scratch: every pressure integration writes each of its entries before it reads them, and
-nothing in it outlives the integration. Its stacked arrays therefore have ``fk_rows`` rows
-instead of ``n`` (:func:`stack`): ships stepped one after the other share one row (it stays in
-the core's caches from ship to ship instead of each ship's own copy being fetched from memory,
-and a batch of N ships holds one set, about 0.9 MB on the full mesh, instead of N), ships
-stepped in threads take the row of their thread. :func:`ship_view` takes the row to use.
+scratch: a pressure integration reads only entries it has written itself, and nothing in it
+outlives the integration (the vector env's ships stepped on one row give the single envs'
+trajectories bit for bit: ``tests/ship_env/test_vector.py``, both pressure rules). Its
+stacked arrays therefore have ``fk_rows`` rows instead of ``n`` (:func:`stack`): ships stepped
+one after the other share one row (it stays in the core's caches from ship to ship instead of
+each ship's own copy being fetched from memory, and a batch holds one set instead of one per
+ship: 0.9 MB at the environments' default fidelity, 3.6 MB on the full mesh, against about
+29 kB of each ship's own work arrays), ships stepped in threads take the row of their thread.
+:func:`ship_view` takes the row to use.
 
 :func:`stack` builds the stacked tuples from one ship's arrays (all ships of a batch share the
 hull mesh and the number of wave components, so the shapes agree); :func:`store` writes a
