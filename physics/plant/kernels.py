@@ -94,14 +94,14 @@ def _wave_points(model, sea, pw, pose):
     """
     prop = model.prop
     hub = pw.hub
+    cphi, sphi, cth, sth, cpsi, spsi = PK.pose_trig(pose)      # once for all the points
     for side in range(2):
-        PK.propeller_position(pose, prop[side, PK.P_X], prop[side, PK.P_Y], prop[side, PK.P_Z],
-                              hub[side])
+        PK.body_point_earth(pose, cphi, sphi, cth, sth, cpsi, spsi, prop[side, PK.P_X],
+                            prop[side, PK.P_Y], prop[side, PK.P_Z], hub[side])
         pw.px[side] = hub[side, 0]
         pw.py[side] = hub[side, 1]
-    c, s = math.cos(pose[5]), math.sin(pose[5])
-    pw.px[2] = pose[0] + c * model.bow_x
-    pw.py[2] = pose[1] + s * model.bow_x
+    pw.px[2] = pose[0] + cpsi * model.bow_x
+    pw.py[2] = pose[1] + spsi * model.bow_x
     pw.px[3] = pose[0]
     pw.py[3] = pose[1]
     grid_elevation(pw.px, pw.py, sea.j0, sea.dk, sea.cmu, sea.smu, pw.c_re, pw.c_im, pw.eta,

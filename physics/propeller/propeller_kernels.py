@@ -13,7 +13,8 @@ from physics._jit import njit
 from physics.propeller.openwater_kernels import N_EXT, n2_k
 from physics.propeller.ventilation_kernels import fully_ventilated_ratio, thrust_loss_factor
 
-__all__ = ["propeller_forces", "propeller_position", "N_PARAMS", "N_OUTPUTS"]
+__all__ = ["propeller_forces", "propeller_position", "pose_trig", "body_point_earth",
+           "N_PARAMS", "N_OUTPUTS"]
 
 P_DIAMETER = 0
 """propeller diameter D [m]"""
@@ -110,7 +111,11 @@ def propeller_forces(params, u_ship, n, eta_local, z_prop, out):
     beta_v = fully_ventilated_ratio(params[P_AREA_RATIO], params[P_GRAVITY], depth, v07_sq,
                                     n2kt, n, 0.5 * d)
     beta_t = thrust_loss_factor(x, beta_v, params[P_VENT_ONSET], params[P_VENT_WIDTH])
-    beta_q = beta_t ** params[P_TORQUE_EXPONENT] if beta_t > 0.0 else 0.0
+    # beta_t^m; 1 exactly where there is no loss (most of the time), without the pow call
+    if beta_t == 1.0:
+        beta_q = 1.0
+    else:
+        beta_q = beta_t ** params[P_TORQUE_EXPONENT] if beta_t > 0.0 else 0.0
     thrust = rho * d ** 4 * beta_t * n2kt
     torque = rho * d ** 5 * beta_q * n2kq
     out[O_THRUST] = thrust
@@ -150,12 +155,27 @@ def propeller_position(pose, rx, ry, rz, out):
     out : float64[3]
         Earth x, y, z of the point [m], written.
     """
-    cphi = math.cos(pose[3])
-    sphi = math.sin(pose[3])
-    cth = math.cos(pose[4])
-    sth = math.sin(pose[4])
-    cpsi = math.cos(pose[5])
-    spsi = math.sin(pose[5])
+    cphi, sphi, cth, sth, cpsi, spsi = pose_trig(pose)
+    body_point_earth(pose, cphi, sphi, cth, sth, cpsi, spsi, rx, ry, rz, out)
+
+
+@njit(inline="always")
+def pose_trig(pose):
+    """The cosines and sines of the pose's roll, pitch and yaw [rad], for body_point_earth.
+
+    Returns (cphi, sphi, cth, sth, cpsi, spsi).
+    """
+    return (math.cos(pose[3]), math.sin(pose[3]), math.cos(pose[4]), math.sin(pose[4]),
+            math.cos(pose[5]), math.sin(pose[5]))
+
+
+@njit(inline="always")
+def body_point_earth(pose, cphi, sphi, cth, sth, cpsi, spsi, rx, ry, rz, out):
+    """Earth position of a body-fixed point from the pose and its cosines and sines.
+
+    :func:`propeller_position` with the trigonometric values of :func:`pose_trig` given: a
+    caller that places several points at one pose computes them once.
+    """
     out[0] = pose[0] + cpsi * cth * rx + (cpsi * sth * sphi - spsi * cphi) * ry \
         + (cpsi * sth * cphi + spsi * sphi) * rz
     out[1] = pose[1] + spsi * cth * rx + (spsi * sth * sphi + cpsi * cphi) * ry \
