@@ -255,9 +255,10 @@ class ShipBatch:
         self.sea_seed = np.zeros(n, np.int64)
         self.hs = np.zeros(n)
         self.clipped = np.zeros(n, bool)
-        # one row of the Froude-Krylov scratch for ships stepped in turn, one per thread
-        # (numba.get_thread_id() < NUMBA_NUM_THREADS) in the parallel kernel
-        fk_rows = numba.config.NUMBA_NUM_THREADS if self.parallel else 1
+        # one row of the Froude-Krylov scratch for ships stepped in turn; in the parallel
+        # kernel row 2 j for thread j (numba.get_thread_id() < NUMBA_NUM_THREADS), an unused
+        # row between any two threads' rows
+        fk_rows = 2 * numba.config.NUMBA_NUM_THREADS - 1 if self.parallel else 1
         self.ships = stack(b.ship_arrays(b.sea(0).scaled(0.0)), n, fk_rows=fk_rows)
         self._all = np.ones(n, bool)
         self._entry = None

@@ -358,8 +358,8 @@ def batch_interval_parallel(models, ships, arrays, active, n_sub, rp, spec, scra
     typed list holding the stacked triple once: numba's parfor cannot capture a namedtuple
     that holds namedtuples from outside the loop, but it can read one out of a typed list
     inside it. Each ship touches only its own rows and its thread's row of the Froude-Krylov
-    scratch (``numba.get_thread_id()``; the batch holds ``NUMBA_NUM_THREADS`` of them), so the
-    result equals the serial kernel's bit for bit. (The typed lists cost seconds of
+    scratch (row ``2 numba.get_thread_id()``; the batch holds ``2 NUMBA_NUM_THREADS - 1``), so
+    the result equals the serial kernel's bit for bit. (The typed lists cost seconds of
     compilation in every process, which is why only this opt-in kernel uses them.)
     """
     # the bundles are only handed on to a function inside the loop: numba 0.68's parfor
@@ -367,5 +367,7 @@ def batch_interval_parallel(models, ships, arrays, active, n_sub, rp, spec, scra
     for i in prange(arrays.states.shape[0]):
         if active[i]:
             j = numba.int64(i)      # prange's index is uint64; typed lists take int64
-            _interval_and_observe(models[j], ships[0], arrays, j, numba.get_thread_id(),
+            # the thread's own scratch row, every other row: no cache line of one thread's
+            # row is also the end or start of another's (false sharing between the cores)
+            _interval_and_observe(models[j], ships[0], arrays, j, 2 * numba.get_thread_id(),
                                   n_sub, rp, spec, scratch)

@@ -64,8 +64,8 @@ def stack(ship: tuple, n: int, *, fk_rows: int = 1) -> tuple:
 
     ``ship`` is one ship's triple (:meth:`physics.plant.model.PlantBuilder.ship_arrays`).
     ``fk_rows``: rows of the Froude-Krylov scratch (see the module docstring): 1 where the
-    ships are stepped one after the other, at least the number of threads where they are
-    stepped in threads (the row of thread ``j`` is ``j``).
+    ships are stepped one after the other, a row per thread where they are stepped in threads
+    (the environments' parallel kernel leaves a row unused between two threads' rows).
     """
     if n < 1:
         raise ValueError(f"n = {n}: a batch holds at least one ship")
