@@ -473,8 +473,13 @@ class ShipBatch:
         mask = np.ascontiguousarray(mask, dtype=np.bool_)
         n_sub = int(n_sub)
         if self.parallel:
-            K.batch_interval_parallel(self._models, self._ships_list, self.arrays, mask,
-                                      n_sub, self.rp, self.spec, self.scratch)
+            # the ships handed to the threads in chunks of about an eighth of a thread's share
+            # as each thread is free (not half the batch each, fixed): a thread slowed by the
+            # host's other work holds the step back by one chunk at most
+            chunk = max(1, self.n // (8 * numba.get_num_threads()))
+            with numba.parallel_chunksize(chunk):
+                K.batch_interval_parallel(self._models, self._ships_list, self.arrays, mask,
+                                          n_sub, self.rp, self.spec, self.scratch)
             return
         args = (self.model, self.ships, self.arrays, mask, n_sub, self.rp, self.spec,
                 self.scratch)
