@@ -161,7 +161,7 @@ class ShipBatch:
         self.cfg = cfg
         self.parallel = bool(parallel)
         self.scenario = scenario
-        self.n = n
+        self.n = int(n)
         from physics._jit import announce_compile
         from physics.plant.kernels import plant_step
 
@@ -256,9 +256,10 @@ class ShipBatch:
         self.hs = np.zeros(n)
         self.clipped = np.zeros(n, bool)
         # one row of the Froude-Krylov scratch for ships stepped in turn; in the parallel
-        # kernel row 2 j for thread j (numba.get_thread_id() < NUMBA_NUM_THREADS), an unused
-        # row between any two threads' rows
-        fk_rows = 2 * numba.config.NUMBA_NUM_THREADS - 1 if self.parallel else 1
+        # kernel row 2 j for thread j (numba.get_thread_id() < the threads), an unused row
+        # between any two threads' rows (checked at every parallel call: _interval)
+        threads = max(numba.config.NUMBA_NUM_THREADS, numba.get_num_threads())
+        fk_rows = 2 * threads - 1 if self.parallel else 1
         self.ships = stack(b.ship_arrays(b.sea(0).scaled(0.0)), n, fk_rows=fk_rows)
         self._all = np.ones(n, bool)
         self._entry = None
@@ -476,7 +477,13 @@ class ShipBatch:
             # the ships handed to the threads in chunks of about an eighth of a thread's share
             # as each thread is free (not half the batch each, fixed): a thread slowed by the
             # host's other work holds the step back by one chunk at most
-            chunk = max(1, self.n // (8 * numba.get_num_threads()))
+            threads = numba.get_num_threads()
+            rows = self._ships_list[0][1].fk.verts_e.shape[0]
+            if 2 * threads - 1 > rows:
+                raise RuntimeError(f"numba runs {threads} threads but this batch holds "
+                                   f"Froude-Krylov scratch for {(rows + 1) // 2}: make the "
+                                   "batch with the threads it will run on")
+            chunk = max(1, self.n // (8 * threads))
             with numba.parallel_chunksize(chunk):
                 K.batch_interval_parallel(self._models, self._ships_list, self.arrays, mask,
                                           n_sub, self.rp, self.spec, self.scratch)

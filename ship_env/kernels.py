@@ -16,9 +16,10 @@ Layouts (per ship):
 - ``acc`` (N_ACC,) interval results ``A_*``: the reward parts, the reward, fuel, means, flags.
 
 The ships' sea, seakeeping scratch and plant work come as one triple ``ships`` of stacked
-namedtuples (:mod:`physics.plant.stack`: the per-ship types with a leading ship axis), from
-which :func:`physics.plant.stack.ship_view` takes each ship's own: one compiled kernel serves
-any batch size. The other arguments come in three bundles:
+namedtuples (:mod:`physics.plant.stack`: the per-ship types with a leading ship axis, the
+Froude-Krylov scratch with one row shared by the ships, or one per thread), from which
+:func:`physics.plant.stack.ship_view` takes each ship's own: one compiled kernel serves any
+batch size. The other arguments come in three bundles:
 :class:`BatchArrays` (the per-ship arrays, a leading ship axis), :class:`ObservationSpec` (what
 is observed and how it is scaled, shared) and :class:`ObservationScratch` (work arrays only).
 """
@@ -367,7 +368,7 @@ def batch_interval_parallel(models, ships, arrays, active, n_sub, rp, spec, scra
     for i in prange(arrays.states.shape[0]):
         if active[i]:
             j = numba.int64(i)      # prange's index is uint64; typed lists take int64
-            # the thread's own scratch row, every other row: no cache line of one thread's
-            # row is also the end or start of another's (false sharing between the cores)
+            # the thread's own scratch row, every other row: no cache line of a thread's row
+            # of an FKWork array holds another thread's row of it (false sharing)
             _interval_and_observe(models[j], ships[0], arrays, j, 2 * numba.get_thread_id(),
                                   n_sub, rp, spec, scratch)

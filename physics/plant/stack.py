@@ -5,11 +5,11 @@ seakeeping scratch and plant work (:class:`~physics.seakeeping.model.SeaArrays`,
 :class:`~physics.seakeeping.model.Scratch` with its
 :class:`~physics.seakeeping.froude_krylov_kernels.FKWork`, :class:`~physics.plant.model.PlantWork`)
 as the *same* namedtuple types whose fields carry a leading ship axis: an array (n, ...) for an
-array field, an array (n,) for a scalar field. :func:`ship_view` builds ship ``i``'s own
-namedtuples from them inside a kernel (views, no copies; inlined into the caller at numba's IR
-level, which spares a separately optimised module), so one compiled kernel serves every
-batch size, and no :class:`numba.typed.List` is needed (whose methods numba compiles again in
-every process, seconds at start-up).
+array field, an array (n,) for a scalar field (the Froude-Krylov scratch apart, below).
+:func:`ship_view` builds ship ``i``'s own namedtuples from them inside a kernel (views, no
+copies; inlined into the caller at numba's IR level, which spares a separately optimised
+module), so one compiled kernel serves every batch size, and no :class:`numba.typed.List`
+is needed (whose methods numba compiles again in every process, seconds at start-up).
 
 The Froude-Krylov work (:class:`~physics.seakeeping.froude_krylov_kernels.FKWork`) is pure
 scratch: a pressure integration reads only entries it has written itself, and nothing in it

@@ -86,7 +86,9 @@ __all__ = ["FKWork", "fk_work", "froude_krylov_force", "froude_krylov_force_vert
 FKWork = namedtuple("FKWork", [
     "verts_e", "vert_f", "eta_v", "points", "weights", "eta_p", "z_p", "p_dyn", "c_re", "c_im",
     "work_v", "work_p", "face_wet", "edge_wet", "arg"])
-"""Scratch arrays of :func:`froude_krylov_force` (one set per ship; see :func:`fk_work`)."""
+"""Scratch arrays of :func:`froude_krylov_force` (see :func:`fk_work`; nothing in them outlives
+an integration, so ships integrated one after the other can share one set:
+:mod:`physics.plant.stack`)."""
 
 
 def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int,

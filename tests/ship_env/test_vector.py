@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import gymnasium as gym
+import numba
 import numpy as np
 import pytest
 from gymnasium.vector import AutoresetMode
@@ -182,3 +183,23 @@ def test_parallel_kernel_equals_serial(machine_action):
         ob, rb, *_ = b.step(act)
         np.testing.assert_array_equal(oa, ob)
         np.testing.assert_array_equal(ra, rb)
+
+
+@pytest.mark.slow
+def test_parallel_batch_refuses_too_few_scratch_rows():
+    """The threads' Froude-Krylov scratch rows are checked before the prange kernel runs: a
+    batch whose stacked scratch has fewer rows than the threads need is refused."""
+    from numba import typed
+
+    from physics.plant.stack import stack
+
+    venv = ship_env.ShipPropulsionVectorEnv(2, parallel=True, **FAST)
+    b = venv._batch
+    assert b.ships[1].fk.verts_e.shape[0] == 2 * numba.config.NUMBA_NUM_THREADS - 1
+    builder = b.plant.builder
+    short = typed.List()
+    short.append(stack(builder.ship_arrays(builder.sea(0)), 2, fk_rows=1))
+    b._ships_list = short
+    if numba.get_num_threads() > 1:
+        with pytest.raises(RuntimeError, match="Froude-Krylov scratch"):
+            b.step(np.ones(2, bool))
