@@ -117,6 +117,22 @@ def fk_work(n_vertices: int, n_faces: int, n_edges: int, n_components: int,
 
 
 @njit(inline="always")
+def _earth_loads(pose, b0, b1, b2, b3, b4, b5, c0, c1, c2, c3, c4, c5, force_out, moment_out):
+    """Write the force [N] and moment [N m] in earth axes from a body-axis and an earth part.
+
+    The body-axis part (b0..b5) is turned by the pose's rotation and the part already in earth
+    axes (c0..c5) added.
+    """
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(pose[3], pose[4], pose[5])
+    force_out[0] = r00 * b0 + r01 * b1 + r02 * b2 + c0
+    force_out[1] = r10 * b0 + r11 * b1 + r12 * b2 + c1
+    force_out[2] = r20 * b0 + r21 * b1 + r22 * b2 + c2
+    moment_out[0] = r00 * b3 + r01 * b4 + r02 * b5 + c3
+    moment_out[1] = r10 * b3 + r11 * b4 + r12 * b5 + c4
+    moment_out[2] = r20 * b3 + r21 * b4 + r22 * b5 + c5
+
+
+@njit(inline="always")
 def froude_krylov_force(verts_body, faces, edges, edge_faces, edge_mid, face_w, pose, t, amp,
                         omega, k, phase, j0, dk, cmu, smu, rho, g, w, force_out, moment_out):
     """Froude-Krylov + hydrostatic force [N] and moment about the CG [N m], earth axes.
@@ -295,13 +311,7 @@ def froude_krylov_phased(verts_body, faces, edges, edge_faces, edge_mid, face_w,
     c0, c1, c2, c3, c4, c5 = pressure_load(points, weights, p_dyn, 0, n_cut, pose[0], pose[1],
                                            pose[2])
     b0, b1, b2, b3, b4, b5 = pressure_load(points, weights, p_dyn, n_cut, n, 0.0, 0.0, 0.0)
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(pose[3], pose[4], pose[5])
-    force_out[0] = r00 * b0 + r01 * b1 + r02 * b2 + c0
-    force_out[1] = r10 * b0 + r11 * b1 + r12 * b2 + c1
-    force_out[2] = r20 * b0 + r21 * b1 + r22 * b2 + c2
-    moment_out[0] = r00 * b3 + r01 * b4 + r02 * b5 + c3
-    moment_out[1] = r10 * b3 + r11 * b4 + r12 * b5 + c4
-    moment_out[2] = r20 * b3 + r21 * b4 + r22 * b5 + c5
+    _earth_loads(pose, b0, b1, b2, b3, b4, b5, c0, c1, c2, c3, c4, c5, force_out, moment_out)
     return n
 
 
@@ -526,11 +536,6 @@ def froude_krylov_vertex_phased(verts_body, faces, vert_w, pose, j0, dk, cmu, sm
         fb5 -= pv * vert_w[i, 5]
     # the cut triangles, earth axes: off their as-if-wet part, on their wet part
     c0, c1, c2, c3, c4, c5 = _cut_faces(verts_e, faces, eta_v, p_dyn, wet, pose)
-    r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation_entries(pose[3], pose[4], pose[5])
-    force_out[0] = r00 * fb0 + r01 * fb1 + r02 * fb2 + c0
-    force_out[1] = r10 * fb0 + r11 * fb1 + r12 * fb2 + c1
-    force_out[2] = r20 * fb0 + r21 * fb1 + r22 * fb2 + c2
-    moment_out[0] = r00 * fb3 + r01 * fb4 + r02 * fb5 + c3
-    moment_out[1] = r10 * fb3 + r11 * fb4 + r12 * fb5 + c4
-    moment_out[2] = r20 * fb3 + r21 * fb4 + r22 * fb5 + c5
+    _earth_loads(pose, fb0, fb1, fb2, fb3, fb4, fb5, c0, c1, c2, c3, c4, c5, force_out,
+                 moment_out)
     return n
